@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(Linea VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(LINEA_BUILD_GUI "Build the Qt widgets and the linea app" ON)
+option(LINEA_BUILD_TESTS "Build the tests" ON)
+option(LINEA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(LINEA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_subdirectory(core)
+if(LINEA_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets LinguistTools)
+  qt_standard_project_setup()
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+
+if(LINEA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

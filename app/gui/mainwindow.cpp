@@ -1,0 +1,4 @@
+#include "mainwindow.h"
+namespace linea {
+MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {}
+} // namespace linea

@@ -1,0 +1,47 @@
+#pragma once
+// character/: the built-in mannequin and characters imported through Assimp.
+
+#include "skeleton/bodylines.h"
+#include "skeleton/mesh.h"
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace linea {
+
+/** A posable character: skeleton, skinned meshes, extremities and body lines. */
+struct Character {
+    std::string spec;                    ///< "builtin:mannequin" or the file path it came from
+    Skeleton skeleton;
+    std::vector<SkinnedMesh> meshes;
+    std::optional<HumanoidMap> humanoid; ///< nullopt for non-humanoid rigs
+    std::vector<BodyLine> bodyLines;     ///< ten for a humanoid, leaf-to-leaf chains otherwise
+    double height = 0;                   ///< rest-pose height in the character's units
+
+    const BodyLine *findBodyLine(std::string_view id) const;
+};
+
+constexpr const char *kMannequinSpec = "builtin:mannequin";
+
+/** The built-in wooden mannequin (docs/mannequin.md): 1.75 m, Y up, facing +Z, left on +X. */
+Character makeMannequin();
+
+/** Imports a rig file through Assimp (BVH, FBX, glTF/GLB, Collada, .x). */
+Expected<Character> importCharacter(const std::filesystem::path &path);
+/** Imports a rig from memory; `hint` is the file extension ("fbx", "bvh", ...). */
+Expected<Character> importCharacterFromMemory(const void *data, size_t size, const std::string &hint);
+
+/**
+ * Loads a character from a project's "character" spec: "builtin:mannequin", or a path,
+ * absolute or relative to baseDir; then applies the humanoid override and builds body lines.
+ */
+Expected<Character> loadCharacter(const std::string &spec, const std::filesystem::path &baseDir,
+                                  const std::map<std::string, std::string> &humanoidOverride = {});
+
+/** Fills humanoid, bodyLines and height from the skeleton (and meshes, for height). */
+Status finishCharacter(Character &character, const std::map<std::string, std::string> &humanoidOverride = {});
+
+} // namespace linea

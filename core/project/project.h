@@ -1,0 +1,48 @@
+#pragma once
+// project/: the .linea project model (JSON, version 1) and its loading and atomic saving.
+
+#include "math/types.h"
+#include "stroke/stroke.h"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace linea {
+
+enum class Interpolation { Smooth, Linear, Step };
+const char *interpolationId(Interpolation i);
+std::optional<Interpolation> interpolationFromId(std::string_view id);
+
+/**
+ * A pose as a project file stores it: root world position plus local rotations relative to rest
+ * by joint name, [w, x, y, z]. Joints that are missing are at rest. Converting to and from the
+ * indexed Pose needs the character's skeleton (anim/posedata.h).
+ */
+struct PoseData {
+    Vec3 root = Vec3::Zero();
+    std::map<std::string, Quat> rotations;
+};
+
+/** A keyframe: its frame, stroke history, the pose its first stroke started from, and its pose. */
+struct Keyframe {
+    int frame = 0;
+    Interpolation interpolation = Interpolation::Smooth; ///< towards the next key
+    std::vector<Stroke> strokes;
+    std::optional<PoseData> basePose;
+    std::optional<PoseData> pose;
+};
+
+/** The whole .linea document. Keyframes are kept sorted by frame, frames unique. */
+struct Project {
+    std::string character = "builtin:mannequin";
+    std::map<std::string, std::string> humanoid; ///< optional extremity override, key -> joint name
+    double fps = 24;
+    int length = 48;
+    std::vector<Keyframe> keyframes;
+};
+
+constexpr int kProjectFormatVersion = 1;
+
+} // namespace linea

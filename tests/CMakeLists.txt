@@ -1,0 +1,37 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+set(LINEA_ASSIMP_MODELS "/usr/share/assimp/models" CACHE PATH "Debian assimp-testmodels' models/ folder")
+
+function(linea_test_definitions target)
+  target_compile_definitions(${target} PRIVATE
+    LINEA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    LINEA_ASSIMP_MODELS="${LINEA_ASSIMP_MODELS}"
+    LINEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+# Core unit tests: no window, no Qt.
+file(GLOB LINEA_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(core_tests ${LINEA_CORE_TESTS})
+target_link_libraries(core_tests PRIVATE linea_core Catch2::Catch2WithMain)
+linea_test_definitions(core_tests)
+catch_discover_tests(core_tests TEST_PREFIX "core: ")
+
+# Integration tests that drive linea-cli as a user would.
+file(GLOB LINEA_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(cli_tests ${LINEA_CLI_TESTS})
+target_link_libraries(cli_tests PRIVATE linea_core Catch2::Catch2WithMain)
+linea_test_definitions(cli_tests)
+target_compile_definitions(cli_tests PRIVATE LINEA_CLI="$<TARGET_FILE:linea-cli>")
+add_dependencies(cli_tests linea-cli)
+catch_discover_tests(cli_tests TEST_PREFIX "cli: ")
+
+# GUI tests: need a real X display (xvfb-run); QOpenGLWidget crashes on the offscreen platform.
+if(LINEA_BUILD_GUI)
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  file(GLOB LINEA_GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
+  add_executable(gui_tests ${LINEA_GUI_TESTS})
+  target_link_libraries(gui_tests PRIVATE linea_widgets Qt6::Test Catch2::Catch2)
+  linea_test_definitions(gui_tests)
+  catch_discover_tests(gui_tests TEST_PREFIX "gui: ")
+endif()
