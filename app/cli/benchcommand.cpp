@@ -1,11 +1,54 @@
-// PLACEHOLDER — to be replaced by the real 'bench' command in this session.
+// linea-cli bench: prints the performance figures the issues set targets for (medians).
+#include "cli/args.h"
+#include "cli/bench.h"
 #include "cli/commands.h"
+
+#include <iostream>
 
 namespace linea::cli {
 
-int runBench(const std::vector<std::string> &)
+namespace {
+const char *kUsage = R"(usage: linea-cli bench [--json] [--quick] [--cases N]
+
+Measures the solver, curve fitting, pose sampling and exporters on generated data and prints
+median figures. --json prints one JSON object; otherwise one "name: value" line each.
+  --cases N   strokes (or samples) per figure, default 200
+  --quick     fewer repetitions (a smoke run, not for quoting)
+)";
+} // namespace
+
+int runBench(const std::vector<std::string> &argv)
 {
-    return badInput("the 'bench' command is not built yet");
+    Args args({"--cases"}, {"--json", "--quick"});
+    if (!args.parse(argv))
+        return badInput(args.error());
+    if (args.has("--help") || args.has("-h")) {
+        std::cout << kUsage;
+        return kExitOk;
+    }
+    if (!args.positionals().empty())
+        return badInput("bench takes no positional arguments (see --help)");
+    BenchOptions options;
+    options.quick = args.has("--quick");
+    if (auto cases = args.value("--cases")) {
+        try {
+            options.cases = std::stoi(*cases);
+        } catch (...) {
+            options.cases = 0;
+        }
+        if (options.cases < 1 || options.cases > 100000)
+            return badInput("--cases must be a whole number between 1 and 100000");
+    }
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
+    benchSolver(options, out);
+    benchAnimation(options, out);
+    if (args.has("--json")) {
+        std::cout << out.dump(2) << '\n';
+    } else {
+        for (const auto &[key, value] : out.items())
+            std::cout << key << ": " << value.dump() << '\n';
+    }
+    return kExitOk;
 }
 
 } // namespace linea::cli

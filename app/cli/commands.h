@@ -25,6 +25,7 @@ struct Command {
 int runChains(const std::vector<std::string> &args);
 int runInfo(const std::vector<std::string> &args);
 int runSolve(const std::vector<std::string> &args);
+int runExport(const std::vector<std::string> &args);
 int runBench(const std::vector<std::string> &args);
 
 } // namespace linea::cli

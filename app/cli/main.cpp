@@ -14,6 +14,7 @@ const Command kCommands[] = {
     {"chains", "print a character's extremities and body lines as JSON", runChains},
     {"info", "print a JSON summary of a .linea project", runInfo},
     {"solve", "replay every keyframe's strokes and write the solved project", runSolve},
+    {"export", "sample the sequence and write BVH, FBX or glTF", runExport},
     {"bench", "measure solver, sampling and export speed", runBench},
 };
 

@@ -1,0 +1,18 @@
+#pragma once
+// Sections of `linea-cli bench`: each adds its figures (medians) to one JSON object.
+
+#include <nlohmann/json.hpp>
+
+namespace linea::cli {
+
+struct BenchOptions {
+    int cases = 200;  ///< generated strokes / samples per figure
+    bool quick = false; ///< fewer repetitions, for smoke tests
+};
+
+/** solve_fixed_ms, solve_auto_ms, fit_us, iterations_median, cases (benchsolver.cpp). */
+void benchSolver(const BenchOptions &options, nlohmann::ordered_json &out);
+/** sample_us, bvh_export_ms_10k, ... (benchanim.cpp). */
+void benchAnimation(const BenchOptions &options, nlohmann::ordered_json &out);
+
+} // namespace linea::cli
