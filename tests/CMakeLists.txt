@@ -13,7 +13,7 @@ endfunction()
 # Core unit tests: no window, no Qt.
 file(GLOB LINEA_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(core_tests ${LINEA_CORE_TESTS})
-target_link_libraries(core_tests PRIVATE linea_core Catch2::Catch2WithMain)
+target_link_libraries(core_tests PRIVATE linea_core assimp::assimp nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
 linea_test_definitions(core_tests)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 
