@@ -8,6 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 BUILD_DIR=${BUILD_DIR:-build}
 JOBS=${JOBS:-$(nproc)}
+# ccache keys on paths: a base dir lets a fresh clone (CI) reuse the objects of an earlier build.
+export CCACHE_BASEDIR="$PWD"
 
 BUILD_PACKAGES=(build-essential cmake ninja-build ccache pkg-config
   qt6-base-dev libqt6opengl6-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-translations-l10n
