@@ -238,3 +238,31 @@ TEST_CASE("Blender imports our FBX with the joints where our FK puts them")
     fs::remove(file);
     fs::remove(expected);
 }
+
+TEST_CASE("Blender imports the mannequin's FBX as one skinned armature of every joint")
+{
+    const auto blender = linea::test::findProgram("blender");
+    if (!blender) {
+        WARN("skipped: Blender is not installed (apt-get install blender); CI installs it");
+        return;
+    }
+    const Character c = makeMannequin();
+    std::vector<Pose> frames;
+    for (int f = 0; f < 24; ++f) {
+        Pose p = Pose::rest(c.skeleton);
+        p.root += Vec3(0, -0.1 * std::sin(f / 4.0), 0.05 * f);
+        for (int j = 1; j < c.skeleton.size(); ++j)
+            p.rotations[j] = Quat(Eigen::AngleAxisd(0.15 * std::sin(f / 3.0 + j), Vec3(j % 3, 1, j % 2).normalized()));
+        frames.push_back(p);
+    }
+    const fs::path file = tempPath("mannequin.fbx"), expected = tempPath("mannequin.json");
+    REQUIRE(writeFbx({&c, frames, 24}, file).ok());
+    writeExpected(c, frames, 24, {0, 11, 23}, expected);
+    const auto run = linea::test::runBlenderScript(
+        *blender, std::string(LINEA_SOURCE_DIR) + "/tests/blender/check_fbx.py", {file.string(), expected.string()});
+    INFO(run.output);
+    CHECK(run.exitCode == 0);
+    CHECK(run.output.find("check_fbx: ok {\"bones\": " + std::to_string(c.skeleton.size())) != std::string::npos);
+    fs::remove(file);
+    fs::remove(expected);
+}
