@@ -18,10 +18,11 @@ Node &SceneBuilder::addObject(Node object, const std::string &type)
     return mObjects.back();
 }
 
-Node SceneBuilder::objectsNode() const
+Node SceneBuilder::takeObjectsNode()
 {
     Node objects("Objects");
-    objects.children = mObjects;
+    objects.children = std::move(mObjects);
+    mObjects.clear();
     return objects;
 }
 

@@ -29,7 +29,8 @@ public:
         mConnections.push_back({child, parent, std::move(property)});
     }
 
-    Node objectsNode() const;
+    /** Moves the objects out: call once, after every object was added. */
+    Node takeObjectsNode();
     Node connectionsNode() const;
     Node definitionsNode() const;
 

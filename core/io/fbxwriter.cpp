@@ -274,7 +274,7 @@ Expected<std::string> buildFbx(const FbxExportInput &in, const ExportProgressFn 
     top.push_back(documentsNode(in.takeName));
     top.emplace_back("References");
     top.push_back(scene.definitionsNode());
-    top.push_back(scene.objectsNode());
+    top.push_back(scene.takeObjectsNode());
     top.push_back(scene.connectionsNode());
     top.push_back(takesNode(in.takeName, start, stop));
     std::string bytes = encodeBinary(top);
