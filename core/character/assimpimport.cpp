@@ -1,0 +1,103 @@
+// Rig files through Assimp: BVH, FBX, glTF/GLB, Collada, DirectX .x. Units and axes stay the file's.
+#include "character/assimpscene.h"
+#include "character/character.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+
+#include <exception>
+#include <fstream>
+#include <system_error>
+
+namespace linea {
+
+namespace {
+
+// No step that renames, merges or drops nodes or bones (OptimizeGraph, Debone, PreTransformVertices).
+constexpr unsigned kPostProcess = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_GenSmoothNormals | aiProcess_LimitBoneWeights |
+                                  aiProcess_SortByPType;
+
+void configure(Assimp::Importer &importer)
+{
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false); // no $AssimpFbx$ pivot nodes
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);   // no stick-figure mesh for BVH
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_REMOVE_EMPTY_BONES, false);  // weightless bones are joints too
+    importer.SetPropertyInteger(AI_CONFIG_PP_LBW_MAX_WEIGHTS, 4);
+}
+
+/** Assimp's messages can span lines; a user-facing error is one line. */
+std::string oneLine(std::string text)
+{
+    for (char &c : text)
+        if (c == '\n' || c == '\r')
+            c = ' ';
+    while (!text.empty() && text.back() == ' ')
+        text.pop_back();
+    return text.empty() ? "unknown Assimp error" : text;
+}
+
+Expected<Character> characterFromScene(const aiScene *scene, const std::string &name,
+                                       const std::string &error)
+{
+    if (!scene || !scene->mRootNode)
+        return makeError("cannot import '" + name + "': " + oneLine(error));
+    Expected<SceneSkeleton> skeleton = sceneSkeleton(*scene, name);
+    if (!skeleton)
+        return skeleton.error();
+    Character character;
+    character.spec = name;
+    character.meshes = sceneMeshes(*scene, *skeleton);
+    character.skeleton = std::move(skeleton->skeleton);
+    if (Status finished = finishCharacter(character); !finished)
+        return finished.error();
+    return character;
+}
+
+Status checkReadable(const std::filesystem::path &path)
+{
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec))
+        return makeError("cannot open '" + path.string() + "': no such file");
+    if (std::filesystem::is_directory(path, ec))
+        return makeError("cannot open '" + path.string() + "': it is a directory, not a rig file");
+    if (!std::ifstream(path, std::ios::binary).good())
+        return makeError("cannot open '" + path.string() + "': permission denied or unreadable");
+    if (std::filesystem::file_size(path, ec) == 0)
+        return makeError("cannot import '" + path.string() + "': the file is empty");
+    return {};
+}
+
+} // namespace
+
+Expected<Character> importCharacter(const std::filesystem::path &path)
+{
+    if (Status readable = checkReadable(path); !readable)
+        return readable.error();
+    try {
+        Assimp::Importer importer;
+        configure(importer);
+        const aiScene *scene = importer.ReadFile(path.string(), kPostProcess);
+        return characterFromScene(scene, path.string(), importer.GetErrorString());
+    } catch (const std::exception &e) { // Assimp should not throw out of ReadFile; never let it cross core
+        return makeError("cannot import '" + path.string() + "': " + oneLine(e.what()));
+    }
+}
+
+Expected<Character> importCharacterFromMemory(const void *data, size_t size, const std::string &hint)
+{
+    const std::string name = "<memory>." + hint;
+    if (!data || size == 0)
+        return makeError("cannot import '" + name + "': no data");
+    try {
+        Assimp::Importer importer;
+        configure(importer);
+        const aiScene *scene = importer.ReadFileFromMemory(data, size, kPostProcess, hint.c_str());
+        return characterFromScene(scene, name, importer.GetErrorString());
+    } catch (const std::exception &e) {
+        return makeError("cannot import '" + name + "': " + oneLine(e.what()));
+    }
+}
+
+} // namespace linea

@@ -1,0 +1,82 @@
+// Character loading by spec, and the derived data every character carries (extremities, lines, height).
+#include "character/character.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace linea {
+
+const BodyLine *Character::findBodyLine(std::string_view id) const
+{
+    for (const BodyLine &line : bodyLines)
+        if (line.id == id)
+            return &line;
+    return nullptr;
+}
+
+namespace {
+
+/** Vertical extent of the rest pose: joints and bind-pose vertices alike. */
+double restHeight(const Character &character)
+{
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Vec3 &p : worldPositions(character.skeleton, Pose::rest(character.skeleton))) {
+        lo = std::min(lo, p.y());
+        hi = std::max(hi, p.y());
+    }
+    for (const SkinnedMesh &mesh : character.meshes) {
+        for (const Vec3f &p : mesh.positions) {
+            lo = std::min(lo, double(p.y()));
+            hi = std::max(hi, double(p.y()));
+        }
+    }
+    return hi > lo ? hi - lo : 0.0;
+}
+
+} // namespace
+
+Status finishCharacter(Character &character, const std::map<std::string, std::string> &humanoidOverride)
+{
+    const Skeleton &skeleton = character.skeleton;
+    if (Status valid = skeleton.validate(); !valid)
+        return makeError(character.spec + ": " + valid.message());
+    character.humanoid = findHumanoid(skeleton);
+    if (!humanoidOverride.empty()) {
+        Expected<HumanoidMap> map = applyHumanoidOverride(skeleton, character.humanoid, humanoidOverride);
+        if (!map)
+            return makeError(character.spec + ": " + map.message());
+        character.humanoid = *map;
+    }
+    character.bodyLines =
+        character.humanoid ? humanoidBodyLines(skeleton, *character.humanoid) : leafBodyLines(skeleton);
+    if (character.bodyLines.empty())
+        return makeError(character.spec + ": the skeleton has no bones to pose (a single joint)");
+    character.height = restHeight(character);
+    return {};
+}
+
+Expected<Character> loadCharacter(const std::string &spec, const std::filesystem::path &baseDir,
+                                  const std::map<std::string, std::string> &humanoidOverride)
+{
+    Character character;
+    if (spec == kMannequinSpec) {
+        character = makeMannequin();
+    } else if (spec.rfind("builtin:", 0) == 0) {
+        return makeError("unknown built-in character '" + spec + "' (the built-in one is " + kMannequinSpec +
+                         ")");
+    } else if (spec.empty()) {
+        return makeError("the character spec is empty; give builtin:mannequin or a rig file");
+    } else {
+        const std::filesystem::path path(spec);
+        Expected<Character> imported = importCharacter(path.is_absolute() ? path : baseDir / path);
+        if (!imported)
+            return imported.error();
+        character = std::move(imported.value());
+    }
+    character.spec = spec;
+    if (Status finished = finishCharacter(character, humanoidOverride); !finished)
+        return finished.error();
+    return character;
+}
+
+} // namespace linea

@@ -1,0 +1,527 @@
+// Humanoid extremities: first by joint names of the common rig conventions, then by the shape of
+// the tree in its rest pose for whatever the names miss.
+#include "skeleton/humanoid.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <set>
+
+namespace linea {
+
+namespace {
+
+constexpr const char *kExtremityIds[kExtremityCount] = {"head", "left_hand", "right_hand", "left_foot",
+                                                        "right_foot"};
+
+// ---- Names -----------------------------------------------------------------------------------
+
+enum class Part { None, Head, Hand, Foot, Root };
+enum class Side { None, Left, Right };
+
+/** What a joint name says: which part, which side, and how sure ("hand" beats "wrist"). */
+struct NameMatch {
+    Part part = Part::None;
+    Side side = Side::None;
+    int score = 0;
+};
+
+/** Splits "mixamorig:LeftHandIndex1" into {"left", "hand", "index", "1"}, lower case. */
+std::vector<std::string> tokenize(std::string_view name)
+{
+    if (auto pos = name.find_last_of(":|"); pos != std::string_view::npos)
+        name = name.substr(pos + 1); // namespaces ("mixamorig:") and FBX/Maya paths
+    std::vector<std::string> tokens;
+    std::string current;
+    auto flush = [&] {
+        if (!current.empty())
+            tokens.push_back(current);
+        current.clear();
+    };
+    for (size_t i = 0; i < name.size(); ++i) {
+        const unsigned char c = name[i];
+        if (!std::isalnum(c)) {
+            flush();
+            continue;
+        }
+        if (!current.empty()) {
+            const unsigned char prev = name[i - 1];
+            const bool next_lower =
+                i + 1 < name.size() && std::islower(static_cast<unsigned char>(name[i + 1]));
+            const bool camel = std::isupper(c) && (std::islower(prev) || (std::isupper(prev) && next_lower));
+            const bool digitEdge = std::isdigit(c) != std::isdigit(prev);
+            if (camel || digitEdge)
+                flush();
+        }
+        current += static_cast<char>(std::tolower(c));
+    }
+    flush();
+    return tokens;
+}
+
+bool isNumber(const std::string &t)
+{
+    return std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+/** Drops digits, rig prefixes ("Bip01", "B_", "DEF-") and suffixes ("_jnt"). */
+std::vector<std::string> coreTokens(std::vector<std::string> tokens)
+{
+    static const std::set<std::string> prefixes{"mixamorig", "bip", "b", "def", "sk", "jnt", "j", "bn"};
+    static const std::set<std::string> suffixes{"jnt", "joint", "bone", "bn", "jj"};
+    std::erase_if(tokens, isNumber);
+    while (tokens.size() > 1 && prefixes.count(tokens.front()))
+        tokens.erase(tokens.begin());
+    while (tokens.size() > 1 && suffixes.count(tokens.back()))
+        tokens.pop_back();
+    return tokens;
+}
+
+Side sideOf(const std::string &t)
+{
+    if (t == "left" || t == "l" || t == "lf" || t == "lft")
+        return Side::Left;
+    if (t == "right" || t == "r" || t == "rt" || t == "rgt")
+        return Side::Right;
+    return Side::None;
+}
+
+/** The part a single word names; score 2 for the usual word, 1 for a synonym. */
+std::pair<Part, int> partOf(const std::string &word)
+{
+    if (word == "head")
+        return {Part::Head, 2};
+    if (word == "hand")
+        return {Part::Hand, 2};
+    if (word == "wrist")
+        return {Part::Hand, 1};
+    if (word == "foot")
+        return {Part::Foot, 2};
+    if (word == "ankle")
+        return {Part::Foot, 1};
+    if (word == "hips" || word == "pelvis")
+        return {Part::Root, 2};
+    if (word == "hip")
+        return {Part::Root, 1};
+    return {Part::None, 0};
+}
+
+/** A part word with its side glued on: "lhand", "rightfoot". */
+NameMatch gluedMatch(const std::string &word)
+{
+    for (const char *prefix : {"left", "right", "l", "r"}) {
+        const std::string p = prefix;
+        if (word.size() > p.size() && word.compare(0, p.size(), p) == 0) {
+            const auto [part, score] = partOf(word.substr(p.size()));
+            if (part == Part::Hand || part == Part::Foot)
+                return {part, sideOf(p), score};
+        }
+    }
+    return {};
+}
+
+NameMatch matchName(std::string_view name)
+{
+    std::vector<std::string> tokens = coreTokens(tokenize(name));
+    Side side = Side::None;
+    for (auto it = tokens.begin(); it != tokens.end();) {
+        const Side s = tokens.size() > 1 ? sideOf(*it) : Side::None;
+        if (s == Side::None) {
+            ++it;
+            continue;
+        }
+        if (side != Side::None)
+            return {}; // "left ... right": not one side
+        side = s;
+        it = tokens.erase(it);
+    }
+    if (tokens.size() != 1)
+        return {};
+    if (side == Side::None) {
+        if (NameMatch glued = gluedMatch(tokens[0]); glued.part != Part::None)
+            return glued;
+    }
+    const auto [part, score] = partOf(tokens[0]);
+    const bool sided = part == Part::Hand || part == Part::Foot;
+    if (part == Part::None || sided != (side != Side::None))
+        return {}; // a hand needs a side; a head or a pelvis must not have one
+    return {part, side, score};
+}
+
+int depthOf(const Skeleton &skeleton, int joint)
+{
+    int d = 0;
+    for (int j = joint; skeleton.parents[j] >= 0; j = skeleton.parents[j])
+        ++d;
+    return d;
+}
+
+/** Slot of a name match in the map: 0..4 extremities, kExtremityCount for the root, -1 none. */
+int slotOf(const NameMatch &m)
+{
+    switch (m.part) {
+    case Part::Head:
+        return static_cast<int>(Extremity::Head);
+    case Part::Hand:
+        return static_cast<int>(m.side == Side::Left ? Extremity::LeftHand : Extremity::RightHand);
+    case Part::Foot:
+        return static_cast<int>(m.side == Side::Left ? Extremity::LeftFoot : Extremity::RightFoot);
+    case Part::Root:
+        return kExtremityCount;
+    case Part::None:
+        break;
+    }
+    return -1;
+}
+
+/** The map the names give; slots the names do not fill stay -1. Best score wins, then depth. */
+HumanoidMap mapFromNames(const Skeleton &skeleton)
+{
+    std::array<int, kExtremityCount + 1> best;
+    std::array<std::pair<int, int>, kExtremityCount + 1> rank; // (score, -depth)
+    best.fill(-1);
+    for (int j = 0; j < skeleton.size(); ++j) {
+        const NameMatch m = matchName(skeleton.names[j]);
+        const int slot = slotOf(m);
+        if (slot < 0)
+            continue;
+        const std::pair<int, int> r{m.score, -depthOf(skeleton, j)};
+        if (best[slot] < 0 || r > rank[slot]) {
+            best[slot] = j;
+            rank[slot] = r;
+        }
+    }
+    HumanoidMap map;
+    std::copy_n(best.begin(), kExtremityCount, map.extremities.begin());
+    map.root = best[kExtremityCount];
+    return map;
+}
+
+// ---- Topology ---------------------------------------------------------------------------------
+
+/** One child subtree of a joint, seen from that joint in the rest pose. */
+struct Branch {
+    int start = -1;            ///< the child joint
+    int tip = -1;              ///< its leaf farthest from the branching joint
+    int highest = -1;          ///< its highest leaf
+    Vec3 reach = Vec3::Zero(); ///< tip - branching joint
+};
+
+struct RestShape {
+    const Skeleton &skeleton;
+    std::vector<std::vector<int>> children;
+    std::vector<Vec3> positions;
+    double minY = 0, height = 0;
+};
+
+RestShape restShape(const Skeleton &skeleton)
+{
+    RestShape s{skeleton, skeleton.children(), worldPositions(skeleton, Pose::rest(skeleton))};
+    if (s.positions.empty())
+        return s;
+    double maxY = s.positions[0].y();
+    s.minY = maxY;
+    for (const Vec3 &p : s.positions) {
+        s.minY = std::min(s.minY, p.y());
+        maxY = std::max(maxY, p.y());
+    }
+    s.height = maxY - s.minY;
+    return s;
+}
+
+Branch branchOf(const RestShape &s, int from, int start)
+{
+    Branch b{start, -1, -1, Vec3::Zero()};
+    double far = -1;
+    std::vector<int> stack{start};
+    while (!stack.empty()) {
+        const int j = stack.back();
+        stack.pop_back();
+        for (int c : s.children[j])
+            stack.push_back(c);
+        if (!s.children[j].empty())
+            continue;
+        const double d = (s.positions[j] - s.positions[from]).norm();
+        if (d > far)
+            far = d, b.tip = j;
+        if (b.highest < 0 || s.positions[j].y() > s.positions[b.highest].y())
+            b.highest = j;
+    }
+    b.reach = s.positions[b.tip] - s.positions[from];
+    return b;
+}
+
+bool reachesFloor(const RestShape &s, const Branch &b)
+{
+    return s.positions[b.tip].y() - s.minY < 0.15 * s.height;
+}
+
+bool isLeg(const RestShape &s, const Branch &b)
+{
+    return b.reach.norm() >= 0.25 * s.height && b.reach.y() < -0.3 * s.height && reachesFloor(s, b);
+}
+
+bool isUp(const RestShape &s, const Branch &b)
+{
+    return s.positions[b.highest].y() - (s.positions[b.tip] - b.reach).y() > 0.15 * s.height;
+}
+
+/** The path from `start` down to `leaf` (leaf must be in start's subtree). */
+std::vector<int> pathDown(const Skeleton &skeleton, int start, int leaf)
+{
+    std::vector<int> path;
+    for (int j = leaf; j >= 0; j = skeleton.parents[j]) {
+        path.push_back(j);
+        if (j == start)
+            break;
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+}
+
+/** Hand: the first joint where fingers branch, else the parent of a short last bone. */
+int handJoint(const RestShape &s, const Branch &arm)
+{
+    const auto path = pathDown(s.skeleton, arm.start, arm.tip);
+    for (int j : path)
+        if (s.children[j].size() >= 2)
+            return j;
+    const size_t n = path.size();
+    if (n >= 3) {
+        const double last = (s.positions[path[n - 1]] - s.positions[path[n - 2]]).norm();
+        const double before = (s.positions[path[n - 2]] - s.positions[path[n - 3]]).norm();
+        if (last < 0.8 * before)
+            return path[n - 2];
+    }
+    return arm.tip;
+}
+
+/** Foot: the first joint whose bone turns forward (more horizontal than vertical). */
+int footJoint(const RestShape &s, const Branch &leg)
+{
+    const auto path = pathDown(s.skeleton, leg.start, leg.tip);
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+        const Vec3 bone = s.positions[path[i + 1]] - s.positions[path[i]];
+        if (std::hypot(bone.x(), bone.z()) > std::abs(bone.y()))
+            return path[i];
+    }
+    return leg.tip;
+}
+
+/** Long arms along the spine from the pelvis to the head top, that do not reach the floor. */
+std::vector<Branch> armBranches(const RestShape &s, const std::vector<int> &spine)
+{
+    std::vector<Branch> arms;
+    for (size_t i = 1; i + 1 < spine.size(); ++i) {
+        for (int c : s.children[spine[i]]) {
+            if (c == spine[i + 1])
+                continue;
+            const Branch b = branchOf(s, spine[i], c);
+            if (b.reach.norm() >= 0.15 * s.height && !reachesFloor(s, b))
+                arms.push_back(b);
+            else if (reachesFloor(s, b))
+                return {}; // a front leg: four legs are not a humanoid
+        }
+    }
+    std::sort(arms.begin(), arms.end(),
+              [](const Branch &a, const Branch &b) { return a.reach.norm() > b.reach.norm(); });
+    return arms;
+}
+
+/** The character's left axis: up x forward, forward from the pelvis towards the toes. */
+Vec3 leftAxis(const RestShape &s, int pelvis, const Branch &legA, const Branch &legB)
+{
+    Vec3 forward = 0.5 * (s.positions[legA.tip] + s.positions[legB.tip]) - s.positions[pelvis];
+    forward.y() = 0;
+    if (forward.norm() < 0.02 * s.height)
+        forward = Vec3::UnitZ(); // no toes to tell: the convention's facing
+    return Vec3::UnitY().cross(forward.normalized());
+}
+
+/** Orders two branches (left, right) along the left axis; false when they cannot be told apart. */
+bool orderLeftRight(const RestShape &s, const Vec3 &left, Branch &a, Branch &b)
+{
+    const double da = s.positions[a.tip].dot(left), db = s.positions[b.tip].dot(left);
+    if (std::abs(da - db) < 1e-3 * s.height)
+        return false;
+    if (da < db)
+        std::swap(a, b);
+    return true;
+}
+
+std::optional<HumanoidMap> mapAtPelvis(const RestShape &s, int pelvis)
+{
+    std::vector<Branch> legs, ups;
+    for (int c : s.children[pelvis]) {
+        const Branch b = branchOf(s, pelvis, c);
+        if (isLeg(s, b))
+            legs.push_back(b);
+        else if (isUp(s, b))
+            ups.push_back(b);
+    }
+    if (legs.size() != 2 || ups.empty())
+        return std::nullopt;
+    const Branch &up = *std::max_element(ups.begin(), ups.end(), [&](const Branch &a, const Branch &b) {
+        return s.positions[a.highest].y() < s.positions[b.highest].y();
+    });
+    std::vector<int> spine = pathDown(s.skeleton, up.start, up.highest);
+    spine.insert(spine.begin(), pelvis);
+    std::vector<Branch> arms = armBranches(s, spine);
+    if (arms.size() < 2 || spine.size() < 3)
+        return std::nullopt;
+    const Vec3 left = leftAxis(s, pelvis, legs[0], legs[1]);
+    if (!orderLeftRight(s, left, arms[0], arms[1]) || !orderLeftRight(s, left, legs[0], legs[1]))
+        return std::nullopt;
+    HumanoidMap map;
+    map.root = pelvis;
+    map.extremities = {spine[spine.size() - 2], handJoint(s, arms[0]), handJoint(s, arms[1]),
+                       footJoint(s, legs[0]), footJoint(s, legs[1])};
+    return map;
+}
+
+std::optional<HumanoidMap> mapFromTopology(const Skeleton &skeleton)
+{
+    const RestShape s = restShape(skeleton);
+    if (s.height <= 0)
+        return std::nullopt;
+    for (int j = 0; j < skeleton.size(); ++j)
+        if (s.children[j].size() >= 3)
+            if (auto map = mapAtPelvis(s, j))
+                return map;
+    return std::nullopt;
+}
+
+// ---- Checks -----------------------------------------------------------------------------------
+
+bool isAncestor(const Skeleton &skeleton, int ancestor, int joint)
+{
+    for (int j = skeleton.parents[joint]; j >= 0; j = skeleton.parents[j])
+        if (j == ancestor)
+            return true;
+    return false;
+}
+
+int rootOf(const Skeleton &skeleton, int joint)
+{
+    while (skeleton.parents[joint] >= 0)
+        joint = skeleton.parents[joint];
+    return joint;
+}
+
+/** Why a complete map is not a usable humanoid, or an empty string when it is. */
+std::string structureProblem(const Skeleton &skeleton, const HumanoidMap &map)
+{
+    const int tree = rootOf(skeleton, map.root);
+    for (int a = 0; a < kExtremityCount; ++a) {
+        const int ja = map.extremities[a];
+        if (ja == map.root)
+            return std::string(kExtremityIds[a]) + " is the root joint";
+        if (rootOf(skeleton, ja) != tree)
+            return std::string(kExtremityIds[a]) + " (" + skeleton.names[ja] +
+                   ") is not connected to the root";
+        for (int b = 0; b < kExtremityCount; ++b) {
+            const int jb = map.extremities[b];
+            if (a != b && (ja == jb || isAncestor(skeleton, ja, jb)))
+                return std::string(kExtremityIds[b]) + " (" + skeleton.names[jb] + ") lies on or below " +
+                       kExtremityIds[a] + " (" + skeleton.names[ja] + ")";
+        }
+    }
+    return {};
+}
+
+bool usable(const Skeleton &skeleton, const HumanoidMap &map)
+{
+    return map.complete() && structureProblem(skeleton, map).empty();
+}
+
+int commonAncestor(const Skeleton &skeleton, int a, int b)
+{
+    for (int i = a; i >= 0; i = skeleton.parents[i])
+        if (i == b || isAncestor(skeleton, i, b))
+            return i;
+    return -1;
+}
+
+} // namespace
+
+const char *extremityId(Extremity e)
+{
+    return kExtremityIds[static_cast<int>(e)];
+}
+
+std::optional<Extremity> extremityFromId(std::string_view id)
+{
+    for (int e = 0; e < kExtremityCount; ++e)
+        if (id == kExtremityIds[e])
+            return static_cast<Extremity>(e);
+    return std::nullopt;
+}
+
+bool HumanoidMap::complete() const
+{
+    return root >= 0 && std::all_of(extremities.begin(), extremities.end(), [](int j) { return j >= 0; });
+}
+
+std::optional<HumanoidMap> findHumanoid(const Skeleton &skeleton)
+{
+    if (skeleton.size() < 6 || !skeleton.validate())
+        return std::nullopt;
+    HumanoidMap named = mapFromNames(skeleton);
+    if (usable(skeleton, named))
+        return named;
+    const std::optional<HumanoidMap> shaped = mapFromTopology(skeleton);
+    HumanoidMap merged = named;
+    for (int e = 0; e < kExtremityCount; ++e)
+        if (merged.extremities[e] < 0 && shaped)
+            merged.extremities[e] = shaped->extremities[e];
+    if (merged.root < 0) {
+        const int lf = merged.joint(Extremity::LeftFoot), rf = merged.joint(Extremity::RightFoot);
+        merged.root = shaped ? shaped->root : (lf >= 0 && rf >= 0 ? commonAncestor(skeleton, lf, rf) : -1);
+    }
+    if (usable(skeleton, merged))
+        return merged;
+    if (shaped && usable(skeleton, *shaped))
+        return shaped;
+    return std::nullopt;
+}
+
+Expected<HumanoidMap> applyHumanoidOverride(const Skeleton &skeleton, std::optional<HumanoidMap> found,
+                                            const std::map<std::string, std::string> &override_)
+{
+    HumanoidMap map = found.value_or(HumanoidMap{});
+    std::vector<std::string> problems;
+    for (const auto &[key, name] : override_) {
+        const std::optional<Extremity> e = extremityFromId(key);
+        if (!e && key != "root") {
+            problems.push_back("unknown key '" + key +
+                               "' (use root, head, left_hand, right_hand, left_foot, right_foot)");
+            continue;
+        }
+        const int joint = skeleton.find(name);
+        if (joint < 0) {
+            problems.push_back("no joint named '" + name + "' for " + key);
+            continue;
+        }
+        (e ? map.extremities[static_cast<int>(*e)] : map.root) = joint;
+    }
+    if (problems.empty() && !map.complete()) {
+        std::string missing;
+        if (map.root < 0)
+            missing += " root";
+        for (int e = 0; e < kExtremityCount; ++e)
+            if (map.extremities[e] < 0)
+                missing += std::string(" ") + kExtremityIds[e];
+        problems.push_back("the rig does not give" + missing + "; name them in \"humanoid\"");
+    }
+    if (problems.empty())
+        if (std::string p = structureProblem(skeleton, map); !p.empty())
+            problems.push_back(p);
+    if (problems.empty())
+        return map;
+    std::string message = "humanoid override: " + problems[0];
+    for (size_t i = 1; i < problems.size(); ++i)
+        message += "; " + problems[i];
+    return makeError(message);
+}
+
+} // namespace linea
