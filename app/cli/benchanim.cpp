@@ -1,5 +1,107 @@
-// PLACEHOLDER — replaced by the sampling/export benchmark in this session.
+// linea-cli bench, animation section: pose sampling and BVH export speed (medians).
 #include "cli/bench.h"
+
+#include "anim/sampler.h"
+#include "character/character.h"
+#include "io/bvhwriter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <random>
+#include <unistd.h>
+
 namespace linea::cli {
-void benchAnimation(const BenchOptions &, nlohmann::ordered_json &) {}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/** Four smooth mannequin keyframes over `length` frames, with arms, legs and spine posed. */
+AnimationTrack benchTrack(const Skeleton &skeleton, double length)
+{
+    std::mt19937 rng(2024);
+    std::uniform_real_distribution<double> u(-1, 1);
+    AnimationTrack track;
+    for (int k = 0; k < 4; ++k) {
+        SequenceKey key;
+        key.frame = length * k / 3.0;
+        key.pose = Pose::rest(skeleton);
+        key.pose.root += Vec3(u(rng), 0.1 * u(rng), u(rng));
+        for (Quat &q : key.pose.rotations)
+            q = Quat(Eigen::AngleAxisd(1.2 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()));
+        track.keys.push_back(std::move(key));
+    }
+    return track;
+}
+
+double elapsedMs(Clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+} // namespace
+
+void benchAnimation(const BenchOptions &options, nlohmann::ordered_json &out)
+{
+    const Character mannequin = makeMannequin();
+    const Skeleton &skeleton = mannequin.skeleton;
+
+    // sample_us: one SamplingJob::run() at a random time of a 48-frame, 4-key smooth sequence.
+    auto sequence = BakedSequence::bake(skeleton, benchTrack(skeleton, 47));
+    if (!sequence)
+        return;
+    Pose pose = Pose::rest(skeleton);
+    SamplingJob job{&*sequence, 0.0, &pose};
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> time(0, 47);
+    const int samples = std::max(1000, options.cases * 10);
+    std::vector<double> us;
+    us.reserve(samples);
+    for (int i = 0; i < samples; ++i) {
+        job.frame = time(rng);
+        const auto start = Clock::now();
+        job.run();
+        us.push_back(elapsedMs(start) * 1000.0);
+    }
+    out["sample_us"] = median(us);
+    out["sample_joints"] = skeleton.size();
+
+    // bvh_export_ms_10k: sample and write 10,000 frames of the mannequin to a temporary file.
+    const int frames = 10000;
+    auto longSequence = BakedSequence::bake(skeleton, benchTrack(skeleton, frames - 1));
+    if (!longSequence)
+        return;
+    SamplingJob exportJob{&*longSequence, 0.0, nullptr};
+    const auto source = [&](int i, Pose &p) {
+        exportJob.frame = i;
+        exportJob.output = &p;
+        exportJob.run();
+    };
+    const auto path =
+        std::filesystem::temp_directory_path() / ("linea_bench_" + std::to_string(::getpid()) + ".bvh");
+    std::vector<double> ms;
+    const int runs = options.quick ? 1 : 5;
+    for (int r = 0; r < runs; ++r) {
+        BvhWriteOptions writeOptions;
+        writeOptions.fps = 24;
+        const auto start = Clock::now();
+        const Status status = writeBvhFile(path, skeleton, frames, source, writeOptions);
+        ms.push_back(elapsedMs(start));
+        if (!status)
+            break;
+    }
+    std::error_code ec;
+    out["bvh_export_bytes_10k"] = std::filesystem::file_size(path, ec);
+    std::filesystem::remove(path, ec);
+    out["bvh_export_ms_10k"] = median(ms);
+}
+
 } // namespace linea::cli

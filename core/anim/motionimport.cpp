@@ -1,0 +1,87 @@
+#include "anim/motionimport.h"
+
+#include "anim/posedata.h"
+
+namespace linea {
+
+Pose retargetPose(const Skeleton &character, const BvhClip &clip, const std::vector<int> &clipJointOf,
+                  const Pose &clipPose)
+{
+    const int n = character.size();
+    const std::vector<RigidTransform> clipRest = restWorldTransforms(clip.skeleton);
+    const std::vector<RigidTransform> clipWorld = worldTransforms(clip.skeleton, clipPose);
+    const std::vector<RigidTransform> charRest = restWorldTransforms(character);
+    Pose pose = Pose::rest(character);
+    std::vector<Quat> world(n);
+    for (int j = 0; j < n; ++j) {
+        const int p = character.parents[j];
+        const Quat parentWorld = p < 0 ? Quat::Identity() : world[p];
+        const int c = clipJointOf[j];
+        if (c < 0) {
+            world[j] = parentWorld * character.restRotations[j];
+            continue;
+        }
+        // The clip joint's change of world orientation from rest, applied to our rest.
+        const Quat delta = clipWorld[c].rotation * clipRest[c].rotation.conjugate();
+        world[j] = (delta * charRest[j].rotation).normalized();
+        pose.rotations[j] =
+            (character.restRotations[j].conjugate() * parentWorld.conjugate() * world[j]).normalized();
+    }
+    const int rootClip = clipJointOf.empty() ? -1 : clipJointOf[0];
+    if (rootClip >= 0)
+        pose.root = clipWorld[rootClip].translation;
+    else
+        pose.root = character.restTranslations[0] + (clipPose.root - clip.skeleton.restTranslations[0]);
+    return pose;
+}
+
+Expected<ImportedMotion> motionToKeyframes(const Skeleton &character, const BvhClip &clip,
+                                           const MotionImportOptions &options)
+{
+    if (Status s = character.validate(); !s)
+        return makeError("cannot import motion: " + s.message());
+    if (options.every < 1)
+        return makeError("keep every N-th frame needs N >= 1");
+    const int clipFrames = static_cast<int>(clip.frames.size());
+    if (clipFrames == 0)
+        return makeError("the motion clip has no frames");
+    const int last = options.lastClipFrame < 0 ? clipFrames - 1 : options.lastClipFrame;
+    if (options.firstClipFrame < 0 || options.firstClipFrame > last || last >= clipFrames)
+        return makeError("the clip frame range " + std::to_string(options.firstClipFrame) + " to " +
+                         std::to_string(last) + " is outside the clip's " + std::to_string(clipFrames) +
+                         " frames");
+    if (options.firstKeyframe < 0)
+        return makeError("the first keyframe must be at frame 0 or later");
+
+    ImportedMotion result;
+    std::vector<int> clipJointOf(character.size(), -1);
+    for (int j = 0; j < character.size(); ++j) {
+        clipJointOf[j] = clip.skeleton.find(character.names[j]);
+        if (clipJointOf[j] >= 0)
+            ++result.matchedJoints;
+    }
+    if (result.matchedJoints == 0)
+        return makeError("the clip shares no joint names with the character (clip root: " +
+                         clip.skeleton.names[0] + ", character root: " + character.names[0] + ")");
+    result.fps = clip.fps() / options.every;
+    int frame = options.firstKeyframe;
+    for (int f = options.firstClipFrame; f <= last; f += options.every, ++frame) {
+        Keyframe key;
+        key.frame = frame;
+        key.interpolation = options.interpolation;
+        key.pose = toPoseData(character, retargetPose(character, clip, clipJointOf, clip.frames[f]));
+        result.keyframes.push_back(std::move(key));
+    }
+    return result;
+}
+
+Expected<ImportedMotion> importBvhMotion(const Skeleton &character, const std::filesystem::path &path,
+                                         const MotionImportOptions &options)
+{
+    auto clip = readBvh(path);
+    if (!clip)
+        return clip.error();
+    return motionToKeyframes(character, *clip, options);
+}
+
+} // namespace linea

@@ -1,0 +1,47 @@
+#pragma once
+// anim/: keyframes, sampling a pose at any time, and converting the poses a project stores.
+
+#include "io/bvhreader.h"
+#include "project/project.h"
+#include "skeleton/skeleton.h"
+
+#include <filesystem>
+#include <vector>
+
+namespace linea {
+
+/** How a motion clip becomes keyframes. */
+struct MotionImportOptions {
+    int every = 1;          ///< keep clip frames 0, N, 2N, ... (N >= 1)
+    int firstClipFrame = 0; ///< first clip frame to keep
+    int lastClipFrame = -1; ///< last clip frame to consider; -1 for the clip's end
+    int firstKeyframe = 0;  ///< project frame of the first key; the others follow one frame apart
+    Interpolation interpolation = Interpolation::Smooth;
+};
+
+/** The keyframes made from a clip, with the timing that plays them at the clip's speed. */
+struct ImportedMotion {
+    std::vector<Keyframe> keyframes; ///< each with `pose` set and no strokes
+    double fps = 24;                 ///< clip fps / every: plays the keys at the clip's speed
+    int matchedJoints = 0;           ///< character joints that the clip drives (by name)
+};
+
+/**
+ * Retargets a clip's frames onto a character skeleton by joint name and returns them as
+ * keyframes. Each matched joint takes the clip joint's change of world orientation from its
+ * rest, so rigs with other rest rotations (an FBX export of the same skeleton) get the same
+ * motion; joints the clip does not have stay at rest. The root takes the clip root's position.
+ * For the clip's own skeleton this reproduces the clip's forward kinematics exactly.
+ */
+Expected<ImportedMotion> motionToKeyframes(const Skeleton &character, const BvhClip &clip,
+                                           const MotionImportOptions &options = {});
+
+/** Reads a BVH file (io/bvhreader.h) and converts it with motionToKeyframes. */
+Expected<ImportedMotion> importBvhMotion(const Skeleton &character, const std::filesystem::path &path,
+                                         const MotionImportOptions &options = {});
+
+/** The pose of one clip frame on the character (what motionToKeyframes stores per key). */
+Pose retargetPose(const Skeleton &character, const BvhClip &clip, const std::vector<int> &clipJointOf,
+                  const Pose &clipPose);
+
+} // namespace linea

@@ -1,0 +1,202 @@
+#include "anim/sampler.h"
+
+#include "anim/posedata.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace linea {
+
+Status AnimationTrack::validate(const Skeleton &skeleton) const
+{
+    const size_t joints = skeleton.names.size();
+    for (size_t k = 0; k < keys.size(); ++k) {
+        const SequenceKey &key = keys[k];
+        const std::string where = "key " + std::to_string(k) + " (frame " + std::to_string(key.frame) + ")";
+        if (!std::isfinite(key.frame))
+            return makeError(where + " has a non-finite frame");
+        if (k > 0 && !(key.frame > keys[k - 1].frame))
+            return makeError(where +
+                             " is not after the previous key; keys must be sorted with unique frames");
+        if (key.pose.rotations.size() != joints)
+            return makeError(where + " has " + std::to_string(key.pose.rotations.size()) +
+                             " joint rotations but the skeleton has " + std::to_string(joints) + " joints");
+        if (!key.pose.isFinite())
+            return makeError(where + " has a non-finite pose");
+        for (const Quat &q : key.pose.rotations)
+            if (q.norm() < 1e-9)
+                return makeError(where + " has a zero rotation quaternion");
+    }
+    return {};
+}
+
+namespace {
+
+/** Velocity at key k for the smooth segments that touch it (see BakedSequence). */
+template <typename Delta> Vec3 keyVelocity(const std::vector<SequenceKey> &keys, size_t k, Delta delta)
+{
+    const bool hasPrev = k > 0, hasNext = k + 1 < keys.size();
+    const Interpolation prev = hasPrev ? keys[k - 1].interpolation : Interpolation::Step;
+    const Interpolation next = hasNext ? keys[k].interpolation : Interpolation::Step;
+    const double hPrev = hasPrev ? keys[k].frame - keys[k - 1].frame : 0;
+    const double hNext = hasNext ? keys[k + 1].frame - keys[k].frame : 0;
+    if (prev == Interpolation::Smooth && next == Interpolation::Smooth)
+        return (delta(k - 1) + delta(k)) / (hPrev + hNext);
+    if (prev == Interpolation::Linear)
+        return delta(k - 1) / hPrev;
+    if (next == Interpolation::Linear)
+        return delta(k) / hNext;
+    return Vec3::Zero();
+}
+
+CubicSegment makeSegment(Interpolation mode, const Vec3 &delta, const Vec3 &v0, const Vec3 &v1, double h)
+{
+    switch (mode) {
+    case Interpolation::Step:
+        return {};
+    case Interpolation::Linear:
+        return linearSegment(delta);
+    case Interpolation::Smooth:
+        break;
+    }
+    return hermiteSegment(delta, v0, v1, h);
+}
+
+} // namespace
+
+Expected<BakedSequence> BakedSequence::bake(const Skeleton &skeleton, const AnimationTrack &track)
+{
+    if (Status s = track.validate(skeleton); !s)
+        return s.error();
+    const int n = skeleton.size();
+    const size_t keyCount = track.keys.size();
+    BakedSequence baked;
+    baked.mJointCount = n;
+    baked.mRest = Pose::rest(skeleton);
+    baked.mFrames.reserve(keyCount);
+    baked.mRoots.reserve(keyCount);
+    baked.mRotations.reserve(keyCount * n);
+    for (size_t k = 0; k < keyCount; ++k) {
+        baked.mFrames.push_back(track.keys[k].frame);
+        baked.mRoots.push_back(track.keys[k].pose.root);
+        for (int j = 0; j < n; ++j) {
+            Quat q = track.keys[k].pose.rotations[j].normalized();
+            if (k > 0)
+                q = alignedTo(q, baked.mRotations[(k - 1) * n + j]);
+            baked.mRotations.push_back(q);
+        }
+    }
+    if (keyCount < 2)
+        return baked;
+
+    const auto &keys = track.keys;
+    const size_t segments = keyCount - 1;
+    // Root: displacements between keys, velocities, then one cubic per segment.
+    auto rootDelta = [&](size_t s) { return Vec3(baked.mRoots[s + 1] - baked.mRoots[s]); };
+    std::vector<Vec3> rootVelocity(keyCount);
+    for (size_t k = 0; k < keyCount; ++k)
+        rootVelocity[k] = keyVelocity(keys, k, rootDelta);
+    for (size_t s = 0; s < segments; ++s)
+        baked.mRootSegments.push_back(makeSegment(keys[s].interpolation, rootDelta(s), rootVelocity[s],
+                                                  rootVelocity[s + 1], keys[s + 1].frame - keys[s].frame));
+
+    // Rotations, joint by joint: the rotation vector from key s to s + 1 is the same in both keys'
+    // body frames, so Catmull-Rom velocities can add neighbouring ones.
+    baked.mRotationSegments.resize(segments * n);
+    std::vector<Vec3> deltas(segments), velocity(keyCount);
+    for (int j = 0; j < n; ++j) {
+        auto rot = [&](size_t k) -> const Quat & { return baked.mRotations[k * n + j]; };
+        for (size_t s = 0; s < segments; ++s)
+            deltas[s] = rotationLog(rot(s).conjugate() * rot(s + 1));
+        auto delta = [&](size_t s) { return deltas[s]; };
+        for (size_t k = 0; k < keyCount; ++k)
+            velocity[k] = keyVelocity(keys, k, delta);
+        for (size_t s = 0; s < segments; ++s) {
+            const Vec3 endVelocity = inverseRightJacobian(deltas[s]) * velocity[s + 1];
+            baked.mRotationSegments[s * n + j] = makeSegment(keys[s].interpolation, deltas[s], velocity[s],
+                                                             endVelocity, keys[s + 1].frame - keys[s].frame);
+        }
+    }
+    return baked;
+}
+
+bool SamplingJob::validate() const
+{
+    return sequence && output && std::isfinite(frame) &&
+           output->rotations.size() == static_cast<size_t>(sequence->mJointCount);
+}
+
+bool SamplingJob::run() const
+{
+    if (!validate())
+        return false;
+    const BakedSequence &seq = *sequence;
+    const int n = seq.mJointCount;
+    Pose &out = *output;
+    const size_t keys = seq.mFrames.size();
+    if (keys == 0) {
+        out.root = seq.mRest.root;
+        std::copy(seq.mRest.rotations.begin(), seq.mRest.rotations.end(), out.rotations.begin());
+        return true;
+    }
+    auto copyKey = [&](size_t k) {
+        out.root = seq.mRoots[k];
+        std::copy_n(seq.mRotations.begin() + k * n, n, out.rotations.begin());
+    };
+    if (frame <= seq.mFrames.front()) {
+        copyKey(0);
+        return true;
+    }
+    if (frame >= seq.mFrames.back()) {
+        copyKey(keys - 1);
+        return true;
+    }
+    // Segment s with frames[s] <= frame < frames[s + 1].
+    const auto it = std::upper_bound(seq.mFrames.begin(), seq.mFrames.end(), frame);
+    const size_t s = static_cast<size_t>(it - seq.mFrames.begin()) - 1;
+    const double u = (frame - seq.mFrames[s]) / (seq.mFrames[s + 1] - seq.mFrames[s]);
+    out.root = seq.mRoots[s] + seq.mRootSegments[s].evaluate(u);
+    const Quat *key = seq.mRotations.data() + s * n;
+    const CubicSegment *segment = seq.mRotationSegments.data() + s * n;
+    for (int j = 0; j < n; ++j)
+        out.rotations[j] = key[j] * rotationExp(segment[j].evaluate(u));
+    return true;
+}
+
+AnimationTrack trackFromProject(const Skeleton &skeleton, const Project &project, int *missingPoses)
+{
+    AnimationTrack track;
+    int missing = 0;
+    for (const Keyframe &keyframe : project.keyframes) {
+        SequenceKey key;
+        key.frame = keyframe.frame;
+        key.interpolation = keyframe.interpolation;
+        if (keyframe.pose) {
+            key.pose = toPose(skeleton, *keyframe.pose);
+        } else {
+            key.pose = Pose::rest(skeleton);
+            ++missing;
+        }
+        track.keys.push_back(std::move(key));
+    }
+    if (missingPoses)
+        *missingPoses = missing;
+    return track;
+}
+
+Expected<BakedSequence> bakeProject(const Skeleton &skeleton, const Project &project, int *missingPoses)
+{
+    return BakedSequence::bake(skeleton, trackFromProject(skeleton, project, missingPoses));
+}
+
+Pose samplePose(const BakedSequence &sequence, double frame)
+{
+    Pose pose;
+    pose.rotations.resize(sequence.jointCount());
+    SamplingJob job{&sequence, frame, &pose};
+    job.run();
+    return pose;
+}
+
+} // namespace linea
