@@ -1,11 +1,74 @@
-// PLACEHOLDER — to be replaced by the real 'info' command in this session.
+// linea-cli info: a JSON summary of a .linea project, for scripts and for checking a file.
+#include "cli/args.h"
 #include "cli/commands.h"
+
+#include "project/projectio.h"
+
+#include <nlohmann/json.hpp>
+
+#include <iostream>
 
 namespace linea::cli {
 
-int runInfo(const std::vector<std::string> &)
+namespace {
+
+constexpr const char *kUsage = R"(usage: linea-cli info FILE.linea
+
+Validates a project and prints a JSON summary on stdout: format version, character, fps,
+length, keyframe and stroke counts, and per keyframe its frame, interpolation, stroke count,
+whether it has a pose and a base pose, and the body line each stroke was solved to (null for a
+stroke the solver has not resolved yet).
+
+Exit status: 0 on success, 2 when the file is missing or not a valid project (one line
+"error: <message>" on stderr).
+)";
+
+nlohmann::ordered_json keyframeSummary(const Keyframe &k)
 {
-    return badInput("the 'info' command is not built yet");
+    nlohmann::ordered_json lines = nlohmann::ordered_json::array();
+    for (const Stroke &s : k.strokes)
+        lines.push_back(s.result ? nlohmann::ordered_json(s.result->bodyLine) : nlohmann::ordered_json());
+    return {{"frame", k.frame},
+            {"interpolation", interpolationId(k.interpolation)},
+            {"strokes", k.strokes.size()},
+            {"has_pose", k.pose.has_value()},
+            {"has_base_pose", k.basePose.has_value()},
+            {"body_lines", lines}};
+}
+
+nlohmann::ordered_json summary(const Project &p)
+{
+    size_t strokes = 0;
+    nlohmann::ordered_json keys = nlohmann::ordered_json::array();
+    for (const Keyframe &k : p.keyframes) {
+        strokes += k.strokes.size();
+        keys.push_back(keyframeSummary(k));
+    }
+    return {{"format", "linea-project"}, {"version", kProjectFormatVersion},
+            {"character", p.character},  {"fps", p.fps},
+            {"length", p.length},        {"keyframe_count", p.keyframes.size()},
+            {"stroke_count", strokes},   {"keyframes", keys}};
+}
+
+} // namespace
+
+int runInfo(const std::vector<std::string> &argv)
+{
+    Args args({}, {});
+    if (!args.parse(argv))
+        return badInput(args.error());
+    if (args.has("--help") || args.has("-h")) {
+        std::cout << kUsage;
+        return kExitOk;
+    }
+    if (args.positionals().size() != 1)
+        return badInput("info needs exactly one project file (see linea-cli info --help)");
+    const auto project = loadProject(args.positionals().front());
+    if (!project)
+        return badInput(project.message());
+    std::cout << summary(*project).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+              << '\n';
+    return kExitOk;
 }
 
 } // namespace linea::cli

@@ -1,0 +1,279 @@
+// parseProject: JSON text -> Project. Types and presence are checked here, field by field, with
+// the field's JSON path; ranges and cross-field rules are validateProject's.
+#include "project/projectio.h"
+
+#include "anim/posedata.h"
+#include "project/jsonpath.h"
+#include "project/projectdom.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace linea {
+
+namespace {
+
+using json = nlohmann::json;
+using jsonpath::fail;
+using jsonpath::Path;
+
+std::string got(const json &v)
+{
+    std::string text = v.dump(-1, ' ', false, json::error_handler_t::replace);
+    if (text.size() > 40)
+        text = text.substr(0, 37) + "...";
+    return ", got " + text;
+}
+
+const json &object(const json &v, const Path &p)
+{
+    if (!v.is_object())
+        fail(p.str(), "expected an object" + got(v));
+    return v;
+}
+
+const json &array(const json &v, const Path &p)
+{
+    if (!v.is_array())
+        fail(p.str(), "expected an array" + got(v));
+    return v;
+}
+
+const json *optional(const json &obj, const char *key)
+{
+    const auto it = obj.find(key);
+    return it == obj.end() ? nullptr : &*it;
+}
+
+const json &required(const json &obj, const Path &p, const char *key)
+{
+    const json *v = optional(obj, key);
+    if (!v)
+        fail(p[key].str(), "missing");
+    return *v;
+}
+
+double number(const json &v, const Path &p)
+{
+    if (!v.is_number())
+        fail(p.str(), "expected a number" + got(v));
+    return v.get<double>();
+}
+
+int integer(const json &v, const Path &p)
+{
+    // Unsigned first: 2^64 - 1 read as a signed number would pass for -1.
+    const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <= INT32_MAX
+                                             : v.is_number_integer() && v.get<std::int64_t>() >= INT32_MIN &&
+                                                   v.get<std::int64_t>() <= INT32_MAX;
+    // 12.0 is accepted as 12; 12.5 is not.
+    const bool integral = v.is_number_float() && std::trunc(v.get<double>()) == v.get<double>() &&
+                          std::abs(v.get<double>()) <= INT32_MAX;
+    if (!fits && !integral)
+        fail(p.str(), "expected an integer" + got(v));
+    return fits ? static_cast<int>(v.get<std::int64_t>()) : static_cast<int>(v.get<double>());
+}
+
+std::string string(const json &v, const Path &p)
+{
+    if (!v.is_string())
+        fail(p.str(), "expected a string" + got(v));
+    return v.get<std::string>();
+}
+
+bool boolean(const json &v, const Path &p)
+{
+    if (!v.is_boolean())
+        fail(p.str(), "expected true or false" + got(v));
+    return v.get<bool>();
+}
+
+// A fixed-size number array. The message names the array, then the element, so that a bad
+// coordinate reads "points[5]: expected a number at [1], got ...".
+template <int N> Eigen::Matrix<double, N, 1> vector(const json &v, const Path &p, const char *shape)
+{
+    if (!v.is_array() || v.size() != N)
+        fail(p.str(), std::string("expected ") + shape + got(v));
+    Eigen::Matrix<double, N, 1> out;
+    for (int i = 0; i < N; ++i) {
+        if (!v[i].is_number())
+            fail(p.str(), "expected a number at " + jsonpath::index(i) + got(v[i]));
+        out[i] = v[i].get<double>();
+    }
+    return out;
+}
+
+Camera readCamera(const json &v, const Path &p)
+{
+    object(v, p);
+    Camera c;
+    c.eye = vector<3>(required(v, p, "eye"), p["eye"], "a number triple [x, y, z]");
+    c.target = vector<3>(required(v, p, "target"), p["target"], "a number triple [x, y, z]");
+    c.up = vector<3>(required(v, p, "up"), p["up"], "a number triple [x, y, z]");
+    c.fovDeg = number(required(v, p, "fov_deg"), p["fov_deg"]);
+    return c;
+}
+
+StrokeResult readResult(const json &v, const Path &p)
+{
+    object(v, p);
+    StrokeResult r;
+    r.bodyLine = string(required(v, p, "body_line"), p["body_line"]);
+    r.reversed = boolean(required(v, p, "reversed"), p["reversed"]);
+    r.energy = number(required(v, p, "energy"), p["energy"]);
+    return r;
+}
+
+std::vector<Vec2> readPoints(const json &v, const Path &p)
+{
+    if (v.is_binary()) { // packed by projectdom::parse: x0, y0, x1, y1, ...
+        const auto &bytes = v.get_binary();
+        std::vector<Vec2> points(bytes.size() / (2 * sizeof(double)));
+        for (size_t i = 0; i < points.size(); ++i)
+            std::memcpy(points[i].data(), bytes.data() + i * 2 * sizeof(double), 2 * sizeof(double));
+        return points;
+    }
+    array(v, p);
+    std::vector<Vec2> points;
+    points.reserve(v.size());
+    for (size_t i = 0; i < v.size(); ++i)
+        points.push_back(vector<2>(v[i], p[i], "a number pair [x, y]"));
+    return points;
+}
+
+Stroke readStroke(const json &v, const Path &p)
+{
+    object(v, p);
+    Stroke s;
+    const json &kind = required(v, p, "kind");
+    const auto k = kind.is_string() ? strokeKindFromId(kind.get<std::string>()) : std::nullopt;
+    if (!k)
+        fail(p["kind"].str(), "expected one of line_of_action, secondary" + got(kind));
+    s.kind = *k;
+    if (const json *b = optional(v, "body_line"))
+        s.bodyLine = string(*b, p["body_line"]);
+    const Vec2 viewport = vector<2>(required(v, p, "viewport"), p["viewport"], "[width, height] in pixels");
+    s.viewport = {viewport.x(), viewport.y()};
+    s.camera = readCamera(required(v, p, "camera"), p["camera"]);
+    s.points = readPoints(required(v, p, "points"), p["points"]);
+    if (const json *r = optional(v, "result"))
+        s.result = readResult(*r, p["result"]);
+    return s;
+}
+
+PoseData readPose(const json &v, const Path &p)
+{
+    object(v, p);
+    PoseData pose;
+    pose.root = vector<3>(required(v, p, "root"), p["root"], "a number triple [x, y, z]");
+    if (const json *r = optional(v, "rotations")) {
+        const Path rp = p["rotations"];
+        for (const auto &[name, q] : object(*r, rp).items()) {
+            const Vec4 wxyz = vector<4>(q, rp[name], "a quaternion [w, x, y, z]");
+            pose.rotations.emplace(name, Quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]));
+        }
+    }
+    return pose;
+}
+
+Interpolation readInterpolation(const json &v, const Path &p)
+{
+    const auto i = v.is_string() ? interpolationFromId(v.get<std::string>()) : std::nullopt;
+    if (!i)
+        fail(p.str(), "expected one of smooth, linear, step" + got(v));
+    return *i;
+}
+
+Keyframe readKeyframe(const json &v, const Path &p)
+{
+    object(v, p);
+    Keyframe k;
+    k.frame = integer(required(v, p, "frame"), p["frame"]);
+    if (const json *i = optional(v, "interpolation"))
+        k.interpolation = readInterpolation(*i, p["interpolation"]);
+    if (const json *s = optional(v, "strokes")) {
+        const Path sp = p["strokes"];
+        array(*s, sp);
+        k.strokes.reserve(s->size());
+        for (size_t i = 0; i < s->size(); ++i)
+            k.strokes.push_back(readStroke((*s)[i], sp[i]));
+    }
+    if (const json *b = optional(v, "base_pose"))
+        k.basePose = readPose(*b, p["base_pose"]);
+    if (const json *q = optional(v, "pose"))
+        k.pose = readPose(*q, p["pose"]);
+    return k;
+}
+
+void readHeader(const json &doc, const Path &root)
+{
+    const json *format = optional(doc, "format");
+    if (!format)
+        fail("format", "missing; this is not a Linea project");
+    if (!format->is_string() || format->get<std::string>() != "linea-project")
+        fail("format", "expected \"linea-project\"" + got(*format) + "; this is not a Linea project");
+    const json &versionValue = required(doc, root, "version");
+    const int version = integer(versionValue, root["version"]);
+    if (version > kProjectFormatVersion)
+        fail("", "version " + std::to_string(version) + " is newer than this Linea understands (" +
+                     std::to_string(kProjectFormatVersion) + "); update Linea");
+    if (version < 1)
+        fail("version", "expected " + std::to_string(kProjectFormatVersion) + got(versionValue));
+}
+
+Project readProject(const json &doc)
+{
+    const Path root;
+    if (!doc.is_object())
+        fail("", "expected a JSON object at the top level" + got(doc));
+    readHeader(doc, root);
+    Project p;
+    p.character = string(required(doc, root, "character"), root["character"]);
+    if (const json *h = optional(doc, "humanoid"))
+        for (const auto &[key, joint] : object(*h, root["humanoid"]).items())
+            p.humanoid[key] = string(joint, root["humanoid"][key]);
+    p.fps = number(required(doc, root, "fps"), root["fps"]);
+    p.length = integer(required(doc, root, "length"), root["length"]);
+    const json &keys = array(required(doc, root, "keyframes"), root["keyframes"]);
+    p.keyframes.reserve(keys.size());
+    for (size_t i = 0; i < keys.size(); ++i)
+        p.keyframes.push_back(readKeyframe(keys[i], root["keyframes"][i]));
+    return p;
+}
+
+void normalizeRotations(Project &p)
+{
+    for (Keyframe &k : p.keyframes)
+        for (std::optional<PoseData> *pose : {&k.basePose, &k.pose})
+            if (*pose)
+                for (auto &[name, q] : (*pose)->rotations)
+                    q = normalizedRotation(q);
+}
+
+} // namespace
+
+Expected<Project> parseProject(std::string_view text)
+{
+    Expected<json> parsed = projectdom::parse(text);
+    if (!parsed)
+        return parsed.error();
+    json doc = std::move(parsed).value();
+    try {
+        Project project = readProject(doc);
+        doc = json(); // the DOM is the larger copy; free it before the project grows further
+        if (Status valid = validateProject(project); !valid)
+            return valid.error();
+        normalizeRotations(project);
+        std::stable_sort(project.keyframes.begin(), project.keyframes.end(),
+                         [](const Keyframe &a, const Keyframe &b) { return a.frame < b.frame; });
+        return project;
+    } catch (const jsonpath::FieldError &e) {
+        return makeError(e.message);
+    }
+}
+
+} // namespace linea

@@ -1,0 +1,28 @@
+#include "project/project.h"
+#include "stroke/stroke.h"
+
+#include <catch2/catch.hpp>
+
+using namespace linea;
+
+TEST_CASE("interpolation ids read back to the same interpolation")
+{
+    for (Interpolation i : {Interpolation::Smooth, Interpolation::Linear, Interpolation::Step})
+        CHECK(interpolationFromId(interpolationId(i)) == i);
+    CHECK(std::string(interpolationId(Interpolation::Smooth)) == "smooth");
+    CHECK(std::string(interpolationId(Interpolation::Linear)) == "linear");
+    CHECK(std::string(interpolationId(Interpolation::Step)) == "step");
+    CHECK_FALSE(interpolationFromId("Smooth"));
+    CHECK_FALSE(interpolationFromId("cubic"));
+    CHECK_FALSE(interpolationFromId(""));
+}
+
+TEST_CASE("stroke kind ids read back to the same kind")
+{
+    CHECK(std::string(strokeKindId(StrokeKind::LineOfAction)) == "line_of_action");
+    CHECK(std::string(strokeKindId(StrokeKind::Secondary)) == "secondary");
+    for (StrokeKind k : {StrokeKind::LineOfAction, StrokeKind::Secondary})
+        CHECK(strokeKindFromId(strokeKindId(k)) == k);
+    CHECK_FALSE(strokeKindFromId("line-of-action"));
+    CHECK_FALSE(strokeKindFromId(""));
+}

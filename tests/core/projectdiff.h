@@ -1,0 +1,111 @@
+#pragma once
+// Test helper: the first field where two projects differ, bit for bit, as a JSON path ("" if none).
+
+#include "project/project.h"
+
+#include <bit>
+#include <cstdint>
+#include <string>
+
+namespace linea::test {
+
+inline bool sameBits(double a, double b)
+{
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+template <typename M> bool sameBits(const M &a, const M &b)
+{
+    for (int i = 0; i < a.size(); ++i)
+        if (!sameBits(a[i], b[i]))
+            return false;
+    return true;
+}
+
+inline bool sameBits(const Quat &a, const Quat &b)
+{
+    return sameBits(a.coeffs(), b.coeffs());
+}
+
+inline std::string diffPose(const PoseData &a, const PoseData &b, const std::string &at)
+{
+    if (!sameBits(a.root, b.root))
+        return at + ".root";
+    if (a.rotations.size() != b.rotations.size())
+        return at + ".rotations (count)";
+    for (auto ia = a.rotations.begin(), ib = b.rotations.begin(); ia != a.rotations.end(); ++ia, ++ib)
+        if (ia->first != ib->first || !sameBits(ia->second, ib->second))
+            return at + ".rotations." + ia->first;
+    return {};
+}
+
+inline std::string diffOptionalPose(const std::optional<PoseData> &a, const std::optional<PoseData> &b,
+                                    const std::string &at)
+{
+    if (a.has_value() != b.has_value())
+        return at + " (presence)";
+    return a ? diffPose(*a, *b, at) : std::string();
+}
+
+inline std::string diffStroke(const Stroke &a, const Stroke &b, const std::string &at)
+{
+    if (a.kind != b.kind)
+        return at + ".kind";
+    if (a.bodyLine != b.bodyLine)
+        return at + ".body_line";
+    if (!sameBits(a.viewport.width, b.viewport.width) || !sameBits(a.viewport.height, b.viewport.height))
+        return at + ".viewport";
+    if (!sameBits(a.camera.eye, b.camera.eye) || !sameBits(a.camera.target, b.camera.target) ||
+        !sameBits(a.camera.up, b.camera.up) || !sameBits(a.camera.fovDeg, b.camera.fovDeg))
+        return at + ".camera";
+    if (a.points.size() != b.points.size())
+        return at + ".points (count)";
+    for (size_t i = 0; i < a.points.size(); ++i)
+        if (!sameBits(a.points[i], b.points[i]))
+            return at + ".points[" + std::to_string(i) + "]";
+    if (a.result.has_value() != b.result.has_value())
+        return at + ".result (presence)";
+    if (a.result && (a.result->bodyLine != b.result->bodyLine || a.result->reversed != b.result->reversed ||
+                     !sameBits(a.result->energy, b.result->energy)))
+        return at + ".result";
+    return {};
+}
+
+inline std::string diffKeyframe(const Keyframe &a, const Keyframe &b, const std::string &at)
+{
+    if (a.frame != b.frame)
+        return at + ".frame";
+    if (a.interpolation != b.interpolation)
+        return at + ".interpolation";
+    if (a.strokes.size() != b.strokes.size())
+        return at + ".strokes (count)";
+    for (size_t i = 0; i < a.strokes.size(); ++i)
+        if (auto d = diffStroke(a.strokes[i], b.strokes[i], at + ".strokes[" + std::to_string(i) + "]");
+            !d.empty())
+            return d;
+    if (auto d = diffOptionalPose(a.basePose, b.basePose, at + ".base_pose"); !d.empty())
+        return d;
+    return diffOptionalPose(a.pose, b.pose, at + ".pose");
+}
+
+/** "" when a and b are equal field by field (doubles compared bit for bit), else the first difference. */
+inline std::string diffProjects(const Project &a, const Project &b)
+{
+    if (a.character != b.character)
+        return "character";
+    if (a.humanoid != b.humanoid)
+        return "humanoid";
+    if (!sameBits(a.fps, b.fps))
+        return "fps";
+    if (a.length != b.length)
+        return "length";
+    if (a.keyframes.size() != b.keyframes.size())
+        return "keyframes (count)";
+    for (size_t i = 0; i < a.keyframes.size(); ++i)
+        if (auto d = diffKeyframe(a.keyframes[i], b.keyframes[i], "keyframes[" + std::to_string(i) + "]");
+            !d.empty())
+            return d;
+    return {};
+}
+
+} // namespace linea::test
