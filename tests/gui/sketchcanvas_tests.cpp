@@ -1,0 +1,222 @@
+// The canvas, shown under Xvfb: what it draws and how the mouse moves its camera.
+#include <catch2/catch.hpp>
+
+#include "document.h"
+#include "framebench.h"
+#include "imageanalysis.h"
+#include "scenegeometry.h"
+#include "sketchcanvas.h"
+#include "testcharacter.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QMouseEvent>
+#include <QThread>
+#include <QWheelEvent>
+
+#include <cmath>
+#include <iostream>
+
+using namespace linea;
+
+namespace {
+
+struct ShownCanvas {
+    Document document;
+    SketchCanvas canvas{&document};
+
+    explicit ShownCanvas(Character character, int w = 800, int h = 600)
+    {
+        document.setCharacter(std::move(character));
+        canvas.resize(w, h);
+        canvas.show();
+        REQUIRE(waitForExposed(canvas));
+    }
+    void view(ViewPreset preset)
+    {
+        OrbitCamera orbit;
+        orbit.setPreset(preset);
+        orbit.frame(characterBounds(*document.character(), document.pose()), canvas.viewport());
+        canvas.setOrbitCamera(orbit);
+    }
+    QImage grab() { return canvas.grabFramebuffer(); }
+};
+
+void wait(int ms)
+{
+    QElapsedTimer clock;
+    clock.start();
+    while (clock.elapsed() < ms) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+        QThread::msleep(2);
+    }
+}
+
+void send(QWidget &w, QEvent::Type type, QPointF pos, Qt::MouseButton button, Qt::MouseButtons buttons,
+          Qt::KeyboardModifiers mods = Qt::NoModifier)
+{
+    QMouseEvent event(type, pos, w.mapToGlobal(pos), button, buttons, mods);
+    QCoreApplication::sendEvent(&w, &event);
+}
+
+void drag(QWidget &w, QPointF from, QPointF to, Qt::MouseButton button, Qt::KeyboardModifiers mods = {})
+{
+    send(w, QEvent::MouseButtonPress, from, button, button, mods);
+    for (int i = 1; i <= 10; ++i)
+        send(w, QEvent::MouseMove, from + (to - from) * (i / 10.0), Qt::NoButton, button, mods);
+    send(w, QEvent::MouseButtonRelease, to, button, Qt::NoButton, mods);
+}
+
+// The wood silhouette must sit where core's projection of the CPU-skinned mesh says.
+void requireSilhouetteMatchesProjection(ShownCanvas &shown, double tolerancePx)
+{
+    const QImage image = shown.grab();
+    REQUIRE(image.size() == QSize(800, 600));
+    const test::Silhouette s = test::woodSilhouette(image);
+    const QRectF expected = test::projectedBounds(*shown.document.character(), shown.document.pose(),
+                                                  shown.canvas.camera(), shown.canvas.viewport());
+    INFO("wood pixels " << s.count << ", bounds " << s.bounds.left() << "," << s.bounds.top() << " - "
+                        << s.bounds.right() << "," << s.bounds.bottom() << "; projected " << expected.left()
+                        << "," << expected.top() << " - " << expected.right() << "," << expected.bottom());
+    REQUIRE(s.count > 8000);
+    REQUIRE(std::abs(s.bounds.left() - expected.left()) < tolerancePx);
+    REQUIRE(std::abs(s.bounds.right() + 1 - expected.right()) < tolerancePx);
+    REQUIRE(std::abs(s.bounds.top() - expected.top()) < tolerancePx);
+    REQUIRE(std::abs(s.bounds.bottom() + 1 - expected.bottom()) < tolerancePx);
+}
+
+} // namespace
+
+TEST_CASE("the canvas draws the character in wood colours on a backdrop that is not wood")
+{
+    ShownCanvas shown(test::makeBoxFigure());
+    shown.view(ViewPreset::Front);
+    const QImage image = shown.grab();
+    for (const QPoint corner : {QPoint(2, 2), QPoint(797, 2)}) {
+        const QRgb bg = image.pixel(corner);
+        REQUIRE_FALSE(test::isWood(bg));
+        REQUIRE(qGray(bg) > 60); // a visible gradient, not a black or failed clear
+    }
+    const test::Silhouette s = test::woodSilhouette(image);
+    const QRect centre(300, 150, 200, 300);
+    int inCentre = 0;
+    for (int y = centre.top(); y <= centre.bottom(); ++y)
+        for (int x = centre.left(); x <= centre.right(); ++x)
+            inCentre += test::isWood(image.pixel(x, y));
+    REQUIRE(inCentre > 5000);
+    REQUIRE(s.bounds.center().x() == Approx(400).margin(15));
+}
+
+TEST_CASE("the silhouette matches core's projection from the front, the side and three-quarter")
+{
+    ShownCanvas shown(test::makeBoxFigure());
+    for (const ViewPreset preset : {ViewPreset::Front, ViewPreset::Side, ViewPreset::ThreeQuarter}) {
+        INFO("preset " << int(preset));
+        shown.view(preset);
+        requireSilhouetteMatchesProjection(shown, 3.0);
+    }
+}
+
+TEST_CASE("GPU skinning follows the document's pose like core's skinning does")
+{
+    ShownCanvas shown(test::makeBoxFigure());
+    shown.view(ViewPreset::Front);
+    const Skeleton &skeleton = shown.document.character()->skeleton;
+    Pose pose = Pose::rest(skeleton);
+    pose.root += Vec3(0.25, 0.0, 0.0);
+    // Raise the left arm sideways and bend the right knee: the silhouette widens asymmetrically.
+    pose.rotations[skeleton.find("left_shoulder")] = Quat(Eigen::AngleAxisd(1.4, Vec3::UnitZ()));
+    pose.rotations[skeleton.find("right_knee")] = Quat(Eigen::AngleAxisd(-1.2, Vec3::UnitX()));
+    const QRect restBounds = test::woodSilhouette(shown.grab()).bounds;
+    shown.document.setPose(pose);
+    requireSilhouetteMatchesProjection(shown, 3.0);
+    REQUIRE(test::woodSilhouette(shown.grab()).bounds.right() > restBounds.right() + 60);
+}
+
+TEST_CASE("right drag and Alt + left drag orbit, middle drag pans, the wheel zooms")
+{
+    ShownCanvas shown(test::makeBoxFigure());
+    shown.view(ViewPreset::Front);
+    SketchCanvas &canvas = shown.canvas;
+    const OrbitCamera start = canvas.orbitCamera();
+
+    drag(canvas, {400, 300}, {500, 300}, Qt::RightButton);
+    REQUIRE(canvas.orbitCamera().yawDeg == Approx(start.yawDeg - 100 * OrbitCamera::kDegreesPerPixel));
+    drag(canvas, {500, 300}, {400, 340}, Qt::LeftButton, Qt::AltModifier);
+    REQUIRE(canvas.orbitCamera().yawDeg == Approx(start.yawDeg));
+    REQUIRE(canvas.orbitCamera().pitchDeg == Approx(start.pitchDeg + 40 * OrbitCamera::kDegreesPerPixel));
+    REQUIRE(canvas.strokePoints().empty());
+
+    const Vec3 target = canvas.orbitCamera().target;
+    drag(canvas, {400, 300}, {430, 280}, Qt::MiddleButton);
+    const Vec2 moved = projectToPixels(canvas.camera(), canvas.viewport(), target);
+    REQUIRE(moved.x() == Approx(430).margin(1e-6));
+    REQUIRE(moved.y() == Approx(280).margin(1e-6));
+
+    const double distance = canvas.orbitCamera().distance;
+    const QPointF cursor(250, 200);
+    QWheelEvent wheel(cursor, canvas.mapToGlobal(cursor), {}, QPoint(0, 240), Qt::NoButton, Qt::NoModifier,
+                      Qt::NoScrollPhase, false);
+    QCoreApplication::sendEvent(&canvas, &wheel);
+    REQUIRE(canvas.orbitCamera().distance == Approx(distance / (1.15 * 1.15)));
+}
+
+TEST_CASE("a left drag draws the stroke over the scene without moving the camera")
+{
+    ShownCanvas shown(test::makeBoxFigure());
+    shown.view(ViewPreset::Front);
+    const OrbitCamera before = shown.canvas.orbitCamera();
+    drag(shown.canvas, {100, 500}, {700, 100}, Qt::LeftButton);
+    REQUIRE(shown.canvas.strokePoints().size() == 11);
+    REQUIRE(shown.canvas.orbitCamera().eye() == before.eye());
+    const QImage image = shown.grab();
+    const QRgb onStroke = image.pixel(250, 400); // a quarter of the way along the line
+    INFO("stroke pixel " << qRed(onStroke) << "," << qGreen(onStroke) << "," << qBlue(onStroke));
+    REQUIRE(qBlue(onStroke) > qRed(onStroke) + 30);
+    REQUIRE(qGray(onStroke) < 80);
+}
+
+TEST_CASE("a view preset glides to its camera and frames the character")
+{
+    ShownCanvas shown(test::makeBoxFigure());
+    shown.view(ViewPreset::Front);
+    QElapsedTimer clock;
+    clock.start();
+    shown.canvas.setViewPreset(ViewPreset::Side);
+    int intermediate = 0;
+    while (shown.canvas.orbitCamera().yawDeg != 90.0 && clock.elapsed() < 3000) {
+        wait(5);
+        const double yaw = shown.canvas.orbitCamera().yawDeg;
+        intermediate += yaw > 0.5 && yaw < 89.5;
+    }
+    INFO("landed after " << clock.elapsed() << " ms");
+    REQUIRE(shown.canvas.orbitCamera().yawDeg == 90.0);
+    REQUIRE(intermediate > 0);       // it moved through views in between
+    REQUIRE(clock.elapsed() >= 250); // it glided rather than jumped
+    REQUIRE(clock.elapsed() < 1000); // and it was short
+    requireSilhouetteMatchesProjection(shown, 3.0);
+    const test::Silhouette s = test::woodSilhouette(shown.grab());
+    REQUIRE(s.bounds.height() > 600 * 0.6); // framed: the figure fills most of the height
+}
+
+TEST_CASE("frame time of the canvas at 1600x1000", "[.bench]")
+{
+    ShownCanvas shown(test::makeBoxFigure(), 1600, 1000);
+    shown.canvas.repaint();
+    const FrameBenchResult r = benchFrames(shown.canvas, 60);
+    std::cout << "box figure, 1600x1000: median paint " << r.medianPaintMs << " ms, frame " << r.medianFrameMs
+              << " ms\n";
+    REQUIRE(r.medianPaintMs > 0);
+}
+
+TEST_CASE("the built-in mannequin is drawn where core projects it, from every preset")
+{
+    ShownCanvas shown(makeMannequin());
+    REQUIRE(shown.document.project().character == kMannequinSpec);
+    for (const ViewPreset preset :
+         {ViewPreset::Front, ViewPreset::Side, ViewPreset::Back, ViewPreset::ThreeQuarter}) {
+        INFO("preset " << int(preset));
+        shown.view(preset);
+        requireSilhouetteMatchesProjection(shown, 4.0);
+    }
+}

@@ -1,0 +1,153 @@
+#include "gl/meshrenderer.h"
+
+#include "gl/glprogram.h"
+#include "gl/shaders.h"
+
+#include <algorithm>
+#include <cstddef>
+
+namespace linea {
+
+namespace {
+
+constexpr GLuint kJointBlockBinding = 0;
+
+struct GpuVertex {
+    float position[3], normal[3], color[3], weights[4];
+    GLint joints[4];
+};
+
+std::vector<GpuVertex> gpuVertices(const SkinnedMesh &mesh)
+{
+    std::vector<GpuVertex> out(mesh.vertexCount());
+    const Vec3f woodFallback(0.72f, 0.48f, 0.28f);
+    for (size_t i = 0; i < out.size(); ++i) {
+        GpuVertex &v = out[i];
+        const Vec3f n = i < mesh.normals.size() ? mesh.normals[i] : Vec3f::UnitY();
+        const Vec3f c = i < mesh.colors.size() ? mesh.colors[i] : woodFallback;
+        for (int k = 0; k < 3; ++k) {
+            v.position[k] = mesh.positions[i][k];
+            v.normal[k] = n[k];
+            v.color[k] = c[k];
+        }
+        // A vertex without skin data follows joint 0; unused slots must still index safely.
+        const bool skinned = i < mesh.joints.size() && i < mesh.weights.size();
+        for (int k = 0; k < 4; ++k) {
+            int j = skinned ? mesh.joints[i][k] : 0;
+            float w = skinned ? mesh.weights[i][k] : (k == 0 ? 1.0f : 0.0f);
+            if (j < 0 || j >= shaders::kMaxJoints)
+                j = 0, w = 0;
+            v.joints[k] = j;
+            v.weights[k] = w;
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+bool MeshRenderer::initialize(QOpenGLExtraFunctions *gl)
+{
+    mGl = gl;
+    mProgram = buildProgram(shaders::kMeshVertex, shaders::kMeshFragment);
+    if (!mProgram)
+        return false;
+    const GLuint block = mGl->glGetUniformBlockIndex(mProgram->programId(), "JointBlock");
+    mGl->glUniformBlockBinding(mProgram->programId(), block, kJointBlockBinding);
+    mGl->glGenBuffers(1, &mJointBuffer);
+    mGl->glBindBuffer(GL_UNIFORM_BUFFER, mJointBuffer);
+    std::vector<float> identity(16 * shaders::kMaxJoints, 0.0f);
+    for (int j = 0; j < shaders::kMaxJoints; ++j)
+        for (int k = 0; k < 4; ++k)
+            identity[16 * j + 5 * k] = 1.0f;
+    mGl->glBufferData(GL_UNIFORM_BUFFER, identity.size() * sizeof(float), identity.data(), GL_DYNAMIC_DRAW);
+    mGl->glBindBuffer(GL_UNIFORM_BUFFER, 0);
+    return true;
+}
+
+void MeshRenderer::release()
+{
+    clearMeshes();
+    if (mJointBuffer)
+        mGl->glDeleteBuffers(1, &mJointBuffer);
+    mJointBuffer = 0;
+    mProgram.reset();
+}
+
+void MeshRenderer::clearMeshes()
+{
+    for (GpuMesh &m : mMeshes) {
+        mGl->glDeleteVertexArrays(1, &m.vao);
+        mGl->glDeleteBuffers(1, &m.vertices);
+        mGl->glDeleteBuffers(1, &m.indices);
+    }
+    mMeshes.clear();
+}
+
+void MeshRenderer::setCharacter(const Character &character)
+{
+    clearMeshes();
+    for (const SkinnedMesh &mesh : character.meshes) {
+        const std::vector<GpuVertex> vertices = gpuVertices(mesh);
+        GpuMesh m;
+        m.indexCount = static_cast<GLsizei>(mesh.indices.size());
+        mGl->glGenVertexArrays(1, &m.vao);
+        mGl->glGenBuffers(1, &m.vertices);
+        mGl->glGenBuffers(1, &m.indices);
+        mGl->glBindVertexArray(m.vao);
+        mGl->glBindBuffer(GL_ARRAY_BUFFER, m.vertices);
+        mGl->glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(GpuVertex), vertices.data(),
+                          GL_STATIC_DRAW);
+        mGl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.indices);
+        mGl->glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(std::uint32_t),
+                          mesh.indices.data(), GL_STATIC_DRAW);
+        const auto offset = [](size_t o) { return reinterpret_cast<const void *>(o); };
+        const GLsizei stride = sizeof(GpuVertex);
+        for (GLuint a = 0; a < 5; ++a)
+            mGl->glEnableVertexAttribArray(a);
+        mGl->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, offset(offsetof(GpuVertex, position)));
+        mGl->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, offset(offsetof(GpuVertex, normal)));
+        mGl->glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride, offset(offsetof(GpuVertex, color)));
+        mGl->glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, offset(offsetof(GpuVertex, weights)));
+        mGl->glVertexAttribIPointer(4, 4, GL_INT, stride, offset(offsetof(GpuVertex, joints)));
+        mGl->glBindVertexArray(0);
+        mMeshes.push_back(m);
+    }
+}
+
+void MeshRenderer::setSkinning(std::span<const RigidTransform> skinning)
+{
+    const size_t count = std::min<size_t>(skinning.size(), shaders::kMaxJoints);
+    std::vector<float> data(16 * count);
+    for (size_t j = 0; j < count; ++j) {
+        const Eigen::Matrix4f m = skinning[j].matrix().cast<float>();
+        std::copy(m.data(), m.data() + 16, data.begin() + 16 * j); // column-major, as std140 wants
+    }
+    mGl->glBindBuffer(GL_UNIFORM_BUFFER, mJointBuffer);
+    mGl->glBufferSubData(GL_UNIFORM_BUFFER, 0, data.size() * sizeof(float), data.data());
+    mGl->glBindBuffer(GL_UNIFORM_BUFFER, 0);
+}
+
+void MeshRenderer::draw(const RenderFrame &frame)
+{
+    if (!mProgram || mMeshes.empty())
+        return;
+    mGl->glEnable(GL_DEPTH_TEST);
+    mGl->glDepthFunc(GL_LESS);
+    mProgram->bind();
+    mGl->glUniformMatrix4fv(mProgram->uniformLocation("uViewProjection"), 1, GL_FALSE,
+                            frame.viewProjection.data());
+    mProgram->setUniformValue("uEye", frame.eye.x(), frame.eye.y(), frame.eye.z());
+    mProgram->setUniformValue("uKeyDir", frame.keyDir.x(), frame.keyDir.y(), frame.keyDir.z());
+    mProgram->setUniformValue("uFillDir", frame.fillDir.x(), frame.fillDir.y(), frame.fillDir.z());
+    mProgram->setUniformValue("uUnit", frame.unit);
+    mGl->glBindBufferBase(GL_UNIFORM_BUFFER, kJointBlockBinding, mJointBuffer);
+    for (const GpuMesh &m : mMeshes) {
+        mGl->glBindVertexArray(m.vao);
+        mGl->glDrawElements(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_INT, nullptr);
+    }
+    mGl->glBindVertexArray(0);
+    mProgram->release();
+}
+
+} // namespace linea

@@ -1,0 +1,105 @@
+#include "scenegeometry.h"
+
+#include "skeleton/skinning.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace linea {
+
+Eigen::AlignedBox3d characterBounds(const Character &character, const Pose &pose)
+{
+    Eigen::AlignedBox3d box;
+    if (character.meshes.empty()) {
+        for (const Vec3 &p : worldPositions(character.skeleton, pose))
+            box.extend(p);
+        return box;
+    }
+    const auto skinning = skinningTransforms(character.skeleton, pose);
+    for (const SkinnedMesh &mesh : character.meshes)
+        for (const Vec3f &p : skinPositions(mesh, skinning))
+            box.extend(p.cast<double>());
+    return box;
+}
+
+double sceneUnit(const Character *character)
+{
+    if (!character || character->height <= 0)
+        return 1.0;
+    return std::pow(10.0, std::round(std::log10(character->height / 1.75)));
+}
+
+std::vector<ShadowBone> contactShadowBones(const Character &character, const Pose &pose, int maxCount)
+{
+    const std::vector<Vec3> joints = worldPositions(character.skeleton, pose);
+    const double thickness = 0.05 * sceneUnit(&character);
+    std::vector<ShadowBone> bones;
+    for (int j = 0; j < character.skeleton.size(); ++j) {
+        const int parent = character.skeleton.parents[j];
+        if (parent < 0)
+            continue;
+        const Vec3 &a = joints[parent], &b = joints[j];
+        bones.push_back({Vec4(a.x(), a.y(), a.z(), thickness), Vec4(b.x(), b.y(), b.z(), thickness)});
+    }
+    const auto lowest = [](const ShadowBone &s) { return std::min(s.a.y(), s.b.y()); };
+    std::sort(bones.begin(), bones.end(),
+              [&](const ShadowBone &l, const ShadowBone &r) { return lowest(l) < lowest(r); });
+    if (static_cast<int>(bones.size()) > maxCount)
+        bones.resize(maxCount);
+    return bones;
+}
+
+namespace {
+double boneShadow(const Vec2 &q, const ShadowBone &bone, double unit)
+{
+    const Vec2 a(bone.a.x(), bone.a.z()), ab = Vec2(bone.b.x(), bone.b.z()) - a;
+    const double t = std::clamp((q - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+    const double thickness = bone.a.w() + t * (bone.b.w() - bone.a.w());
+    const double h = std::max(bone.a.y() + t * (bone.b.y() - bone.a.y()) - thickness, 0.0);
+    const double r = thickness + 0.55 * h;
+    const double d2 = (q - (a + t * ab)).squaredNorm();
+    return std::exp(-h / (0.22 * unit)) * std::exp(-d2 / (r * r));
+}
+} // namespace
+
+ShadowImage contactShadowImage(const std::vector<ShadowBone> &bones, const Vec4 &area, double unit, int size)
+{
+    ShadowImage image{area, size, std::vector<unsigned char>(size_t(size) * size, 0)};
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            const Vec2 s(2.0 * (i + 0.5) / size - 1.0, 2.0 * (j + 0.5) / size - 1.0);
+            const double e = s.squaredNorm();
+            if (e >= 1.0)
+                continue;
+            const Vec2 q(area.x() + area.z() * s.x(), area.y() + area.w() * s.y());
+            double light = 1.0;
+            for (const ShadowBone &bone : bones)
+                light *= 1.0 - 0.85 * boneShadow(q, bone, unit);
+            const double body = 0.28 * std::exp(-3.0 * e);
+            const double shade = (1.0 - light * (1.0 - body)) * (1.0 - e); // fades out at the rim
+            image.darkness[size_t(j) * size + i] = static_cast<unsigned char>(std::lround(255 * shade));
+        }
+    return image;
+}
+
+std::vector<float> polylineTriangles(const std::vector<Vec2> &points, double width)
+{
+    std::vector<float> out;
+    const double h = width / 2;
+    for (size_t i = 1; i < points.size(); ++i) {
+        const Vec2 d = points[i] - points[i - 1];
+        if (d.norm() < 1e-9)
+            continue;
+        const Vec2 t = d.normalized() * h; // extend each segment by h to cover the joints
+        const Vec2 n(-t.y(), t.x());
+        const Vec2 a = points[i - 1] - t, b = points[i] + t;
+        const Vec2 quad[6] = {a + n, a - n, b + n, b + n, a - n, b - n};
+        for (const Vec2 &p : quad) {
+            out.push_back(static_cast<float>(p.x()));
+            out.push_back(static_cast<float>(p.y()));
+        }
+    }
+    return out;
+}
+
+} // namespace linea
