@@ -1,0 +1,231 @@
+#include "solve/bodylinechoice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace linea {
+
+namespace {
+
+Status checkView(const Stroke &stroke)
+{
+    const Camera &c = stroke.camera;
+    if (!c.eye.allFinite() || !c.target.allFinite() || !c.up.allFinite() || !std::isfinite(c.fovDeg))
+        return makeError("the stroke's camera has a non-finite value");
+    if ((c.target - c.eye).norm() < 1e-12)
+        return makeError("the stroke's camera eye and target are the same point");
+    if (!(c.fovDeg > 0.1 && c.fovDeg < 179))
+        return makeError("the stroke's camera field of view must be between 0.1 and 179 degrees");
+    if (!(stroke.viewport.width >= 1 && stroke.viewport.height >= 1) || !std::isfinite(stroke.viewport.width) ||
+        !std::isfinite(stroke.viewport.height))
+        return makeError("the stroke's viewport must be at least 1 x 1 pixels");
+    return {};
+}
+
+// Estimated on-screen length of a line if it were spread in the viewing plane: the in-plane part
+// of each bone is invariant under rotations about the axis (§5), scaled at the line's depth.
+double inPlanePixels(const LineSetup &s)
+{
+    double len = 0;
+    for (int i = 0; i < s.boneCount; ++i) {
+        const Vec3 d = s.start[i + 1] - s.start[i];
+        len += (d - d.dot(s.axis) * s.axis).norm();
+    }
+    const double z = std::max((s.start[s.lcaNode] - s.projector.eye).dot(s.projector.frame.forward), 1e-6);
+    return len * s.projector.sy / z;
+}
+
+} // namespace
+
+std::vector<unsigned char> principalBones(const Character &character)
+{
+    if (!character.humanoid)
+        return {};
+    const Skeleton &sk = character.skeleton;
+    const HumanoidMap &map = *character.humanoid;
+    std::vector<unsigned char> mask(sk.size(), 0);
+    auto mark = [&](int j) {
+        if (j >= 0 && j < sk.size())
+            mask[j] = 1;
+    };
+    // Marked by child joint: mask[j] means the bone parent(j) -> j.
+    if (const int head = map.joint(Extremity::Head); head >= 0) {
+        const int tip = extremityTip(sk, head);
+        if (tip != head)
+            mark(tip); // the head
+        for (int j = sk.parents[head]; j >= 0 && j != map.root; j = sk.parents[j])
+            mark(j); // the spine, up to the neck's base
+    }
+    for (Extremity e : {Extremity::LeftFoot, Extremity::RightFoot, Extremity::LeftHand, Extremity::RightHand})
+        mark(map.joint(e)); // lower leg, forearm: the bone ending at the extremity
+    return mask;
+}
+
+StrokeSolver::StrokeSolver(SolveOptions options) : mOptions(options), mSolver(options.solver)
+{
+    mCandidates.reserve(2 * 10);
+}
+
+double StrokeSolver::viewDistance(const LineSetup &setup) const
+{
+    // §4 tie-break: how far the line is, as posed now, from the stroke in view. Each joint is
+    // compared with the stroke point at its body-line coordinate s, so a line lying along the
+    // stroke but drawn the other way round (head at the stroke's foot end) counts as far.
+    double sum = 0, s = 0;
+    for (int k = 0; k < setup.nodeCount; ++k) {
+        if (k > 0 && setup.bones[k - 1].active)
+            s += setup.bones[k - 1].ds;
+        sum += (setup.projector.project(setup.start[k]) - mCurve.position(std::min(s, 1.0))).norm();
+    }
+    return sum / (setup.nodeCount * setup.scale);
+}
+
+Status StrokeSolver::buildCandidates(const Character &character, const Stroke &stroke, const Pose &start,
+                                     std::string_view primaryLine)
+{
+    const Skeleton &sk = character.skeleton;
+    mCandidates.clear();
+    std::vector<int> lines;
+    if (stroke.bodyLine != "auto") {
+        for (size_t i = 0; i < character.bodyLines.size(); ++i)
+            if (character.bodyLines[i].id == stroke.bodyLine)
+                lines.push_back(static_cast<int>(i));
+        if (lines.empty())
+            return makeError("unknown body line '" + stroke.bodyLine + "' for this character; use auto or an id from 'linea-cli chains'");
+    } else {
+        lines.resize(character.bodyLines.size());
+        std::iota(lines.begin(), lines.end(), 0);
+    }
+    if (lines.empty())
+        return makeError("the character has no body lines");
+    const bool secondary = stroke.kind == StrokeKind::Secondary;
+    mLocked.clear();
+    if (secondary && !primaryLine.empty()) {
+        if (const BodyLine *primary = character.findBodyLine(primaryLine)) {
+            mLocked.assign(sk.size(), 0);
+            for (int j : primary->joints)
+                mLocked[j] = 1;
+        }
+    }
+    LineProblem problem;
+    problem.skeleton = &sk;
+    problem.startWorld = mWorld;
+    problem.startRoot = start.root;
+    problem.principal = mPrincipal;
+    problem.locked = mLocked;
+    problem.camera = stroke.camera;
+    problem.viewport = stroke.viewport;
+    problem.curve = &mCurve;
+    problem.moveRoot = !secondary;
+    std::string firstError;
+    for (int line : lines) {
+        for (bool reversed : {false, true}) {
+            const std::vector<int> &joints = character.bodyLines[line].joints;
+            mPath.assign(joints.begin(), joints.end());
+            if (reversed)
+                std::reverse(mPath.begin(), mPath.end());
+            problem.path = mPath;
+            Candidate c;
+            c.line = line;
+            c.reversed = reversed;
+            if (Status s = mSolver.prepare(problem, c.setup); !s) {
+                if (firstError.empty())
+                    firstError = s.message();
+                continue;
+            }
+            if (secondary && stroke.bodyLine == "auto" && !mLocked.empty()) {
+                const int need = std::max(mOptions.minFreeSlots,
+                                          int(std::ceil(mOptions.minFreeFraction * c.setup.slotCount)));
+                if (c.setup.freeSlots < need)
+                    continue;
+            }
+            c.viewDistance = viewDistance(c.setup);
+            mCandidates.push_back(c);
+        }
+    }
+    if (mCandidates.empty())
+        return makeError(!firstError.empty() ? firstError
+                                             : "no body line keeps enough free bones for this secondary stroke");
+    // Prune lines whose possible on-screen length is wildly different from the stroke's.
+    if (stroke.bodyLine == "auto" && mCandidates.size() > 2) {
+        std::vector<Candidate> kept;
+        for (const Candidate &c : mCandidates) {
+            const double ratio = mCurve.length() / std::max(inPlanePixels(c.setup), 1e-9);
+            if (ratio <= mOptions.pruneRatio && ratio >= 1.0 / mOptions.pruneRatio)
+                kept.push_back(c);
+        }
+        if (!kept.empty())
+            mCandidates.swap(kept);
+    }
+    return {};
+}
+
+Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, const Stroke &stroke, const Pose &start,
+                                                 std::string_view primaryLine, Pose &out,
+                                                 const IterationCallback &callback)
+{
+    const Skeleton &sk = character.skeleton;
+    if (start.rotations.size() != size_t(sk.size()) || !start.isFinite())
+        return makeError("the starting pose does not match the character");
+    if (Status s = checkView(stroke); !s)
+        return s.error();
+    auto prepared = prepareStroke(stroke.points, mOptions.prep);
+    if (!prepared)
+        return prepared.error();
+    mPrepared = std::move(prepared.value());
+    StrokeSolveSummary summary;
+    summary.curve = fitLoaCurve(mPrepared.samples, mOptions.fit);
+    mCurve = ArcLengthCurve(summary.curve);
+    mWorld.resize(sk.size());
+    computeWorldTransforms(sk, start, mWorld);
+    mPrincipal = principalBones(character);
+    mSolver.options() = mOptions.solver;
+    if (Status s = buildCandidates(character, stroke, start, primaryLine); !s)
+        return s.error();
+
+    // §4, coarse to fine: a few iterations on every candidate, then converge the best few.
+    const int count = static_cast<int>(mCandidates.size());
+    const bool fixedLine = stroke.bodyLine != "auto";
+    const int refine = std::min(count, fixedLine ? 1 : std::max(mOptions.refineCount, 1));
+    const int coarse = count > refine ? mOptions.coarseIterations : 0;
+    // The score adds the warp's regularisers to energy (1): otherwise a candidate can lower (1) by
+    // collapsing its correspondence onto one spot of the stroke, where tangents match trivially.
+    auto score = [&](Candidate &c) { c.score = c.state.energy + mSolver.warpRegularisation(c.setup, c.state); };
+    for (Candidate &c : mCandidates) {
+        mSolver.start(c.setup, c.state);
+        if (coarse > 0)
+            mSolver.iterate(c.setup, c.state, coarse);
+        score(c);
+    }
+    mOrder.resize(count);
+    std::iota(mOrder.begin(), mOrder.end(), 0);
+    std::stable_sort(mOrder.begin(), mOrder.end(),
+                     [&](int a, int b) { return mCandidates[a].score < mCandidates[b].score; });
+    for (int r = 0; r < refine; ++r) {
+        Candidate &c = mCandidates[mOrder[r]];
+        mSolver.iterate(c.setup, c.state, mOptions.solver.maxIterations, r == 0 ? callback : IterationCallback{});
+        score(c);
+    }
+    // Lowest energy (1); among those within the margin, the line closest to the stroke in view.
+    int best = mOrder[0];
+    for (int r = 1; r < refine; ++r)
+        if (mCandidates[mOrder[r]].score < mCandidates[best].score)
+            best = mOrder[r];
+    const double limit = mCandidates[best].score * (1 + mOptions.choiceMargin);
+    int chosen = best;
+    for (int r = 0; r < refine; ++r) {
+        const Candidate &c = mCandidates[mOrder[r]];
+        if (c.score <= limit && c.viewDistance < mCandidates[chosen].viewDistance - 1e-9)
+            chosen = mOrder[r];
+    }
+    const Candidate &winner = mCandidates[chosen];
+    mSolver.writePose(winner.setup, winner.state, start, out);
+    summary.result = {character.bodyLines[winner.line].id, winner.reversed, winner.state.energy};
+    summary.iterations = winner.state.iterations;
+    summary.converged = winner.state.converged;
+    summary.candidates = count;
+    return summary;
+}
+
+} // namespace linea

@@ -1,0 +1,87 @@
+#pragma once
+// solve/: the line-of-action solver: correspondence (§3), pose problem (1), body-line choice (§4)
+// and the replay of a keyframe's stroke history.
+
+#include "character/character.h"
+#include "solve/posesolver.h"
+#include "stroke/hermitefit.h"
+#include "stroke/stroke.h"
+#include "stroke/strokeprep.h"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace linea {
+
+/** Everything a stroke solve can be tuned with (docs/solver.md lists the defaults and why). */
+struct SolveOptions {
+    StrokePrepOptions prep;
+    HermiteFitOptions fit;
+    PoseSolverOptions solver;
+    int coarseIterations = 4;     ///< §4 choice: iterations run on every candidate first
+    int refineCount = 2;          ///< then the best few are converged
+    double choiceMargin = 0.10;   ///< energies within (1 + margin) x best count as similar (§4)
+    double pruneRatio = 2.5;      ///< drop lines whose in-plane length differs from the stroke's by more
+    int minFreeSlots = 2;         ///< secondary strokes: a candidate keeps at least this many free joints
+    double minFreeFraction = 0.5; ///< ... and this fraction of its rotating joints
+};
+
+/** What a stroke solve decided and how it went. */
+struct StrokeSolveSummary {
+    StrokeResult result;     ///< chosen body line, direction, final energy (1)
+    LoaCurve curve;          ///< the fitted LOA (residual, shape)
+    int iterations = 0;      ///< of the winning candidate
+    int candidates = 0;      ///< candidates that were solved (after pruning)
+    bool converged = false;
+};
+
+/**
+ * Per joint: 1 when the bone parent(j) -> j is a principal bone of §2 (lower legs, spine, head,
+ * forearms). Empty for rigs without a humanoid map.
+ */
+std::vector<unsigned char> principalBones(const Character &character);
+
+/**
+ * Solves one stroke from a starting pose (§2-§5): prepares and fits the stroke, then solves
+ * problem (1) on the requested body line, or chooses it (§4): every line in both directions
+ * gets coarseIterations, the refineCount best are converged, the lowest energy wins, and among
+ * lines within choiceMargin of it the one closest to the stroke in view space. Secondary strokes
+ * lock the joints of `primaryLine` (the keyframe's last line of action) and never move the root.
+ * Workspaces are kept between calls: reuse one StrokeSolver.
+ */
+class StrokeSolver
+{
+public:
+    explicit StrokeSolver(SolveOptions options = {});
+    const SolveOptions &options() const { return mOptions; }
+
+    Expected<StrokeSolveSummary> solve(const Character &character, const Stroke &stroke, const Pose &start,
+                                       std::string_view primaryLine, Pose &out,
+                                       const IterationCallback &callback = {});
+
+private:
+    struct Candidate {
+        int line = 0;
+        bool reversed = false;
+        LineSetup setup;
+        LineState state;
+        double viewDistance = 0;
+        double score = 0; ///< energy (1) + the warp's E_kappa + E_C: what the choice compares
+    };
+    Status buildCandidates(const Character &character, const Stroke &stroke, const Pose &start,
+                           std::string_view primaryLine);
+    double viewDistance(const LineSetup &setup) const;
+
+    SolveOptions mOptions;
+    PoseSolver mSolver;
+    PreparedStroke mPrepared;
+    ArcLengthCurve mCurve;
+    std::vector<RigidTransform> mWorld;
+    std::vector<unsigned char> mPrincipal, mLocked;
+    std::vector<int> mPath;
+    std::vector<Candidate> mCandidates;
+    std::vector<int> mOrder;
+};
+
+} // namespace linea

@@ -1,0 +1,482 @@
+#include "solve/posesolver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace linea {
+
+namespace {
+
+// Rodrigues: v rotated by phi about the unit axis a.
+Vec3 rotateAbout(const Vec3 &a, double phi, const Vec3 &v)
+{
+    if (phi == 0)
+        return v;
+    const double c = std::cos(phi), s = std::sin(phi);
+    return v * c + a.cross(v) * s + a * (a.dot(v) * (1 - c));
+}
+
+// Angles of every joint of the skeleton: the sum of the line's angles at and above it.
+void jointAngles(const LineSetup &setup, const LineState &state, std::vector<double> &phi)
+{
+    const Skeleton &sk = *setup.skeleton;
+    phi.assign(sk.size(), 0.0);
+    for (int k = 0; k < setup.nodeCount; ++k)
+        if (setup.slot[k] >= 0)
+            phi[setup.joint[k]] = state.theta[setup.slot[k]];
+    for (int j = 0; j < sk.size(); ++j)
+        if (sk.parents[j] >= 0)
+            phi[j] += phi[sk.parents[j]];
+}
+
+} // namespace
+
+PoseSolver::PoseSolver(PoseSolverOptions options)
+    : mOptions(options), mJtJ(kMaxLineParams, kMaxLineParams), mSystem(kMaxLineParams, kMaxLineParams),
+      mGrad(kMaxLineParams), mStep(kMaxLineParams), mLdlt(kMaxLineParams)
+{
+    mOptions.samplesPerBone = std::clamp(mOptions.samplesPerBone, 1, kMaxSub - 1);
+}
+
+Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
+{
+    if (!problem.skeleton || !problem.curve)
+        return makeError("the solver needs a skeleton and a fitted stroke");
+    const Skeleton &sk = *problem.skeleton;
+    const int n = static_cast<int>(problem.path.size());
+    if (n < 2)
+        return makeError("the body line has no bone");
+    if (n > kMaxLineJoints)
+        return makeError("the body line has " + std::to_string(n) + " joints; the solver takes at most " +
+                         std::to_string(kMaxLineJoints));
+    if (problem.startWorld.size() != size_t(sk.size()))
+        return makeError("the starting pose does not match the skeleton");
+    if (!(problem.curve->length() >= 1.0))
+        return makeError("the stroke is too short to solve for");
+    mOptions.samplesPerBone = std::clamp(mOptions.samplesPerBone, 1, kMaxSub - 1);
+
+    setup = LineSetup{};
+    setup.skeleton = &sk;
+    setup.startWorld = problem.startWorld;
+    setup.startRoot = problem.startRoot;
+    setup.projector = Projector(problem.camera, problem.viewport);
+    setup.curve = problem.curve;
+    setup.axis = viewingPlaneAxis(problem.camera);
+    setup.right = setup.projector.frame.right;
+    setup.up = setup.projector.frame.up;
+    setup.scale = problem.curve->length();
+    setup.moveRoot = problem.moveRoot;
+    setup.nodeCount = n;
+    int lcaCount = 0;
+    for (int k = 0; k < n; ++k) {
+        const int j = problem.path[k];
+        if (j < 0 || j >= sk.size())
+            return makeError("the body line names a joint the skeleton does not have");
+        setup.joint[k] = j;
+        setup.start[k] = problem.startWorld[j].translation;
+        setup.slot[k] = -1;
+        if (k + 1 < n && sk.parents[j] == problem.path[k + 1])
+            setup.parentNode[k] = k + 1;
+        else if (k > 0 && sk.parents[j] == problem.path[k - 1])
+            setup.parentNode[k] = k - 1;
+        else {
+            setup.parentNode[k] = -1;
+            setup.lcaNode = k;
+            ++lcaCount;
+        }
+    }
+    if (lcaCount != 1)
+        return makeError("the body line is not a chain of parent and child joints");
+    // The line must go up from path[0] to the lca, then down: parents on the correct side.
+    for (int k = 0; k < n; ++k)
+        if ((k < setup.lcaNode && setup.parentNode[k] != k + 1) || (k > setup.lcaNode && setup.parentNode[k] != k - 1))
+            return makeError("the body line is not a chain of parent and child joints");
+
+    // Bones, their weights and the in-plane length shares that define s.
+    double total3d = 0, totalInPlane = 0;
+    for (int k = 0; k + 1 < n; ++k)
+        total3d += (setup.start[k + 1] - setup.start[k]).norm();
+    const PoseSolverOptions &o = mOptions;
+    setup.boneCount = n - 1;
+    for (int k = 0; k + 1 < n; ++k) {
+        LineSetup::Bone &bone = setup.bones[k];
+        bone.a = k;
+        bone.b = k + 1;
+        bone.pivot = setup.parentNode[k] == k + 1 ? k + 1 : k;
+        const Vec3 d = setup.start[k + 1] - setup.start[k];
+        const double len = d.norm();
+        const double inPlane = (d - d.dot(setup.axis) * setup.axis).norm();
+        // CMU rigs have zero-length bones: no samples, no unknown (it would duplicate its child's).
+        bone.active = len > 1e-6 * std::max(total3d, 1e-12);
+        if (!bone.active)
+            continue;
+        const int child = bone.pivot == k ? setup.joint[k + 1] : setup.joint[k];
+        const bool principal = !problem.principal.empty() && problem.principal[child];
+        const double f = principal ? o.principalFactor : 1.0;
+        // A bone seen end-on has a meaningless screen tangent, and no rotation about a can change
+        // its in-plane length: weigh its tangent by its in-plane fraction squared.
+        const double rho = inPlane / len;
+        bone.wx = o.positionWeight * f;
+        bone.wt = rho < 0.05 ? 0.0 : o.tangentWeight * f * rho * rho;
+        bone.ds = inPlane;
+        totalInPlane += inPlane;
+        bone.warp = setup.activeBones++;
+        setup.totalWeight += 0; // summed below
+        if (setup.slot[bone.pivot] < 0) {
+            setup.slot[bone.pivot] = setup.slotCount;
+            setup.slotNode[setup.slotCount++] = bone.pivot;
+        }
+    }
+    if (setup.activeBones == 0)
+        return makeError("every bone of the body line has zero length");
+    double weights = 0;
+    for (int k = 0; k < setup.boneCount; ++k) {
+        LineSetup::Bone &bone = setup.bones[k];
+        if (!bone.active)
+            continue;
+        bone.ds = totalInPlane > 0 ? std::max(bone.ds / totalInPlane, 1e-3) : 1.0 / setup.activeBones;
+        weights += bone.wx + bone.wt;
+    }
+    setup.totalWeight = weights > 0 ? weights : 1.0;
+
+    // Secondary strokes: a joint may rotate only if nothing locked hangs below it.
+    mBelowLocked.assign(sk.size(), 0);
+    if (!problem.locked.empty()) {
+        for (int j = sk.size() - 1; j >= 0; --j) {
+            const int p = sk.parents[j];
+            if (p >= 0 && (problem.locked[j] || mBelowLocked[j]))
+                mBelowLocked[p] = 1;
+        }
+    }
+    for (int s = 0; s < setup.slotCount; ++s) {
+        const int j = setup.joint[setup.slotNode[s]];
+        setup.slotFree[s] = mBelowLocked[j] ? 0 : 1;
+        setup.freeSlots += setup.slotFree[s];
+    }
+    if (setup.freeSlots == 0 && !setup.moveRoot)
+        return makeError("no bone of this body line is free to move");
+    mWorld.resize(sk.size());
+    return {};
+}
+
+void PoseSolver::computeNodes(const LineSetup &setup, const LineState &state)
+{
+    const int lca = setup.lcaNode;
+    const Vec3 shift = setup.moveRoot ? Vec3(state.u * setup.right + state.v * setup.up) : Vec3::Zero();
+    mPos[lca] = setup.start[lca] + shift;
+    mPhi[lca] = setup.slot[lca] >= 0 ? state.theta[setup.slot[lca]] : 0.0;
+    auto place = [&](int k, int p) {
+        mPos[k] = mPos[p] + rotateAbout(setup.axis, mPhi[p], setup.start[k] - setup.start[p]);
+        mPhi[k] = mPhi[p] + (setup.slot[k] >= 0 ? state.theta[setup.slot[k]] : 0.0);
+    };
+    for (int k = lca - 1; k >= 0; --k)
+        place(k, k + 1);
+    for (int k = lca + 1; k < setup.nodeCount; ++k)
+        place(k, k - 1);
+    // Appendix: x^b(s_ij) interpolates the nodes; P_vp projects it; pixels / stroke length.
+    const int n = mOptions.samplesPerBone;
+    const double inv = 1.0 / setup.scale;
+    for (int i = 0; i < setup.boneCount; ++i) {
+        const LineSetup::Bone &bone = setup.bones[i];
+        if (!bone.active)
+            continue;
+        for (int j = 0; j <= n; ++j) {
+            const double t = double(j) / n;
+            mPix[i][j] = setup.projector.project((1 - t) * mPos[bone.a] + t * mPos[bone.b]) * inv;
+        }
+    }
+}
+
+void PoseSolver::updateWarp(const LineSetup &setup, LineState &state, int iterations)
+{
+    const int n = mOptions.samplesPerBone;
+    for (int i = 0; i < setup.boneCount; ++i) {
+        const LineSetup::Bone &bone = setup.bones[i];
+        if (bone.active)
+            mWarpBones[bone.warp] = WarpBone{std::span<const Vec2>(mPix[i].data(), size_t(n + 1)), bone.ds};
+    }
+    solveCorrespondence(mOptions.correspondence, *setup.curve,
+                        std::span<const WarpBone>(mWarpBones.data(), size_t(setup.activeBones)),
+                        std::span<double>(state.warp.data(), size_t(2 * setup.activeBones)), iterations);
+}
+
+double PoseSolver::accumulate(const LineSetup &setup, const LineState &state, bool withJacobian)
+{
+    const int n = mOptions.samplesPerBone;
+    const int params = setup.slotCount + 2;
+    const double inv = 1.0 / setup.scale;
+    const ArcLengthCurve &curve = *setup.curve;
+    if (withJacobian) {
+        mJtJ.setZero(params, params);
+        mGrad.setZero(params);
+    }
+    std::array<int, kMaxLineParams> cols;                  // parameter index of each local column
+    std::array<Eigen::Matrix<double, 2, kMaxLineParams>, kMaxSub> rows; // d pixel_j / d params (local)
+    double energy = 0;
+    auto addRows = [&](const Eigen::Matrix<double, 2, kMaxLineParams> &J, const Vec2 &r, int ncols) {
+        for (int a = 0; a < ncols; ++a) {
+            mGrad[cols[a]] += J.col(a).dot(r);
+            for (int b = a; b < ncols; ++b) // upper triangle: columns are not sorted
+                mJtJ(std::min(cols[a], cols[b]), std::max(cols[a], cols[b])) += J.col(a).dot(J.col(b));
+        }
+    };
+    for (int i = 0; i < setup.boneCount; ++i) {
+        const LineSetup::Bone &bone = setup.bones[i];
+        if (!bone.active)
+            continue;
+        const double w0 = state.warp[2 * bone.warp], w1 = state.warp[2 * bone.warp + 1];
+        int ncols = 0;
+        if (withJacobian) {
+            // Every slot at or above the bone's pivot moves it (one shared axis: a x (p - pivot)).
+            for (int k = bone.pivot; k >= 0; k = setup.parentNode[k])
+                if (setup.slot[k] >= 0)
+                    cols[ncols++] = setup.slot[k];
+            cols[ncols++] = setup.slotCount;
+            cols[ncols++] = setup.slotCount + 1;
+            for (int j = 0; j <= n; ++j) {
+                const double t = double(j) / n;
+                const Vec3 q = (1 - t) * mPos[bone.a] + t * mPos[bone.b];
+                const Eigen::Matrix<double, 2, 3> P = setup.projector.jacobian(q) * inv;
+                int c = 0;
+                for (int k = bone.pivot; k >= 0; k = setup.parentNode[k])
+                    if (setup.slot[k] >= 0)
+                        rows[j].col(c++) = P * setup.axis.cross(q - mPos[k]);
+                rows[j].col(c++) = P * setup.right;
+                rows[j].col(c++) = P * setup.up;
+            }
+        }
+        // E_i^x (appendix): (n + 1) samples, lambda^x_i / (n + 1).
+        const double cx = std::sqrt(bone.wx / (n + 1));
+        for (int j = 0; j <= n; ++j) {
+            const double w = w0 + double(j) / n * (w1 - w0);
+            const Vec2 r = cx * (mPix[i][j] - curve.position(w) * inv);
+            energy += r.squaredNorm();
+            if (withJacobian)
+                addRows(cx * rows[j], r, ncols);
+        }
+        // E_i^T: unit tangents of the n sub-intervals against the LOA's at the same warped span.
+        if (bone.wt <= 0)
+            continue;
+        const double ct = std::sqrt(bone.wt / n);
+        const double sign = w1 >= w0 ? 1.0 : -1.0;
+        for (int j = 0; j < n; ++j) {
+            const Vec2 T = mPix[i][j + 1] - mPix[i][j];
+            const double len = T.norm();
+            if (len < 1e-9)
+                continue;
+            const Vec2 that = T / len;
+            const Vec2 target = sign * curve.derivative(w0 + (j + 0.5) / n * (w1 - w0)).normalized();
+            const Vec2 r = ct * (that - target);
+            energy += r.squaredNorm();
+            if (withJacobian) {
+                const Eigen::Matrix2d D = ct * (Eigen::Matrix2d::Identity() - that * that.transpose()) / len;
+                addRows(D * (rows[j + 1] - rows[j]), r, ncols);
+            }
+        }
+    }
+    const double norm = 1.0 / setup.totalWeight;
+    if (withJacobian) {
+        mJtJ.topLeftCorner(params, params) = mJtJ.topLeftCorner(params, params).selfadjointView<Eigen::Upper>();
+        mJtJ.topLeftCorner(params, params) *= norm;
+        mGrad.head(params) *= norm;
+    }
+    return energy * norm;
+}
+
+bool PoseSolver::lmStep(const LineSetup &setup, LineState &state, double &energy, double &stepNorm)
+{
+    const int params = setup.slotCount + 2;
+    // Frozen unknowns (locked joints, fixed root) get an identity row: their step is zero.
+    for (int p = 0; p < params; ++p) {
+        const bool free = p < setup.slotCount ? setup.slotFree[p] != 0 : setup.moveRoot;
+        if (free)
+            continue;
+        mJtJ.row(p).head(params).setZero();
+        mJtJ.col(p).head(params).setZero();
+        mJtJ(p, p) = 1;
+        mGrad[p] = 0;
+    }
+    for (int attempt = 0; attempt < 10; ++attempt) {
+        mSystem.topLeftCorner(params, params) = mJtJ.topLeftCorner(params, params);
+        for (int p = 0; p < params; ++p)
+            mSystem(p, p) += state.damping * std::max(mJtJ(p, p), 1e-9);
+        mLdlt.compute(mSystem.topLeftCorner(params, params));
+        mStep.head(params) = -mLdlt.solve(mGrad.head(params));
+        if (!mStep.head(params).allFinite()) {
+            state.damping *= 10;
+            continue;
+        }
+        mTrial = state;
+        for (int s = 0; s < setup.slotCount; ++s)
+            mTrial.theta[s] += mStep[s];
+        mTrial.u += mStep[setup.slotCount];
+        mTrial.v += mStep[setup.slotCount + 1];
+        computeNodes(setup, mTrial);
+        const double trial = accumulate(setup, mTrial, false);
+        // Gain ratio: actual decrease over the decrease the damped quadratic model predicts.
+        const double predicted = -(mGrad.head(params).dot(mStep.head(params)) +
+                                   0.5 * mStep.head(params).dot(mJtJ.topLeftCorner(params, params) * mStep.head(params)));
+        if (std::isfinite(trial) && trial < energy) {
+            state.theta = mTrial.theta;
+            state.u = mTrial.u;
+            state.v = mTrial.v;
+            const double rho = predicted > 0 ? (energy - trial) / predicted : 0.0;
+            // Nielsen's update: shrink the damping a lot after a step the model predicted well.
+            state.damping = std::max(state.damping * std::max(1.0 / 3.0, 1 - std::pow(2 * rho - 1, 3)), 1e-12);
+            stepNorm = mStep.head(params).norm();
+            energy = trial;
+            return true;
+        }
+        state.damping = std::min(state.damping * 4, 1e12);
+    }
+    computeNodes(setup, state);
+    stepNorm = 0;
+    return false;
+}
+
+void PoseSolver::start(const LineSetup &setup, LineState &state)
+{
+    state = LineState{};
+    state.damping = mOptions.initialDamping;
+    double s = 0;
+    for (int i = 0; i < setup.boneCount; ++i) {
+        const LineSetup::Bone &bone = setup.bones[i];
+        if (!bone.active)
+            continue;
+        state.warp[2 * bone.warp] = s;
+        s += bone.ds;
+        state.warp[2 * bone.warp + 1] = std::min(s, 1.0);
+    }
+    computeNodes(setup, state);
+    if (mOptions.useCorrespondence)
+        updateWarp(setup, state, mOptions.correspondence.initialIterations);
+    state.energy = accumulate(setup, state, false);
+    state.started = true;
+}
+
+void PoseSolver::iterate(const LineSetup &setup, LineState &state, int iterations, const IterationCallback &callback)
+{
+    if (!state.started)
+        start(setup, state);
+    const int params = setup.slotCount + 2;
+    for (int it = 0; it < iterations && !state.converged && state.iterations < mOptions.maxIterations; ++it) {
+        computeNodes(setup, state);
+        // Problem (2) between two steps of problem (1), warm-started from the last warp (§3).
+        if (mOptions.useCorrespondence)
+            updateWarp(setup, state, mOptions.correspondence.iterations);
+        double energy = accumulate(setup, state, true);
+        const double before = energy;
+        if (mGrad.head(params).cwiseAbs().maxCoeff() < mOptions.gradientTolerance) {
+            state.energy = energy;
+            state.converged = true;
+            break;
+        }
+        double stepNorm = 0;
+        const bool accepted = lmStep(setup, state, energy, stepNorm);
+        ++state.iterations;
+        state.energy = energy;
+        if (!accepted || (before - energy) < mOptions.functionTolerance * std::max(before, 1e-12) ||
+            stepNorm < mOptions.stepTolerance)
+            state.converged = true;
+        if (callback) {
+            worldTransforms(setup, state, mWorld);
+            if (!callback(IterationInfo{state.iterations, energy, mWorld}))
+                break;
+        }
+    }
+    computeNodes(setup, state);
+}
+
+double PoseSolver::energy(const LineSetup &setup, const LineState &state)
+{
+    computeNodes(setup, state);
+    return accumulate(setup, state, false);
+}
+
+double PoseSolver::warpRegularisation(const LineSetup &setup, const LineState &state)
+{
+    if (!mOptions.useCorrespondence)
+        return 0;
+    computeNodes(setup, state);
+    const int n = mOptions.samplesPerBone;
+    for (int i = 0; i < setup.boneCount; ++i) {
+        const LineSetup::Bone &bone = setup.bones[i];
+        if (bone.active)
+            mWarpBones[bone.warp] = WarpBone{std::span<const Vec2>(mPix[i].data(), size_t(n + 1)), bone.ds};
+    }
+    CorrespondenceOptions regularOnly = mOptions.correspondence;
+    regularOnly.positionWeight = 0;
+    return correspondenceEnergy(regularOnly, *setup.curve,
+                                std::span<const WarpBone>(mWarpBones.data(), size_t(setup.activeBones)),
+                                std::span<const double>(state.warp.data(), size_t(2 * setup.activeBones)));
+}
+
+void PoseSolver::worldTransforms(const LineSetup &setup, const LineState &state, std::span<RigidTransform> out) const
+{
+    const Skeleton &sk = *setup.skeleton;
+    thread_local std::vector<double> phi;
+    jointAngles(setup, state, phi);
+    const Vec3 shift = setup.moveRoot ? Vec3(state.u * setup.right + state.v * setup.up) : Vec3::Zero();
+    for (int j = 0; j < sk.size(); ++j) {
+        const RigidTransform &w = setup.startWorld[j];
+        const int p = sk.parents[j];
+        out[j].rotation = Quat(Eigen::AngleAxisd(phi[j], setup.axis)) * w.rotation;
+        out[j].translation = p < 0 ? Vec3(w.translation + shift)
+                                   : Vec3(out[p].translation + rotateAbout(setup.axis, phi[p], w.translation -
+                                                                                          setup.startWorld[p].translation));
+    }
+}
+
+void PoseSolver::writePose(const LineSetup &setup, const LineState &state, const Pose &startPose, Pose &out) const
+{
+    const Skeleton &sk = *setup.skeleton;
+    std::vector<double> phi;
+    jointAngles(setup, state, phi);
+    out = startPose;
+    out.rotations.resize(sk.size(), Quat::Identity());
+    for (int j = 0; j < sk.size(); ++j) {
+        const int p = sk.parents[j];
+        const double parentPhi = p >= 0 ? phi[p] : 0.0;
+        if (phi[j] == parentPhi)
+            continue; // joints off the line keep their local rotation and ride along
+        // world' = R_a(phi_j) world, so local' = world'_parent^-1 world'_j (rest-relative after).
+        const Quat worldJ = Quat(Eigen::AngleAxisd(phi[j], setup.axis)) * setup.startWorld[j].rotation;
+        const Quat worldP = p >= 0 ? Quat(Eigen::AngleAxisd(parentPhi, setup.axis)) * setup.startWorld[p].rotation
+                                   : Quat::Identity();
+        Quat rel = sk.restRotations[j].conjugate() * (worldP.conjugate() * worldJ);
+        rel.normalize();
+        out.rotations[j] = rel.coeffs().allFinite() ? rel : startPose.rotations[j];
+    }
+    if (setup.moveRoot)
+        out.root = startPose.root + state.u * setup.right + state.v * setup.up;
+}
+
+Expected<LineSummary> PoseSolver::solve(const LineProblem &problem, Pose &out, const IterationCallback &callback)
+{
+    LineSetup setup;
+    if (Status s = prepare(problem, setup); !s)
+        return s.error();
+    LineState state;
+    start(setup, state);
+    LineSummary summary;
+    summary.initialEnergy = state.energy;
+    iterate(setup, state, mOptions.maxIterations, callback);
+    summary.finalEnergy = state.energy;
+    summary.iterations = state.iterations;
+    summary.converged = state.converged;
+    Pose startPose;
+    startPose.root = problem.startRoot;
+    startPose.rotations.resize(problem.skeleton->size());
+    // Recover the starting local rotations from the world transforms given.
+    const Skeleton &sk = *problem.skeleton;
+    for (int j = 0; j < sk.size(); ++j) {
+        const int p = sk.parents[j];
+        const Quat parent = p >= 0 ? problem.startWorld[p].rotation : Quat::Identity();
+        startPose.rotations[j] = (sk.restRotations[j].conjugate() * (parent.conjugate() * problem.startWorld[j].rotation)).normalized();
+    }
+    writePose(setup, state, startPose, out);
+    return summary;
+}
+
+} // namespace linea

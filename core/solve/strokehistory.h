@@ -1,0 +1,34 @@
+#pragma once
+// solve/: the line-of-action solver: correspondence (§3), pose problem (1), body-line choice (§4)
+// and the replay of a keyframe's stroke history.
+
+#include "project/project.h"
+#include "solve/bodylinechoice.h"
+
+#include <functional>
+
+namespace linea {
+
+/** Progress of a replay: one call per solver iteration, and one when a stroke is done. */
+struct SolveProgress {
+    int keyframe = 0;  ///< index in project.keyframes
+    int frame = 0;
+    int stroke = 0;    ///< index in the keyframe's strokes
+    int iteration = 0; ///< solver iteration (1-based); 0 on the "stroke done" call
+    double energy = 0; ///< energy (1) after that iteration, or the stroke's final energy
+    const StrokeSolveSummary *done = nullptr; ///< set on the "stroke done" call
+};
+using ProgressFn = std::function<void(const SolveProgress &)>;
+
+/**
+ * Replays every keyframe's stroke history in order. The first stroke of a keyframe starts from
+ * its base_pose when it has one, else from the previous keyframe's final pose, else from rest;
+ * each later stroke starts from the pose the previous one left. Writes every stroke's `result`,
+ * and each keyframe's base_pose (when missing) and pose. A keyframe without strokes keeps its
+ * pose, or gets its starting pose. Errors name the keyframe and stroke ("keyframes[1].strokes[0]:
+ * stroke has 1 point; draw a longer line"); the project is then partly updated.
+ */
+Status solveKeyframes(Project &project, const Character &character, const SolveOptions &options = {},
+                      const ProgressFn &progress = {});
+
+} // namespace linea

@@ -1,0 +1,152 @@
+#include "solve/bodylinechoice.h"
+#include "solvetestutil.h"
+
+#include <catch2/catch.hpp>
+
+using namespace linea;
+using namespace linea::test;
+
+namespace {
+
+// A C-curve of the head-to-left-foot line, made of view-plane rotations.
+Pose bentPose(const Skeleton &sk, const Vec3 &axis, double k = 1)
+{
+    return viewPlanePose(sk, axis,
+                         {{"Hips", 0.10 * k}, {"Spine", 0.15 * k}, {"Spine1", 0.15 * k}, {"Neck", 0.10 * k},
+                          {"Head", 0.05 * k}, {"LeftUpLeg", -0.20 * k}, {"LeftLeg", 0.25 * k}, {"LeftFoot", -0.1 * k}},
+                         Vec3(0.1, 0.05, 0));
+}
+
+struct Run {
+    StrokeSolveSummary summary;
+    Pose pose;
+    double jointError = 0; ///< mean px against the generating pose
+    double lineLength = 0; ///< px, of the generating line
+};
+
+Run solveThrough(const Character &ch, const Pose &target, const std::string &lineId, const Camera &cam,
+                 const StrokeStyle &style, const std::string &request)
+{
+    const Viewport vp = testViewport();
+    const BodyLine *line = ch.findBodyLine(lineId);
+    REQUIRE(line);
+    const auto targetPx = projectJoints(ch.skeleton, target, line->joints, cam, vp);
+    StrokeSolver solver;
+    Run run;
+    auto s = solver.solve(ch, makeStroke(drawThrough(targetPx, style), cam, vp, request), Pose::rest(ch.skeleton),
+                          "", run.pose);
+    REQUIRE(s.ok());
+    run.summary = *s;
+    run.jointError = meanPixelError(projectJoints(ch.skeleton, run.pose, line->joints, cam, vp), targetPx);
+    run.lineLength = polylineLength(targetPx);
+    return run;
+}
+
+} // namespace
+
+TEST_CASE("a stroke through a bent head-to-foot line is matched from rest")
+{
+    const Character ch = makeMannequin();
+    const Camera cam = frontCamera();
+    const Pose target = bentPose(ch.skeleton, viewingPlaneAxis(cam));
+    const Run run = solveThrough(ch, target, "head-left_foot", cam, {}, "head-left_foot");
+    CHECK(run.summary.result.bodyLine == "head-left_foot");
+    CHECK_FALSE(run.summary.result.reversed);
+    INFO("error " << run.jointError << " px over " << run.lineLength << " px");
+    CHECK(run.jointError < 0.02 * run.lineLength);
+    CHECK(allUnit(run.pose));
+}
+
+TEST_CASE("a stroke drawn foot to head is solved as reversed with the same accuracy")
+{
+    const Character ch = makeMannequin();
+    const Camera cam = frontCamera();
+    const Pose target = bentPose(ch.skeleton, viewingPlaneAxis(cam));
+    StrokeStyle style;
+    style.reversed = true;
+    const Run run = solveThrough(ch, target, "head-left_foot", cam, style, "head-left_foot");
+    CHECK(run.summary.result.reversed);
+    CHECK(run.jointError < 0.02 * run.lineLength);
+}
+
+TEST_CASE("noisy strokes from an oblique camera still match the generating pose")
+{
+    const Character ch = makeMannequin();
+    const Camera cam = lookAt({1.5, 0.9, 3.9}, {0, 0.9, 0});
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+        const Pose target = bentPose(ch.skeleton, viewingPlaneAxis(cam), seed % 2 ? 1.0 : -0.8);
+        StrokeStyle style;
+        style.noisePx = 1.5;
+        style.seed = seed;
+        style.reversed = seed % 3 == 0;
+        const Run run = solveThrough(ch, target, "head-left_foot", cam, style, "head-left_foot");
+        INFO("seed " << seed << " error " << run.jointError << " px over " << run.lineLength);
+        CHECK(run.summary.result.reversed == style.reversed);
+        CHECK(run.jointError < 0.03 * run.lineLength);
+        CHECK(allUnit(run.pose));
+    }
+}
+
+TEST_CASE("strokes scaled by 15 percent are followed as closely as rigid bones allow")
+{
+    const Character ch = makeMannequin();
+    const Camera cam = frontCamera();
+    const Viewport vp = testViewport();
+    const Pose target = bentPose(ch.skeleton, viewingPlaneAxis(cam));
+    for (double scale : {0.85, 1.15}) {
+        StrokeStyle style;
+        style.scale = scale;
+        const Run run = solveThrough(ch, target, "head-left_foot", cam, style, "head-left_foot");
+        const BodyLine *line = ch.findBodyLine("head-left_foot");
+        const auto stroke = drawThrough(projectJoints(ch.skeleton, target, line->joints, cam, vp), style);
+        const double dist = meanDistanceToStroke(projectJoints(ch.skeleton, run.pose, line->joints, cam, vp), stroke);
+        INFO("scale " << scale << " distance to stroke " << dist);
+        CHECK(dist < 0.03 * run.lineLength);
+        // The shape survives: within a scale-sized error of the generating pose.
+        CHECK(run.jointError < 0.09 * run.lineLength);
+    }
+}
+
+TEST_CASE("wild strokes never give a NaN or a non-unit quaternion")
+{
+    const Character ch = makeMannequin();
+    const Camera cam = frontCamera();
+    const Viewport vp = testViewport();
+    StrokeSolver solver;
+    std::vector<std::vector<Vec2>> strokes;
+    std::vector<Vec2> loop, zigzag, huge;
+    for (int i = 0; i < 400; ++i) {
+        const double t = i / 400.0 * 4 * M_PI;
+        loop.push_back({640 + 150 * std::cos(t), 360 + 150 * std::sin(t)});
+        zigzag.push_back({300 + 2 * i, 360 + (i % 2 ? 200 : -200)});
+    }
+    for (int i = 0; i < 100000; ++i)
+        huge.push_back({640 + 300 * std::sin(i * 0.001), 100 + i * 0.005});
+    strokes = {loop, zigzag, huge, {{0, 0}, {1280, 720}}, {{-5000, 300}, {9000, 310}}};
+    for (const auto &pts : strokes) {
+        for (const char *line : {"auto", "left_hand-right_foot"}) {
+            Pose out;
+            const auto r = solver.solve(ch, makeStroke(pts, cam, vp, line), Pose::rest(ch.skeleton), "", out);
+            REQUIRE(r.ok());
+            CHECK(std::isfinite(r->result.energy));
+            CHECK(allUnit(out));
+        }
+    }
+}
+
+TEST_CASE("a stroke with one point or a bad camera is an error, not a pose")
+{
+    const Character ch = makeMannequin();
+    StrokeSolver solver;
+    Pose out;
+    auto r = solver.solve(ch, makeStroke({{3, 3}}, frontCamera(), testViewport()), Pose::rest(ch.skeleton), "", out);
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.message() == "stroke has 1 point; draw a longer line");
+    Camera bad = frontCamera();
+    bad.target = bad.eye;
+    r = solver.solve(ch, makeStroke({{3, 3}, {300, 300}}, bad, testViewport()), Pose::rest(ch.skeleton), "", out);
+    CHECK_FALSE(r.ok());
+    r = solver.solve(ch, makeStroke({{3, 3}, {300, 300}}, frontCamera(), testViewport(), "tail-ear"),
+                     Pose::rest(ch.skeleton), "", out);
+    CHECK_FALSE(r.ok());
+}
