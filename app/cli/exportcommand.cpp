@@ -1,4 +1,4 @@
-// linea-cli export: samples a project's sequence and writes it as BVH (FBX and glTF: later).
+// linea-cli export: samples a project's sequence and writes it as BVH, binary FBX or glTF (.glb).
 #include "cli/args.h"
 #include "cli/commands.h"
 
@@ -6,6 +6,8 @@
 #include "anim/sampler.h"
 #include "character/character.h"
 #include "io/bvhwriter.h"
+#include "io/fbxwriter.h"
+#include "io/gltfwriter.h"
 #include "project/projectio.h"
 #include "solve/strokehistory.h"
 
@@ -20,10 +22,11 @@ namespace linea::cli {
 
 namespace {
 
-const char *kUsage = R"(usage: linea-cli export IN.linea -o OUT.bvh [--fps N] [--range A:B]
+const char *kUsage = R"(usage: linea-cli export IN.linea -o OUT.bvh|OUT.fbx|OUT.glb [--fps N] [--range A:B]
 
 Samples every frame of the sequence and writes it for Maya, Blender and MotionBuilder.
-  -o, --output FILE  the file to write; its extension picks the format (.bvh)
+  -o, --output FILE  the file to write; its extension picks the format: .bvh,
+                     .fbx (binary FBX 7.4) or .glb (binary glTF 2.0)
   --fps N            frames per second of the file (default: the project's); other rates
                      resample the sequence in time
   --range A:B        project frames A to B, inclusive (default 0:length-1)
@@ -104,6 +107,37 @@ Status solveMissingPoses(Project &project, const Character &character)
     return {};
 }
 
+Status exportBvh(const std::filesystem::path &outPath, const Character &character, int frameCount,
+                 const BvhFrameSource &sample, double fps, bool tty)
+{
+    BvhWriteOptions options;
+    options.fps = fps;
+    options.progress = [tty](int done, int total) {
+        if (tty)
+            std::cerr << "\rexporting frame " << done << " of " << total << (done == total ? "\n" : "")
+                      << std::flush;
+        return true;
+    };
+    return writeBvhFile(outPath, character.skeleton, frameCount, sample, options);
+}
+
+/** FBX and glTF take every frame's pose up front. */
+Status exportSampled(const std::filesystem::path &outPath, const std::string &ext, const Character &character,
+                     int frameCount, const BvhFrameSource &sample, double fps, bool tty)
+{
+    std::vector<Pose> frames(static_cast<size_t>(frameCount), Pose::rest(character.skeleton));
+    for (int i = 0; i < frameCount; ++i)
+        sample(i, frames[i]);
+    const FbxExportInput input{&character, frames, fps, 0, "Take 001"};
+    const ExportProgressFn progress = [tty](double fraction) {
+        if (tty)
+            std::cerr << "\rexporting " << static_cast<int>(fraction * 100) << "%" << (fraction >= 1 ? "\n" : "")
+                      << std::flush;
+        return true;
+    };
+    return ext == ".fbx" ? writeFbx(input, outPath, progress) : writeGlb(input, outPath, progress);
+}
+
 } // namespace
 
 int runExport(const std::vector<std::string> &argv)
@@ -122,10 +156,10 @@ int runExport(const std::vector<std::string> &argv)
         return badInput("export needs an output file: -o OUT.bvh");
     const std::filesystem::path outPath = *output;
     const std::string ext = lowerExtension(outPath);
-    if (ext == ".fbx" || ext == ".glb" || ext == ".gltf")
-        return badInput("export to " + ext.substr(1) + " is not available yet; use .bvh");
-    if (ext != ".bvh")
-        return badInput("cannot tell the format of " + outPath.string() + "; use a .bvh file name");
+    if (ext == ".gltf")
+        return badInput("text glTF is not written; use a .glb file name for binary glTF");
+    if (ext != ".bvh" && ext != ".fbx" && ext != ".glb")
+        return badInput("cannot tell the format of " + outPath.string() + "; use a .bvh, .fbx or .glb file name");
 
     const std::filesystem::path inPath = args.positionals()[0];
     auto project = loadProject(inPath);
@@ -156,22 +190,16 @@ int runExport(const std::vector<std::string> &argv)
         return badInput("that is " + std::to_string(frameCount) + " frames; export at most " +
                         std::to_string(kMaxExportFrames) + " at a time (use --range or a lower --fps)");
     const bool tty = ::isatty(STDERR_FILENO) == 1;
-    BvhWriteOptions options;
-    options.fps = *outFps;
-    options.progress = [tty](int done, int total) {
-        if (tty)
-            std::cerr << "\rexporting frame " << done << " of " << total << (done == total ? "\n" : "")
-                      << std::flush;
-        return true;
-    };
     SamplingJob job{&*sequence, 0.0, nullptr};
     const auto sample = [&](int i, Pose &out) {
         job.frame = range->first + i * step;
         job.output = &out;
         job.run();
     };
-    if (Status s = writeBvhFile(outPath, character->skeleton, frameCount, sample, options); !s)
-        return badInput(s.message());
+    const Status written = ext == ".bvh" ? exportBvh(outPath, *character, frameCount, sample, *outFps, tty)
+                                         : exportSampled(outPath, ext, *character, frameCount, sample, *outFps, tty);
+    if (!written)
+        return badInput(written.message());
     if (missing > 0)
         std::cerr << "warning: " << missing << " keyframe(s) have no pose and no strokes; exported at rest\n";
     std::cout << "wrote " << outPath.string() << ": " << frameCount << " frames at " << *outFps << " fps\n";

@@ -1,6 +1,8 @@
 // Character loading by spec, and the derived data every character carries (extremities, lines, height).
 #include "character/character.h"
 
+#include "character/bonemesh.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -52,6 +54,8 @@ Status finishCharacter(Character &character, const std::map<std::string, std::st
     if (character.bodyLines.empty())
         return makeError(character.spec + ": the skeleton has no bones to pose (a single joint)");
     character.height = restHeight(character);
+    if (character.meshes.empty()) // a BVH rig: give it a visible, exportable surface
+        character.meshes.push_back(boneDisplayMesh(skeleton, character.height));
     return {};
 }
 

@@ -181,10 +181,8 @@ TEST_CASE("linea-cli export rejects bad input with one error line and writes no 
                   "--range needs two frames");
     checkBadInput(runCli({"export", in.string(), "-o", out.string(), "--fps", "0"}), "--fps must be");
     checkBadInput(runCli({"export", in.string(), "-o", out.string(), "--fps", "24fps"}), "--fps must be");
-    checkBadInput(runCli({"export", in.string(), "-o", (dir.path / "out.fbx").string()}),
-                  "fbx is not available yet");
-    checkBadInput(runCli({"export", in.string(), "-o", (dir.path / "out.glb").string()}),
-                  "glb is not available yet");
+    checkBadInput(runCli({"export", in.string(), "-o", (dir.path / "out.gltf").string()}),
+                  "use a .glb file name");
     checkBadInput(runCli({"export", in.string(), "-o", (dir.path / "out.txt").string()}),
                   "cannot tell the format");
     checkBadInput(runCli({"export", in.string(), "-o", (dir.path / "no/such/dir/out.bvh").string()}),

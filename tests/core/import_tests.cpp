@@ -64,7 +64,11 @@ TEST_CASE("01_01.bvh imports with its rest pose at the OFFSET sums")
     REQUIRE(c.ok());
     const Skeleton &s = c->skeleton;
     CHECK(s.names[0] == "Hips");
-    CHECK(c->meshes.empty()); // no stick-figure mesh from Assimp
+    // Not Assimp's stick figure: our bone stand-in, one spindle a bone, each rigid on its parent.
+    REQUIRE(c->meshes.size() == 1);
+    CHECK(c->meshes[0].name == "Bones");
+    for (const auto &w : c->meshes[0].weights)
+        CHECK(w[0] == 1.0f);
     const auto expected = bvhOffsetSums(path);
     REQUIRE(expected.size() == 38);
     CHECK(s.size() == 38);
