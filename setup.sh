@@ -46,7 +46,6 @@ run_tests() {
 
 run_app() {
   local args=("$@")
-  [ ${#args[@]} -eq 0 ] && [ -f resources/examples/jump.linea ] && args=(--play resources/examples/jump.linea)
   if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
     exec "$BUILD_DIR/app/linea" "${args[@]}"
   fi

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,10 @@ inline ToolRun runTool(const std::vector<std::string> &argv)
             q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
         cmd += q + "' ";
     }
+    // ctest runs test processes in parallel: the log name must be unique across processes.
+    static int counter = 0;
     const auto out = std::filesystem::temp_directory_path() /
-                     ("linea_tool_" + std::to_string(std::rand()) + std::to_string(argv.size()) + ".log");
+                     ("linea_tool_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".log");
     cmd += "> '" + out.string() + "' 2>&1 </dev/null";
     const int status = std::system(cmd.c_str());
     ToolRun run;
