@@ -1,9 +1,10 @@
-// linea-cli bench, animation section: pose sampling and BVH export speed (medians).
+// linea-cli bench, animation section: pose sampling and BVH / FBX export speed (medians).
 #include "cli/bench.h"
 
 #include "anim/sampler.h"
 #include "character/character.h"
 #include "io/bvhwriter.h"
+#include "io/fbxwriter.h"
 
 #include <algorithm>
 #include <chrono>
@@ -45,6 +46,29 @@ AnimationTrack benchTrack(const Skeleton &skeleton, double length)
 double elapsedMs(Clock::time_point start)
 {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/** fbx_export_ms_10k: sample 10,000 frames and write them, with the skinned mesh, as binary FBX. */
+void benchFbxExport(const Character &character, const BvhFrameSource &source, int frames, int runs,
+                    nlohmann::ordered_json &out)
+{
+    const auto path =
+        std::filesystem::temp_directory_path() / ("linea_bench_" + std::to_string(::getpid()) + ".fbx");
+    std::vector<Pose> poses(frames, Pose::rest(character.skeleton));
+    std::vector<double> ms;
+    for (int r = 0; r < runs; ++r) {
+        const auto start = Clock::now();
+        for (int i = 0; i < frames; ++i)
+            source(i, poses[i]);
+        const Status status = writeFbx({&character, poses, 24}, path);
+        ms.push_back(elapsedMs(start));
+        if (!status)
+            break;
+    }
+    std::error_code ec;
+    out["fbx_export_bytes_10k"] = std::filesystem::file_size(path, ec);
+    std::filesystem::remove(path, ec);
+    out["fbx_export_ms_10k"] = median(ms);
 }
 
 } // namespace
@@ -102,6 +126,7 @@ void benchAnimation(const BenchOptions &options, nlohmann::ordered_json &out)
     out["bvh_export_bytes_10k"] = std::filesystem::file_size(path, ec);
     std::filesystem::remove(path, ec);
     out["bvh_export_ms_10k"] = median(ms);
+    benchFbxExport(mannequin, source, frames, runs, out);
 }
 
 } // namespace linea::cli
