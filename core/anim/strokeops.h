@@ -1,0 +1,51 @@
+#pragma once
+// anim/: keyframes, sampling a pose at any time, and converting the poses a project stores.
+
+#include "project/project.h"
+#include "solve/bodylinechoice.h"
+
+namespace linea {
+
+/**
+ * Stroke-level edits of a keyframe, for the app's undo commands (keyframeops.h has the
+ * keyframe-level ones). Each either succeeds or fails with an Error and changes nothing.
+ * Strokes are solved with the caller's StrokeSolver so its workspaces are reused.
+ */
+
+/**
+ * Where the keyframe at `index` starts: its base_pose, else the previous keyframe's final pose,
+ * else rest (the stroke-history rule of the solver, docs/solver.md).
+ */
+Pose keyframeStartPose(const Project &project, const Skeleton &skeleton, int index);
+/** The keyframe's final pose: its pose, else where it starts. */
+Pose keyframeFinalPose(const Project &project, const Skeleton &skeleton, int index);
+
+/**
+ * Appends a stroke to the keyframe at `frame` and solves it from the keyframe's current pose, so
+ * redrawing a stroke refines the pose. The first stroke also records base_pose, so later edits of
+ * earlier keyframes never move this one. Writes the stroke's result and the keyframe's pose.
+ */
+Expected<StrokeSolveSummary> appendStroke(Project &project, const Character &character, int frame, Stroke stroke,
+                                          StrokeSolver &solver, const IterationCallback &callback = {});
+
+/**
+ * Removes the keyframe's last stroke and replays the others from its base_pose: the pose goes
+ * back to what the remaining strokes give. Returns the removed stroke (what undo appends again).
+ */
+Expected<Stroke> removeLastStroke(Project &project, const Character &character, int frame, StrokeSolver &solver);
+
+/**
+ * Replays the strokes of the keyframe at `index` from its start pose, writing results and pose.
+ * Fails, changing nothing, when a stroke no longer solves.
+ */
+Status replayKeyframe(Project &project, const Character &character, int index, StrokeSolver &solver);
+
+/**
+ * Poses another character with the same strokes: sets project.character to `spec`, forgets the
+ * old rig's base poses, poses, results and humanoid override, and re-solves every keyframe in order. Keyframes
+ * without strokes keep their stored pose (joints are matched by name). Changes nothing on error.
+ */
+Status changeCharacter(Project &project, const Character &character, const std::string &spec,
+                       const SolveOptions &options = {});
+
+} // namespace linea
