@@ -87,6 +87,7 @@ void benchSolver(const BenchOptions &options, nlohmann::ordered_json &out)
     const Pose rest = Pose::rest(ch.skeleton);
     Pose pose;
     std::vector<double> fixedMs, autoMs, fitUs, iterations;
+    int autoMatches = 0; // auto solves that chose the generating line (many are ambiguous in view)
     const int repeats = options.quick ? 1 : 3;
     for (BenchCase &c : cases) {
         const auto prepared = prepareStroke(c.stroke.points);
@@ -108,7 +109,11 @@ void benchSolver(const BenchOptions &options, nlohmann::ordered_json &out)
         c.stroke.bodyLine = "auto";
         best = 1e300;
         for (int r = 0; r < repeats; ++r)
-            best = std::min(best, timeMs([&] { (void)solver.solve(ch, c.stroke, rest, "", pose); }));
+            best = std::min(best, timeMs([&] {
+                auto s = solver.solve(ch, c.stroke, rest, "", pose);
+                if (s && r == 0 && s->result.bodyLine == c.line)
+                    ++autoMatches;
+            }));
         autoMs.push_back(best);
     }
     out["solve_fixed_ms"] = median(fixedMs);
@@ -116,6 +121,7 @@ void benchSolver(const BenchOptions &options, nlohmann::ordered_json &out)
     out["fit_us"] = median(fitUs);
     out["iterations_median"] = median(iterations);
     out["cases"] = static_cast<int>(fixedMs.size());
+    out["auto_generating_line_fraction"] = fixedMs.empty() ? 0.0 : double(autoMatches) / double(fixedMs.size());
 }
 
 } // namespace linea::cli

@@ -19,7 +19,7 @@ struct SolveOptions {
     StrokePrepOptions prep;
     HermiteFitOptions fit;
     PoseSolverOptions solver;
-    int coarseIterations = 4;     ///< §4 choice: iterations run on every candidate first
+    int coarseIterations = 3;     ///< §4 choice: iterations run on every candidate first
     int refineCount = 2;          ///< then the best few are converged
     double choiceMargin = 0.10;   ///< energies within (1 + margin) x best count as similar (§4)
     double pruneRatio = 2.5;      ///< drop lines whose in-plane length differs from the stroke's by more

@@ -172,31 +172,34 @@ double solveCorrespondence(const CorrespondenceOptions &options, const ArcLength
 {
     const int m = std::min(static_cast<int>(bones.size()), kMaxBones);
     const int size = 2 * m;
-    Tridiagonal normal;
+    // The trial's normal equations are built while it is evaluated: an accepted trial needs no
+    // second evaluation (the curve look-ups dominate the cost).
+    std::array<Tridiagonal, 2> normals;
+    int current = 0;
     std::array<double, kMaxUnknowns> step{}, trial{};
-    double energy = evaluate(options, curve, bones, warp, &normal);
+    double energy = evaluate(options, curve, bones, warp, &normals[current]);
     double mu = 1e-4;
     for (int it = 0; it < iterations; ++it) {
         bool accepted = false;
         for (int attempt = 0; attempt < 6 && !accepted; ++attempt) {
-            solveTridiagonal(normal, size, mu, step);
+            solveTridiagonal(normals[current], size, mu, step);
             for (int i = 0; i < size; ++i)
                 trial[i] = std::clamp(warp[i] + step[i], 0.0, 1.0);
             makeMonotone(std::span<double>(trial.data(), size));
-            const double e = evaluate(options, curve, bones, std::span<const double>(trial.data(), size), nullptr);
+            Tridiagonal *next = it + 1 < iterations ? &normals[1 - current] : nullptr;
+            const double e = evaluate(options, curve, bones, std::span<const double>(trial.data(), size), next);
             if (std::isfinite(e) && e <= energy) {
                 std::copy_n(trial.begin(), size, warp.begin());
                 energy = e;
                 mu = std::max(mu * 0.3, 1e-8);
                 accepted = true;
+                current = 1 - current;
             } else {
                 mu *= 10;
             }
         }
         if (!accepted)
             break;
-        if (it + 1 < iterations)
-            energy = evaluate(options, curve, bones, warp, &normal);
     }
     return energy;
 }

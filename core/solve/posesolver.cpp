@@ -114,11 +114,15 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
         const int child = bone.pivot == k ? setup.joint[k + 1] : setup.joint[k];
         const bool principal = !problem.principal.empty() && problem.principal[child];
         const double f = principal ? o.principalFactor : 1.0;
+        // Offsets such as the pelvis (hip to thigh) or the clavicles lie across the LOA: their
+        // tangent target is wrong, and fighting it slides the whole body along the stroke (§2:
+        // the principal bones carry the shape). Humanoids only; other rigs have no principal mask.
+        const double ft = principal ? o.principalFactor : problem.principal.empty() ? 1.0 : o.nonPrincipalTangentFactor;
         // A bone seen end-on has a meaningless screen tangent, and no rotation about a can change
         // its in-plane length: weigh its tangent by its in-plane fraction squared.
         const double rho = inPlane / len;
         bone.wx = o.positionWeight * f;
-        bone.wt = rho < 0.05 ? 0.0 : o.tangentWeight * f * rho * rho;
+        bone.wt = rho < 0.05 ? 0.0 : o.tangentWeight * ft * rho * rho;
         bone.ds = inPlane;
         totalInPlane += inPlane;
         bone.warp = setup.activeBones++;
@@ -214,7 +218,10 @@ double PoseSolver::accumulate(const LineSetup &setup, const LineState &state, bo
     std::array<int, kMaxLineParams> cols;                  // parameter index of each local column
     std::array<Eigen::Matrix<double, 2, kMaxLineParams>, kMaxSub> rows; // d pixel_j / d params (local)
     double energy = 0;
-    auto addRows = [&](const Eigen::Matrix<double, 2, kMaxLineParams> &J, const Vec2 &r, int ncols) {
+    // Only the first ncols columns are used: products over the full 2 x kMaxLineParams block
+    // would multiply ~60 zero columns for every sample.
+    Eigen::Matrix<double, 2, kMaxLineParams> J;
+    auto addRows = [&](const Vec2 &r, int ncols) {
         for (int a = 0; a < ncols; ++a) {
             mGrad[cols[a]] += J.col(a).dot(r);
             for (int b = a; b < ncols; ++b) // upper triangle: columns are not sorted
@@ -252,8 +259,10 @@ double PoseSolver::accumulate(const LineSetup &setup, const LineState &state, bo
             const double w = w0 + double(j) / n * (w1 - w0);
             const Vec2 r = cx * (mPix[i][j] - curve.position(w) * inv);
             energy += r.squaredNorm();
-            if (withJacobian)
-                addRows(cx * rows[j], r, ncols);
+            if (withJacobian) {
+                J.leftCols(ncols) = cx * rows[j].leftCols(ncols);
+                addRows(r, ncols);
+            }
         }
         // E_i^T: unit tangents of the n sub-intervals against the LOA's at the same warped span.
         if (bone.wt <= 0)
@@ -271,7 +280,8 @@ double PoseSolver::accumulate(const LineSetup &setup, const LineState &state, bo
             energy += r.squaredNorm();
             if (withJacobian) {
                 const Eigen::Matrix2d D = ct * (Eigen::Matrix2d::Identity() - that * that.transpose()) / len;
-                addRows(D * (rows[j + 1] - rows[j]), r, ncols);
+                J.leftCols(ncols) = D * (rows[j + 1].leftCols(ncols) - rows[j].leftCols(ncols));
+                addRows(r, ncols);
             }
         }
     }

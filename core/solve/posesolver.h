@@ -23,10 +23,13 @@ namespace linea {
  * between body lines with different numbers of bones.
  */
 struct PoseSolverOptions {
-    int samplesPerBone = 4;           ///< n of the appendix (n + 1 samples a bone), 1..8
-    double positionWeight = 1.0;      ///< lambda^x
-    double tangentWeight = 4.0;       ///< lambda^T: larger, "tangents should prevail over positions" (§2)
-    double principalFactor = 2.5;     ///< lower legs, spine, head, forearms (§2, "principal bones")
+    int samplesPerBone = 4;       ///< n of the appendix (n + 1 samples a bone), 1..8
+    double positionWeight = 1.0;  ///< lambda^x
+    double tangentWeight = 4.0;   ///< lambda^T: larger, "tangents should prevail over positions" (§2)
+    double principalFactor = 2.5; ///< lower legs, spine, head, forearms (§2, "principal bones")
+    /// Tangent weight of the non-principal bones (pelvis, clavicles, feet) on a rig that has
+    /// principal bones; 0: they lie across the LOA and their tangents slide the line (solver.md).
+    double nonPrincipalTangentFactor = 0;
     int maxIterations = 60;           ///< Levenberg-Marquardt iterations (each one also updates the warp)
     double functionTolerance = 1e-6;  ///< stop when an accepted step lowers the energy by less (relative)
     double gradientTolerance = 1e-10; ///< stop when max |gradient| falls below

@@ -1,4 +1,6 @@
+#include "anim/posedata.h"
 #include "solve/bodylinechoice.h"
+#include "solve/strokehistory.h"
 #include "solvetestutil.h"
 
 #include <catch2/catch.hpp>
@@ -149,4 +151,99 @@ TEST_CASE("a stroke with one point or a bad camera is an error, not a pose")
     r = solver.solve(ch, makeStroke({{3, 3}, {300, 300}}, frontCamera(), testViewport(), "tail-ear"),
                      Pose::rest(ch.skeleton), "", out);
     CHECK_FALSE(r.ok());
+}
+
+namespace {
+
+double poseDistance(const Pose &a, const Pose &b)
+{
+    double d = (a.root - b.root).norm();
+    for (size_t j = 0; j < a.rotations.size(); ++j)
+        d = std::max(d, a.rotations[j].angularDistance(b.rotations[j]));
+    return d;
+}
+
+Stroke strokeThrough(const Character &ch, const Pose &target, const char *line, const char *request,
+                     StrokeKind kind = StrokeKind::LineOfAction)
+{
+    const Camera cam = frontCamera();
+    const auto px = projectJoints(ch.skeleton, target, ch.findBodyLine(line)->joints, cam, testViewport());
+    return makeStroke(drawThrough(px, {}), cam, testViewport(), request, kind);
+}
+
+} // namespace
+
+TEST_CASE("solveKeyframes replays strokes in order and starts each keyframe from the previous one")
+{
+    const Character ch = makeMannequin();
+    const Skeleton &sk = ch.skeleton;
+    const Vec3 axis = viewingPlaneAxis(frontCamera());
+    const Pose bend = bentPose(sk, axis);
+    const Pose arms = viewPlanePose(sk, axis, {{"LeftArm", 0.9}, {"RightArm", -0.9}, {"LeftForeArm", 0.3}});
+    const Pose lean = bentPose(sk, axis, -0.6);
+    Project project;
+    Keyframe k0, k1;
+    k0.frame = 0;
+    k0.strokes = {strokeThrough(ch, bend, "head-left_foot", "head-left_foot"),
+                  strokeThrough(ch, arms, "left_hand-right_hand", "left_hand-right_hand", StrokeKind::Secondary)};
+    k1.frame = 12;
+    k1.strokes = {strokeThrough(ch, lean, "head-left_foot", "head-left_foot")};
+    project.keyframes = {k0, k1};
+    REQUIRE(solveKeyframes(project, ch).ok());
+
+    // The same strokes solved by hand, in history order, each from the previous result.
+    StrokeSolver solver;
+    Pose first, second, third;
+    REQUIRE(solver.solve(ch, k0.strokes[0], Pose::rest(sk), "", first).ok());
+    REQUIRE(solver.solve(ch, k0.strokes[1], first, "head-left_foot", second).ok());
+    REQUIRE(solver.solve(ch, k1.strokes[0], second, "", third).ok());
+
+    const Keyframe &r0 = project.keyframes[0], &r1 = project.keyframes[1];
+    REQUIRE(r0.basePose);
+    REQUIRE(r0.pose);
+    REQUIRE(r1.basePose);
+    REQUIRE(r1.pose);
+    CHECK(poseDistance(toPose(sk, *r0.basePose), Pose::rest(sk)) < 1e-9);
+    CHECK(poseDistance(toPose(sk, *r0.pose), second) < 1e-9);
+    CHECK(poseDistance(toPose(sk, *r1.basePose), second) < 1e-9); // the previous keyframe's final pose
+    CHECK(poseDistance(toPose(sk, *r1.pose), third) < 1e-9);
+    // Each stroke's result is written; the secondary line stayed off the spine.
+    REQUIRE(r0.strokes[0].result);
+    REQUIRE(r0.strokes[1].result);
+    CHECK(r0.strokes[0].result->bodyLine == "head-left_foot");
+    CHECK(r0.strokes[1].result->bodyLine == "left_hand-right_hand");
+    CHECK(r1.strokes[0].result->bodyLine == "head-left_foot");
+
+    // Order matters: the arms stroke first, then the line of action, is a different pose.
+    Pose armsFirst, thenLine;
+    Stroke armsAsPrimary = k0.strokes[1];
+    armsAsPrimary.kind = StrokeKind::LineOfAction;
+    REQUIRE(solver.solve(ch, armsAsPrimary, Pose::rest(sk), "", armsFirst).ok());
+    REQUIRE(solver.solve(ch, k0.strokes[0], armsFirst, "", thenLine).ok());
+    CHECK(poseDistance(thenLine, second) > 1e-3);
+}
+
+TEST_CASE("solveKeyframes starts from a stored base_pose instead of the previous keyframe")
+{
+    const Character ch = makeMannequin();
+    const Skeleton &sk = ch.skeleton;
+    const Vec3 axis = viewingPlaneAxis(frontCamera());
+    const Pose base = viewPlanePose(sk, axis, {{"RightArm", -1.0}}, Vec3(0.2, 0, 0));
+    Project project;
+    Keyframe k0, k1;
+    k0.frame = 0;
+    k0.strokes = {strokeThrough(ch, bentPose(sk, axis), "head-left_foot", "head-left_foot")};
+    k1.frame = 10;
+    k1.basePose = toPoseData(sk, base);
+    k1.strokes = {strokeThrough(ch, bentPose(sk, axis, -0.5), "head-left_foot", "head-left_foot")};
+    project.keyframes = {k0, k1};
+    REQUIRE(solveKeyframes(project, ch).ok());
+    StrokeSolver solver;
+    Pose expected;
+    REQUIRE(solver.solve(ch, k1.strokes[0], base, "", expected).ok());
+    CHECK(poseDistance(toPose(sk, *project.keyframes[1].basePose), base) < 1e-9);
+    CHECK(poseDistance(toPose(sk, *project.keyframes[1].pose), expected) < 1e-9);
+    // The right arm is off the line: it keeps the base pose's rotation.
+    const int arm = sk.find("RightArm");
+    CHECK(toPose(sk, *project.keyframes[1].pose).rotations[arm].angularDistance(base.rotations[arm]) < 1e-9);
 }

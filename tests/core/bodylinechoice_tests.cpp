@@ -1,0 +1,142 @@
+#include "solve/bodylinechoice.h"
+#include "solvetestutil.h"
+
+#include <catch2/catch.hpp>
+
+using namespace linea;
+using namespace linea::test;
+
+namespace {
+
+// Where a point lands along a polyline: the arc-length fraction of its closest point.
+double fractionAlong(const Vec2 &p, const std::vector<Vec2> &poly)
+{
+    double best = 1e300, at = 0, s = 0;
+    for (size_t i = 0; i + 1 < poly.size(); ++i) {
+        const Vec2 d = poly[i + 1] - poly[i];
+        const double len = d.norm();
+        const double t = len > 0 ? std::clamp((p - poly[i]).dot(d) / (len * len), 0.0, 1.0) : 0.0;
+        const double dist = (poly[i] + t * d - p).norm();
+        if (dist < best) {
+            best = dist;
+            at = s + t * len;
+        }
+        s += len;
+    }
+    return at / s;
+}
+
+// A vertical S (one inflexion) from top to bottom, scaled to the given arc length.
+std::vector<Vec2> sCurve(double length, double amplitude, double top)
+{
+    std::vector<Vec2> pts;
+    for (int i = 0; i <= 400; ++i) {
+        const double t = i / 400.0;
+        pts.push_back({640 + amplitude * std::sin(2 * M_PI * t), top + 400 * t});
+    }
+    const double scale = length / polylineLength(pts);
+    for (Vec2 &p : pts)
+        p = Vec2(640, top) + scale * (p - Vec2(640, top));
+    return pts;
+}
+
+// Looks at the chest: the body sits low on screen, the stroke is drawn from well above it.
+Camera highCamera()
+{
+    return lookAt({0, 1.3, 4.2}, {0, 1.3, 0});
+}
+
+// Fig. 4: the head's place along a long S stroke, solving head-left_foot directly.
+double headFraction(const Character &ch, const std::vector<Vec2> &stroke, const PoseSolverOptions &options)
+{
+    const Camera cam = highCamera();
+    const Viewport vp = testViewport();
+    const BodyLine *line = ch.findBodyLine("head-left_foot");
+    REQUIRE(line);
+    auto prepared = prepareStroke(stroke);
+    REQUIRE(prepared.ok());
+    const ArcLengthCurve curve(fitLoaCurve(prepared->samples));
+    const Pose rest = Pose::rest(ch.skeleton);
+    std::vector<RigidTransform> world(ch.skeleton.size());
+    computeWorldTransforms(ch.skeleton, rest, world);
+    const auto principal = principalBones(ch);
+    LineProblem problem;
+    problem.skeleton = &ch.skeleton;
+    problem.startWorld = world;
+    problem.startRoot = rest.root;
+    problem.path = line->joints;
+    problem.principal = principal;
+    problem.camera = cam;
+    problem.viewport = vp;
+    problem.curve = &curve;
+    PoseSolver solver(options);
+    Pose out;
+    auto r = solver.solve(problem, out);
+    REQUIRE(r.ok());
+    const auto px = projectJoints(ch.skeleton, out, {line->joints.front()}, cam, vp);
+    return fractionAlong(px[0], stroke);
+}
+
+} // namespace
+
+TEST_CASE("a long S stroke keeps the head at its top with the full warp and not with closest points (Fig. 4)")
+{
+    const Character ch = makeMannequin();
+    const BodyLine *line = ch.findBodyLine("head-left_foot");
+    REQUIRE(line);
+    const double body = polylineLength(
+        projectJoints(ch.skeleton, Pose::rest(ch.skeleton), line->joints, highCamera(), testViewport()));
+    // 1.3 times the body's length on screen, from y = 10 down to about y = 560 (the resting head
+    // is at y = 250, its foot at y = 675): the line cannot cover it all, and must pick a part.
+    const auto stroke = sCurve(1.3 * body, 100, 10);
+    const double full = headFraction(ch, stroke, PoseSolverOptions{});
+    PoseSolverOptions closest;
+    closest.correspondence = CorrespondenceOptions::closestPointOnly();
+    const double slid = headFraction(ch, stroke, closest);
+    INFO("head at " << full << " of the stroke with the full warp, " << slid << " with closest points");
+    CHECK(full < 0.25);
+    CHECK(slid > 0.45);
+}
+
+namespace {
+
+StrokeSolveSummary chooseFor(const Character &ch, const Pose &target, const char *lineId, bool reversed,
+                             const Pose &start)
+{
+    const Camera cam = frontCamera();
+    const Viewport vp = testViewport();
+    const BodyLine *line = ch.findBodyLine(lineId);
+    REQUIRE(line);
+    StrokeStyle style;
+    style.reversed = reversed;
+    style.noisePx = 1.0;
+    const auto points = drawThrough(projectJoints(ch.skeleton, target, line->joints, cam, vp), style);
+    StrokeSolver solver;
+    Pose out;
+    auto r = solver.solve(ch, makeStroke(points, cam, vp, "auto"), start, "", out);
+    REQUIRE(r.ok());
+    CHECK(allUnit(out));
+    return *r;
+}
+
+} // namespace
+
+TEST_CASE("the automatic choice finds head to right foot when the legs are apart, either way round")
+{
+    const Character ch = makeMannequin();
+    const Pose lean = viewPlanePose(ch.skeleton, viewingPlaneAxis(frontCamera()),
+                                    {{"Spine", -0.12},
+                                     {"Spine1", -0.12},
+                                     {"Neck", -0.1},
+                                     {"LeftUpLeg", -0.45},
+                                     {"RightUpLeg", 0.35},
+                                     {"RightLeg", -0.2}});
+    for (bool reversed : {false, true}) {
+        const StrokeSolveSummary s =
+            chooseFor(ch, lean, "head-right_foot", reversed, Pose::rest(ch.skeleton));
+        INFO("reversed " << reversed << ": chose " << s.result.bodyLine
+                         << (s.result.reversed ? " reversed" : ""));
+        CHECK(s.result.bodyLine == "head-right_foot");
+        CHECK(s.result.reversed == reversed);
+    }
+}
