@@ -4,6 +4,7 @@
 #include "character/character.h"
 #include "project/project.h"
 #include "skeleton/skeleton.h"
+#include "solve/bodylinechoice.h"
 
 #include <QObject>
 
@@ -37,9 +38,23 @@ public:
     void setPose(Pose pose);
     void setCurrentFrame(int frame);
 
+    /**
+     * Solves a stroke on the current frame's keyframe (adding the keyframe if there is none) as
+     * one undo step. Returns an empty string, or the solver's message when the stroke is refused
+     * (nothing changes then).
+     */
+    QString addStroke(Stroke stroke);
+
+    /** For undo commands only: the project they edit. Call projectEdited() after each edit. */
+    Project &projectForEdit() { return mProject; }
+    StrokeSolver &strokeSolver() { return mSolver; }
+    /** Re-derives the current pose from the project and tells the views. */
+    void projectEdited();
+
 signals:
     void characterChanged();
     void poseChanged();
+    void projectChanged();
     void currentFrameChanged(int frame);
 
 private:
@@ -48,6 +63,10 @@ private:
     Pose mPose;
     int mCurrentFrame = 0;
     QUndoStack *mUndoStack;
+    StrokeSolver mSolver;
+    QString mLastRefusal;
+
+    friend class AddStrokeCommand; // sets mLastRefusal when its stroke is refused
 };
 
 } // namespace linea

@@ -274,9 +274,19 @@ void SketchCanvas::mouseMoveEvent(QMouseEvent *event)
     }
 }
 
-void SketchCanvas::mouseReleaseEvent(QMouseEvent *)
+void SketchCanvas::mouseReleaseEvent(QMouseEvent *event)
 {
+    const bool drewStroke = mDrag == Drag::Stroke && event->button() == Qt::LeftButton;
     mDrag = Drag::None;
+    if (!drewStroke || mStroke.size() < 2)
+        return;
+    Stroke stroke;
+    stroke.kind = (event->modifiers() & Qt::ShiftModifier) ? StrokeKind::Secondary : StrokeKind::LineOfAction;
+    stroke.camera = camera();
+    stroke.viewport = viewport();
+    stroke.points = mStroke;
+    if (const QString refused = mDocument->addStroke(std::move(stroke)); !refused.isEmpty())
+        emit strokeRefused(refused);
 }
 
 void SketchCanvas::wheelEvent(QWheelEvent *event)

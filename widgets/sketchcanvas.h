@@ -18,8 +18,8 @@ class Document;
 
 /**
  * Draws the document's character in its current pose. Right drag or Alt + left drag orbits,
- * middle drag pans, the wheel zooms towards the cursor; left drag draws a stroke (shown only,
- * not solved yet). Its camera projects exactly like core's projectToPixels over viewport().
+ * middle drag pans, the wheel zooms towards the cursor; left drag draws a line of action (Shift:
+ * a secondary line), solved on release through the document's undo stack. Its camera projects exactly like core's projectToPixels over viewport().
  */
 class SketchCanvas : public QOpenGLWidget, protected QOpenGLExtraFunctions
 {
@@ -46,6 +46,8 @@ public slots:
 
 signals:
     void cameraChanged();
+    /** A drawn stroke the solver refused, with its message (for the status bar). */
+    void strokeRefused(const QString &message);
 
 protected:
     void initializeGL() override;

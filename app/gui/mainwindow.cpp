@@ -7,6 +7,8 @@
 #include <QAction>
 #include <QApplication>
 #include <QMenuBar>
+#include <QStatusBar>
+#include <QUndoStack>
 
 namespace linea {
 
@@ -22,6 +24,8 @@ MainWindow::MainWindow(Document *document, QWidget *parent)
     for (const auto &[preset, action] : mActions->viewPresets())
         connect(action, &QAction::triggered, mCanvas,
                 [this, preset = preset] { mCanvas->setViewPreset(preset); });
+    connect(mCanvas, &SketchCanvas::strokeRefused, statusBar(),
+            [this](const QString &message) { statusBar()->showMessage(message, 6000); });
     resize(1400, 900);
 }
 
@@ -29,6 +33,13 @@ void MainWindow::createMenus()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
     file->addAction(mActions->quit());
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    QAction *undo = mDocument->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction *redo = mDocument->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
     QMenu *view = menuBar()->addMenu(tr("&View"));
     for (const auto &entry : mActions->viewPresets())
         view->addAction(entry.second);

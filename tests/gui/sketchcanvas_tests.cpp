@@ -9,6 +9,7 @@
 #include "testcharacter.h"
 
 #include <QCoreApplication>
+#include <QUndoStack>
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QThread>
@@ -219,4 +220,82 @@ TEST_CASE("the built-in mannequin is drawn where core projects it, from every pr
         shown.view(preset);
         requireSilhouetteMatchesProjection(shown, 4.0);
     }
+}
+
+namespace {
+
+/** Sends a left drag through pixel points, as a hand drawing a stroke would. */
+void drawThrough(QWidget &w, const std::vector<Vec2> &points, Qt::KeyboardModifiers mods = {})
+{
+    auto at = [](const Vec2 &p) { return QPointF(p.x(), p.y()); };
+    send(w, QEvent::MouseButtonPress, at(points.front()), Qt::LeftButton, Qt::LeftButton, mods);
+    for (size_t i = 1; i < points.size(); ++i)
+        send(w, QEvent::MouseMove, at(points[i]), Qt::NoButton, Qt::LeftButton, mods);
+    send(w, QEvent::MouseButtonRelease, at(points.back()), Qt::LeftButton, Qt::NoButton, mods);
+}
+
+/** Pixels along the canvas's projection of the mannequin's head-left_foot line, bent sideways. */
+std::vector<Vec2> bentLinePixels(const ShownCanvas &shown, double bend)
+{
+    const Character &c = *shown.document.character();
+    const BodyLine *line = c.findBodyLine("head-left_foot");
+    REQUIRE(line != nullptr);
+    Pose pose = Pose::rest(c.skeleton);
+    for (size_t i = 1; i + 1 < line->joints.size(); ++i)
+        pose.rotations[line->joints[i]] = Quat(Eigen::AngleAxisd(bend, Vec3::UnitZ()));
+    const auto world = worldPositions(c.skeleton, pose);
+    std::vector<Vec2> pixels;
+    for (size_t i = 0; i + 1 < line->joints.size(); ++i)
+        for (int k = 0; k < 5; ++k)
+            pixels.push_back(projectToPixels(shown.canvas.camera(), shown.canvas.viewport(),
+                                             world[line->joints[i]] +
+                                                 (world[line->joints[i + 1]] - world[line->joints[i]]) * (k / 5.0)));
+    return pixels;
+}
+
+double maxJointMove(const Character &c, const Pose &a, const Pose &b)
+{
+    const auto pa = worldPositions(c.skeleton, a), pb = worldPositions(c.skeleton, b);
+    double d = 0;
+    for (size_t i = 0; i < pa.size(); ++i)
+        d = std::max(d, (pa[i] - pb[i]).norm());
+    return d;
+}
+
+} // namespace
+
+TEST_CASE("a stroke drawn on the canvas poses the character as one undo step")
+{
+    ShownCanvas shown(makeMannequin());
+    shown.view(ViewPreset::Front);
+    const Character &c = *shown.document.character();
+    const Pose rest = Pose::rest(c.skeleton);
+    drawThrough(shown.canvas, bentLinePixels(shown, 0.12));
+
+    const Project &project = shown.document.project();
+    REQUIRE(project.keyframes.size() == 1);
+    REQUIRE(project.keyframes[0].strokes.size() == 1);
+    REQUIRE(project.keyframes[0].strokes[0].result);
+    CHECK(shown.document.undoStack()->count() == 1);
+    const Pose posed = shown.document.pose();
+    CHECK(maxJointMove(c, posed, rest) > 0.05); // metres: the body really bent
+
+    shown.document.undoStack()->undo();
+    CHECK(shown.document.project().keyframes.empty());
+    CHECK(maxJointMove(c, shown.document.pose(), rest) < 1e-9);
+    shown.document.undoStack()->redo();
+    CHECK(shown.document.project().keyframes.size() == 1);
+    CHECK(maxJointMove(c, shown.document.pose(), posed) < 1e-9);
+}
+
+TEST_CASE("a stroke the solver refuses is reported and adds no undo step")
+{
+    ShownCanvas shown(makeMannequin());
+    shown.view(ViewPreset::Front);
+    QString refused;
+    QObject::connect(&shown.canvas, &SketchCanvas::strokeRefused, [&](const QString &m) { refused = m; });
+    drawThrough(shown.canvas, {Vec2(400, 300), Vec2(400.5, 300.2)});
+    CHECK_FALSE(refused.isEmpty());
+    CHECK(shown.document.undoStack()->count() == 0);
+    CHECK(shown.document.project().keyframes.empty());
 }

@@ -1,0 +1,66 @@
+#include "addstrokecommand.h"
+
+#include "document.h"
+
+#include "anim/keyframeops.h"
+#include "anim/strokeops.h"
+
+#include <QCoreApplication>
+
+namespace linea {
+
+AddStrokeCommand::AddStrokeCommand(Document *document, int frame, Stroke stroke)
+    : mDocument(document), mFrame(frame), mStroke(std::move(stroke))
+{
+    setText(QCoreApplication::translate("AddStrokeCommand", "Draw Stroke"));
+}
+
+void AddStrokeCommand::putKeyframe(const std::optional<Keyframe> &keyframe)
+{
+    Project &project = mDocument->projectForEdit();
+    const int index = findKeyframe(project, mFrame);
+    if (keyframe && index >= 0)
+        project.keyframes[index] = *keyframe;
+    else if (keyframe)
+        addKeyframe(project, *keyframe);
+    else if (index >= 0)
+        removeKeyframe(project, mFrame);
+    mDocument->projectEdited();
+}
+
+void AddStrokeCommand::redo()
+{
+    if (mAfter) {
+        putKeyframe(mAfter);
+        return;
+    }
+    Project &project = mDocument->projectForEdit();
+    const int index = findKeyframe(project, mFrame);
+    if (index >= 0)
+        mBefore = project.keyframes[index];
+    Project edited = project;
+    if (index < 0) {
+        Keyframe key;
+        key.frame = mFrame;
+        if (auto added = addKeyframe(edited, key); !added) {
+            mDocument->mLastRefusal = QString::fromStdString(added.message());
+            setObsolete(true);
+            return;
+        }
+    }
+    auto solved = appendStroke(edited, *mDocument->character(), mFrame, mStroke, mDocument->strokeSolver());
+    if (!solved) {
+        mDocument->mLastRefusal = QString::fromStdString(solved.message());
+        setObsolete(true); // QUndoStack::push drops it: a refused stroke is no undo step
+        return;
+    }
+    mAfter = edited.keyframes[findKeyframe(edited, mFrame)];
+    putKeyframe(mAfter);
+}
+
+void AddStrokeCommand::undo()
+{
+    putKeyframe(mBefore);
+}
+
+} // namespace linea
