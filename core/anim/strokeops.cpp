@@ -50,8 +50,8 @@ Expected<StrokeSolveSummary> appendStroke(Project &project, const Character &cha
     auto summary = solver.solve(character, stroke, start, primary, solved, callback);
     if (!summary)
         return summary.error();
-    if (!key.basePose)
-        key.basePose = toPoseData(sk, keyframeStartPose(project, sk, index));
+    if (!key.basePose) // the pose this first stroke started from: the key's own (a mocap key) or its start
+        key.basePose = toPoseData(sk, start);
     stroke.result = summary->result;
     key.strokes.push_back(std::move(stroke));
     key.pose = toPoseData(sk, solved);

@@ -146,3 +146,23 @@ TEST_CASE("the same strokes pose another character after a character change")
         CHECK(cmu->findBodyLine(key.strokes[0].result->bodyLine) != nullptr);
     }
 }
+
+TEST_CASE("the first stroke on a keyframe that already has a pose starts from that pose")
+{
+    Project p = twoKeys();
+    const Skeleton &sk = mannequin().skeleton;
+    Pose mocap = Pose::rest(sk);
+    mocap.root += Vec3(0.3, 0, 0);
+    mocap.rotations[sk.find("LeftArm")] = Quat(Eigen::AngleAxisd(1.0, Vec3::UnitX()));
+    p.keyframes[1].pose = toPoseData(sk, mocap); // e.g. a keyframe imported from motion capture
+    StrokeSolver solver;
+    REQUIRE(appendStroke(p, mannequin(), 12, strokeThrough("head-right_foot", -0.1), solver).ok());
+    REQUIRE(p.keyframes[1].basePose);
+    CHECK(poseDistance(*p.keyframes[1].basePose, toPoseData(sk, mocap)) < 1e-12);
+    // The arm is off the drawn line: it keeps the imported rotation.
+    const Pose solved = toPose(sk, *p.keyframes[1].pose);
+    CHECK(std::abs(solved.rotations[sk.find("LeftArm")].dot(mocap.rotations[sk.find("LeftArm")])) > 1 - 1e-9);
+    const auto removed = removeLastStroke(p, mannequin(), 12, solver);
+    REQUIRE(removed.ok());
+    CHECK(poseDistance(*p.keyframes[1].pose, toPoseData(sk, mocap)) < 1e-12);
+}
