@@ -19,23 +19,6 @@ std::string lastLineOfAction(const Keyframe &key)
 
 } // namespace
 
-Pose keyframeStartPose(const Project &project, const Skeleton &skeleton, int index)
-{
-    if (index < 0 || index >= static_cast<int>(project.keyframes.size()))
-        return Pose::rest(skeleton);
-    const Keyframe &key = project.keyframes[index];
-    if (key.basePose)
-        return toPose(skeleton, *key.basePose);
-    return index > 0 ? keyframeFinalPose(project, skeleton, index - 1) : Pose::rest(skeleton);
-}
-
-Pose keyframeFinalPose(const Project &project, const Skeleton &skeleton, int index)
-{
-    if (index >= 0 && index < static_cast<int>(project.keyframes.size()) && project.keyframes[index].pose)
-        return toPose(skeleton, *project.keyframes[index].pose);
-    return keyframeStartPose(project, skeleton, index);
-}
-
 Expected<StrokeSolveSummary> appendStroke(Project &project, const Character &character, int frame, Stroke stroke,
                                           StrokeSolver &solver, const IterationCallback &callback)
 {
@@ -62,27 +45,14 @@ Status replayKeyframe(Project &project, const Character &character, int index, S
 {
     if (index < 0 || index >= static_cast<int>(project.keyframes.size()))
         return makeError("no keyframe number " + std::to_string(index));
-    const Skeleton &sk = character.skeleton;
-    Keyframe replayed = project.keyframes[index];
-    Pose current = keyframeStartPose(project, sk, index);
-    if (!replayed.basePose && !replayed.strokes.empty())
-        replayed.basePose = toPoseData(sk, current);
-    std::string primary;
-    Pose next;
-    for (size_t s = 0; s < replayed.strokes.size(); ++s) {
-        Stroke &stroke = replayed.strokes[s];
-        const std::string locked = stroke.kind == StrokeKind::Secondary ? primary : std::string();
-        auto summary = solver.solve(character, stroke, current, locked, next);
-        if (!summary)
-            return makeError("keyframe at frame " + std::to_string(replayed.frame) + ", stroke " +
-                             std::to_string(s + 1) + ": " + summary.message());
-        stroke.result = summary->result;
-        if (stroke.kind == StrokeKind::LineOfAction)
-            primary = summary->result.bodyLine;
-        current = next;
+    const Keyframe before = project.keyframes[index];
+    Keyframe &key = project.keyframes[index];
+    if (!key.strokes.empty() || key.basePose)
+        key.pose.reset(); // the strokes (or, with none left, the start pose) give the pose again
+    if (Status s = solveKeyframe(project, character, index, solver); !s) {
+        project.keyframes[index] = before;
+        return s;
     }
-    replayed.pose = toPoseData(sk, current);
-    project.keyframes[index] = std::move(replayed);
     return {};
 }
 

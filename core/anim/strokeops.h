@@ -3,6 +3,7 @@
 
 #include "project/project.h"
 #include "solve/bodylinechoice.h"
+#include "solve/strokehistory.h"
 
 namespace linea {
 
@@ -12,13 +13,7 @@ namespace linea {
  * Strokes are solved with the caller's StrokeSolver so its workspaces are reused.
  */
 
-/**
- * Where the keyframe at `index` starts: its base_pose, else the previous keyframe's final pose,
- * else rest (the stroke-history rule of the solver, docs/solver.md).
- */
-Pose keyframeStartPose(const Project &project, const Skeleton &skeleton, int index);
-/** The keyframe's final pose: its pose, else where it starts. */
-Pose keyframeFinalPose(const Project &project, const Skeleton &skeleton, int index);
+// keyframeStartPose / keyframeFinalPose (the stroke-history rule) come from solve/strokehistory.h.
 
 /**
  * Appends a stroke to the keyframe at `frame` and solves it from the keyframe's current pose, so

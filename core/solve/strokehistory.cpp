@@ -19,65 +19,87 @@ Expected<Pose> storedPose(const Skeleton &sk, const PoseData &data, const std::s
 
 } // namespace
 
+Pose keyframeStartPose(const Project &project, const Skeleton &skeleton, int index)
+{
+    if (index < 0 || index >= static_cast<int>(project.keyframes.size()))
+        return Pose::rest(skeleton);
+    const Keyframe &key = project.keyframes[index];
+    if (key.basePose)
+        return toPose(skeleton, *key.basePose);
+    return index > 0 ? keyframeFinalPose(project, skeleton, index - 1) : Pose::rest(skeleton);
+}
+
+Pose keyframeFinalPose(const Project &project, const Skeleton &skeleton, int index)
+{
+    if (index >= 0 && index < static_cast<int>(project.keyframes.size()) && project.keyframes[index].pose)
+        return toPose(skeleton, *project.keyframes[index].pose);
+    return keyframeStartPose(project, skeleton, index);
+}
+
+Status solveKeyframe(Project &project, const Character &character, int k, StrokeSolver &solver,
+                     const ProgressFn &progress)
+{
+    const Skeleton &sk = character.skeleton;
+    Keyframe &key = project.keyframes[k];
+    const std::string where = "keyframes[" + std::to_string(k) + "]";
+    Pose current = k > 0 ? keyframeFinalPose(project, sk, k - 1) : Pose::rest(sk);
+    if (key.basePose) {
+        auto base = storedPose(sk, *key.basePose, where + ".base_pose");
+        if (!base)
+            return base.error();
+        current = std::move(base.value());
+    } else if (!key.strokes.empty()) {
+        key.basePose = toPoseData(sk, current);
+    }
+    if (key.strokes.empty() && key.pose) {
+        auto pose = storedPose(sk, *key.pose, where + ".pose");
+        if (!pose)
+            return pose.error();
+        current = std::move(pose.value());
+    }
+    std::string lastLineOfAction;
+    Pose next;
+    for (size_t s = 0; s < key.strokes.size(); ++s) {
+        Stroke &stroke = key.strokes[s];
+        SolveProgress info{k, key.frame, int(s)};
+        IterationCallback onIteration;
+        if (progress)
+            onIteration = [&](const IterationInfo &it) {
+                SolveProgress p = info;
+                p.iteration = it.iteration;
+                p.energy = it.energy;
+                progress(p);
+                return true;
+            };
+        const std::string_view primary =
+            stroke.kind == StrokeKind::Secondary ? std::string_view(lastLineOfAction) : std::string_view();
+        auto summary = solver.solve(character, stroke, current, primary, next, onIteration);
+        if (!summary)
+            return makeError(where + ".strokes[" + std::to_string(s) + "]: " + summary.message());
+        stroke.result = summary->result;
+        if (stroke.kind == StrokeKind::LineOfAction)
+            lastLineOfAction = summary->result.bodyLine;
+        current = next;
+        if (progress) {
+            info.energy = summary->result.energy;
+            info.done = &summary.value();
+            progress(info);
+        }
+    }
+    if (!key.strokes.empty() || !key.pose)
+        key.pose = toPoseData(sk, current);
+    if (!key.basePose && key.strokes.empty())
+        key.basePose = toPoseData(sk, current);
+    return {};
+}
+
 Status solveKeyframes(Project &project, const Character &character, const SolveOptions &options,
                       const ProgressFn &progress)
 {
-    const Skeleton &sk = character.skeleton;
     StrokeSolver solver(options);
-    Pose previous = Pose::rest(sk);
-    Pose next;
-    for (size_t k = 0; k < project.keyframes.size(); ++k) {
-        Keyframe &key = project.keyframes[k];
-        const std::string where = "keyframes[" + std::to_string(k) + "]";
-        Pose current = previous;
-        if (key.basePose) {
-            auto base = storedPose(sk, *key.basePose, where + ".base_pose");
-            if (!base)
-                return base.error();
-            current = std::move(base.value());
-        } else if (!key.strokes.empty()) {
-            key.basePose = toPoseData(sk, current);
-        }
-        if (key.strokes.empty() && key.pose) {
-            auto pose = storedPose(sk, *key.pose, where + ".pose");
-            if (!pose)
-                return pose.error();
-            current = std::move(pose.value());
-        }
-        std::string lastLineOfAction;
-        for (size_t s = 0; s < key.strokes.size(); ++s) {
-            Stroke &stroke = key.strokes[s];
-            SolveProgress info{int(k), key.frame, int(s)};
-            IterationCallback onIteration;
-            if (progress)
-                onIteration = [&](const IterationInfo &it) {
-                    SolveProgress p = info;
-                    p.iteration = it.iteration;
-                    p.energy = it.energy;
-                    progress(p);
-                    return true;
-                };
-            const std::string_view primary =
-                stroke.kind == StrokeKind::Secondary ? std::string_view(lastLineOfAction) : std::string_view();
-            auto summary = solver.solve(character, stroke, current, primary, next, onIteration);
-            if (!summary)
-                return makeError(where + ".strokes[" + std::to_string(s) + "]: " + summary.message());
-            stroke.result = summary->result;
-            if (stroke.kind == StrokeKind::LineOfAction)
-                lastLineOfAction = summary->result.bodyLine;
-            current = next;
-            if (progress) {
-                info.energy = summary->result.energy;
-                info.done = &summary.value();
-                progress(info);
-            }
-        }
-        if (!key.strokes.empty() || !key.pose)
-            key.pose = toPoseData(sk, current);
-        if (!key.basePose && key.strokes.empty())
-            key.basePose = toPoseData(sk, current);
-        previous = current;
-    }
+    for (size_t k = 0; k < project.keyframes.size(); ++k)
+        if (Status s = solveKeyframe(project, character, int(k), solver, progress); !s)
+            return s;
     return {};
 }
 

@@ -31,4 +31,16 @@ using ProgressFn = std::function<void(const SolveProgress &)>;
 Status solveKeyframes(Project &project, const Character &character, const SolveOptions &options = {},
                       const ProgressFn &progress = {});
 
+/**
+ * Replays the strokes of keyframe `index` alone, by the same rule, with the caller's solver (its
+ * workspaces are reused). Writes results, base_pose and pose; partly updated on error.
+ */
+Status solveKeyframe(Project &project, const Character &character, int index, StrokeSolver &solver,
+                     const ProgressFn &progress = {});
+
+/** Where keyframe `index` starts: its base_pose, else the previous keyframe's final pose, else rest. */
+Pose keyframeStartPose(const Project &project, const Skeleton &skeleton, int index);
+/** The keyframe's final pose: its pose, else where it starts. */
+Pose keyframeFinalPose(const Project &project, const Skeleton &skeleton, int index);
+
 } // namespace linea
