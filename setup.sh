@@ -40,7 +40,8 @@ build() {
 
 run_tests() {
   # GUI tests need a real X server: QOpenGLWidget crashes on the offscreen platform.
-  xvfb-run -a -s "-screen 0 1600x1000x24" \
+  # -ac: no X access control, so a burst of GUI test processes never trips over the auth cookie.
+  xvfb-run -a -s "-screen 0 1600x1000x24 -ac -nolisten tcp" \
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 900
 }
 
