@@ -34,28 +34,31 @@ void AddStrokeCommand::redo()
         putKeyframe(mAfter);
         return;
     }
+    // appendStroke and addKeyframe change nothing when they fail, so edit the project in place
+    // (no copy of a possibly large project per stroke) and only undo our own keyframe insertion.
     Project &project = mDocument->projectForEdit();
     const int index = findKeyframe(project, mFrame);
     if (index >= 0)
         mBefore = project.keyframes[index];
-    Project edited = project;
     if (index < 0) {
         Keyframe key;
         key.frame = mFrame;
-        if (auto added = addKeyframe(edited, key); !added) {
+        if (auto added = addKeyframe(project, key); !added) {
             mDocument->mLastRefusal = QString::fromStdString(added.message());
             setObsolete(true);
             return;
         }
     }
-    auto solved = appendStroke(edited, *mDocument->character(), mFrame, mStroke, mDocument->strokeSolver());
+    auto solved = appendStroke(project, *mDocument->character(), mFrame, mStroke, mDocument->strokeSolver());
     if (!solved) {
+        if (index < 0)
+            removeKeyframe(project, mFrame);
         mDocument->mLastRefusal = QString::fromStdString(solved.message());
         setObsolete(true); // QUndoStack::push drops it: a refused stroke is no undo step
         return;
     }
-    mAfter = edited.keyframes[findKeyframe(edited, mFrame)];
-    putKeyframe(mAfter);
+    mAfter = project.keyframes[findKeyframe(project, mFrame)];
+    mDocument->projectEdited();
 }
 
 void AddStrokeCommand::undo()
