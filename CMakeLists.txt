@@ -18,14 +18,24 @@ option(LINEA_BUILD_TESTS "Build the tests" ON)
 option(LINEA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LINEA_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
-if(LINEA_SANITIZE)
+# ./setup.sh sanitize and ./setup.sh fuzz (docs/robustness.md). A fuzz build is always a
+# sanitizer build too: a fuzzer only finds what crashes, and most memory errors do not crash.
+if(LINEA_SANITIZE OR LINEA_FUZZ)
+  # No recovery: the first UBSan report aborts the test (or the fuzz run) so it cannot go unseen.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Source-relative debug paths: with CCACHE_BASEDIR, ccache then leaves the build folder out of
+  # its hash, so a fresh clone (CI) reuses these slow objects.
+  add_compile_options(-fdebug-prefix-map=${PROJECT_SOURCE_DIR}=.)
+  # -O1 and line tables only (enough for symbolised stack traces): compiles about twice as fast
+  # as -O2 -g, which matters on a two-core CI machine; these come after the build type's flags.
+  add_compile_options(-O1 -gline-tables-only)
 endif()
 if(LINEA_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "LINEA_FUZZ needs clang (CXX=clang++)")
   endif()
+  # Coverage instrumentation everywhere; only the fuzz targets link libFuzzer's main.
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 

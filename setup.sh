@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # Linea's one entry point on a fresh Debian 12 machine (as root, or with sudo):
-#   ./setup.sh run    install what is missing, build, open the app
+#   ./setup.sh run    install what is missing, build, open the example jump playing (or: run FILE.linea)
 #   ./setup.sh test   install what is missing, build, run the whole test suite (GUI tests under Xvfb)
 #   ./setup.sh build  install and build only
-# Environment: BUILD_DIR (default build), LINEA_SKIP_APT=1 to skip package checks.
+#   ./setup.sh sanitize  clang ASan + UBSan build (build-asan): the whole test suite and a leak
+#                        check of linea-cli solve / export; any sanitizer report fails
+#   ./setup.sh fuzz      the libFuzzer targets (same build), FUZZ_SECONDS each (default 60)
+# Environment: BUILD_DIR (default build), SAN_BUILD_DIR (default build-asan),
+# LINEA_SKIP_APT=1 to skip package checks.
 set -euo pipefail
 cd "$(dirname "$0")"
 BUILD_DIR=${BUILD_DIR:-build}
@@ -16,6 +20,10 @@ BUILD_PACKAGES=(build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libassimp-dev nlohmann-json3-dev catch2 libgl1-mesa-dri fonts-dejavu-core)
 TEST_PACKAGES=(xvfb xauth assimp-testmodels assimp-utils blender python3-numpy)
 RUN_PACKAGES=(xvfb xauth)
+# clang 14 with its sanitizer and libFuzzer runtimes; llvm for llvm-symbolizer (readable reports).
+SANITIZE_PACKAGES=(clang libclang-rt-14-dev llvm)
+SAN_BUILD_DIR=${SAN_BUILD_DIR:-build-asan}
+FUZZ_TARGETS=(project bvh import stroke)
 
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
@@ -45,8 +53,90 @@ run_tests() {
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 900
 }
 
+# Sanitizer runtime options for everything started below (tests, linea-cli, fuzzers, and the
+# test discovery the build itself runs). docs/robustness.md explains the suppressions.
+sanitizer_env() {
+  export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:check_initialization_order=1:print_summary=1"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:report_error_type=1"
+  export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
+  export ASAN_SYMBOLIZER_PATH=${ASAN_SYMBOLIZER_PATH:-$(command -v llvm-symbolizer || true)}
+}
+
+build_sanitized() {
+  sanitizer_env
+  if [ ! -f "$SAN_BUILD_DIR/build.ninja" ]; then
+    # One clang build serves both jobs: ASan + UBSan everywhere, libFuzzer's coverage hooks too.
+    CC=clang CXX=clang++ cmake -S . -B "$SAN_BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DLINEA_SANITIZE=ON -DLINEA_FUZZ=ON
+  fi
+  cmake --build "$SAN_BUILD_DIR" -j "$JOBS" "$@"
+}
+
+run_sanitized_tests() {
+  # Blender's tests are left out: Blender is a separate, uninstrumented process, and what of
+  # ours they exercise (the BVH/FBX/GLB writers) runs under the sanitizers in the Assimp
+  # read-back tests; Blender's start-up alone would add minutes.
+  local xvfb=(xvfb-run -a -s "-screen 0 1600x1000x24 -ac -nolisten tcp")
+  local ctest=(ctest --test-dir "$SAN_BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 1800)
+  "${xvfb[@]}" "${ctest[@]}" -E "Blender|^gui: "
+  # GUI tests with Mesa's llvmpipe preloaded: libGL unloads the driver at exit, and its live state
+  # would then be reported as leaked with no module to name (tests/sanitizers/lsan.supp).
+  local dri
+  dri=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -n 1 || true)
+  "${xvfb[@]}" env LD_PRELOAD="$dri" "${ctest[@]}" -R "^gui: " -E "Blender"
+}
+
+# LeakSanitizer over the CLI on an example project: solve it, then export it in every format.
+leak_check() {
+  local example=tests/data/two_keyframes.linea
+  for candidate in resources/examples/*.linea; do
+    [ -f "$candidate" ] && example=$candidate && break
+  done
+  local out cli="$SAN_BUILD_DIR/app/linea-cli"
+  out=$(mktemp -d)
+  echo "setup: leak check of linea-cli solve / export on $example"
+  "$cli" solve "$example" -o "$out/solved.linea" >/dev/null
+  for ext in bvh fbx glb; do
+    "$cli" export "$out/solved.linea" -o "$out/take.$ext" >/dev/null
+  done
+  rm -rf "$out"
+  echo "setup: leak check passed"
+}
+
+# Each target for FUZZ_SECONDS from tests/fuzz/corpus/<name>; new inputs go to a scratch folder,
+# so the committed seeds stay as they are. A crash prints the input as hex, to add it to the
+# corpus and to a regression test in tests/core.
+run_fuzzers() {
+  local seconds=${FUZZ_SECONDS:-60} scratch status=0
+  scratch=$(mktemp -d)
+  for name in "${FUZZ_TARGETS[@]}"; do
+    mkdir -p "$scratch/$name"
+    local extra=()
+    # Assimp's own parsers leak on malformed input (its .x parser within a minute), in a library
+    # we cannot fix and without symbols to suppress narrowly; memory errors still fail the run,
+    # and our import path's leaks are checked by the sanitized test suite.
+    [ "$name" = import ] && extra=(-detect_leaks=0)
+    echo "setup: fuzzing $name for ${seconds} s"
+    if ! "$SAN_BUILD_DIR/tests/fuzz_$name" -max_total_time="$seconds" -rss_limit_mb=2560 -timeout=30 \
+        -max_len=16384 -print_final_stats=1 -artifact_prefix="$scratch/$name-" "${extra[@]}" \
+        "$scratch/$name" "tests/fuzz/corpus/$name" >"$scratch/$name.log" 2>&1; then
+      status=1
+      tail -n 60 "$scratch/$name.log"
+      for crash in "$scratch/$name"-*; do
+        [ -f "$crash" ] && echo "setup: fuzz_$name failed on $crash:" && od -A x -t x1z "$crash" | head -n 40
+      done
+    else
+      grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)" "$scratch/$name.log" || true
+    fi
+  done
+  rm -rf "$scratch"
+  return $status
+}
+
 run_app() {
   local args=("$@")
+  # With no arguments, the first impression: the example jump, playing.
+  [ ${#args[@]} -eq 0 ] && args=(resources/examples/jump.linea --play)
   if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
     exec "$BUILD_DIR/app/linea" "${args[@]}"
   fi
@@ -58,5 +148,11 @@ case "${1:-run}" in
   run)   shift || true; install_missing "${BUILD_PACKAGES[@]}" "${RUN_PACKAGES[@]}"; build; run_app "$@" ;;
   test)  install_missing "${BUILD_PACKAGES[@]}" "${TEST_PACKAGES[@]}"; build; run_tests ;;
   build) install_missing "${BUILD_PACKAGES[@]}"; build ;;
-  *) echo "usage: ./setup.sh run|test|build" >&2; exit 2 ;;
+  sanitize)
+    install_missing "${BUILD_PACKAGES[@]}" "${TEST_PACKAGES[@]}" "${SANITIZE_PACKAGES[@]}"
+    build_sanitized; run_sanitized_tests; leak_check ;;
+  fuzz)
+    install_missing "${BUILD_PACKAGES[@]}" "${SANITIZE_PACKAGES[@]}"
+    build_sanitized --target "${FUZZ_TARGETS[@]/#/fuzz_}"; sanitizer_env; run_fuzzers ;;
+  *) echo "usage: ./setup.sh run|test|build|sanitize|fuzz" >&2; exit 2 ;;
 esac

@@ -31,16 +31,21 @@ if(LINEA_BUILD_GUI)
   find_package(Qt6 REQUIRED COMPONENTS Test)
   file(GLOB LINEA_GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
   add_executable(gui_tests ${LINEA_GUI_TESTS})
-  target_link_libraries(gui_tests PRIVATE linea_widgets Qt6::Test Catch2::Catch2)
+  target_link_libraries(gui_tests PRIVATE linea_app linea_widgets Qt6::Test Catch2::Catch2)
   linea_test_definitions(gui_tests)
   catch_discover_tests(gui_tests TEST_PREFIX "gui: ")
+  # Fails while translations/linea_fr.ts leaves any string of app/gui or widgets/ untranslated.
+  add_test(NAME "i18n: linea_fr.ts translates every string"
+    COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt6::lupdate> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/tscheck -P ${PROJECT_SOURCE_DIR}/translations/check_translations.cmake)
 endif()
 
 # libFuzzer targets, one per loader and the stroke pipeline; seeds in fuzz/corpus/<name>/.
+# ./setup.sh fuzz builds and runs them (docs/robustness.md).
 if(LINEA_FUZZ)
   foreach(name project bvh import stroke)
     add_executable(fuzz_${name} fuzz/fuzz_${name}.cpp)
-    target_link_libraries(fuzz_${name} PRIVATE linea_core)
+    target_link_libraries(fuzz_${name} PRIVATE linea_core nlohmann_json::nlohmann_json)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

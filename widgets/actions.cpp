@@ -8,7 +8,19 @@ namespace linea {
 Actions::Actions(QObject *parent) : QObject(parent)
 {
     mQuit = makeAction(tr("&Quit"), QKeySequence::Quit);
+    mNewProject = makeAction(tr("&New"), QKeySequence::New);
+    mOpenProject = makeAction(tr("&Open…"), QKeySequence::Open);
+    mSaveProject = makeAction(tr("&Save"), QKeySequence::Save);
+    mSaveProjectAs = makeAction(tr("Save &As…"), QKeySequence::SaveAs);
+    mExportAnimation = makeAction(tr("&Export Animation…"), QKeySequence(Qt::CTRL | Qt::Key_E));
+    mPreferences = makeAction(tr("&Preferences…"), QKeySequence::Preferences);
     mFrameCharacter = makeAction(tr("&Frame Character"), Qt::Key_F);
+    mImportCharacter = makeAction(tr("&Import Character…"), QKeySequence(Qt::CTRL | Qt::Key_I));
+    mSecondaryLine = makeAction(tr("Secondary &Line"), Qt::Key_S);
+    mSecondaryLine->setCheckable(true);
+    mSecondaryLine->setIconText(tr("Secondary"));
+    mSecondaryLine->setToolTip(tr("Draw secondary lines (arms, legs) that keep the spine and root (S, or Shift + drag)"));
+    createTimelineActions();
     mViewPresets = {
         {ViewPreset::Front, makeAction(tr("F&ront"), Qt::Key_1)},
         {ViewPreset::Side, makeAction(tr("&Side"), Qt::Key_2)},
@@ -16,6 +28,33 @@ Actions::Actions(QObject *parent) : QObject(parent)
         {ViewPreset::Top, makeAction(tr("&Top"), Qt::Key_4)},
         {ViewPreset::ThreeQuarter, makeAction(tr("Three-&Quarter"), Qt::Key_5)},
     };
+}
+
+void Actions::createTimelineActions()
+{
+    mRemoveLastStroke = makeAction(tr("Remove &Last Stroke"), QKeySequence(Qt::CTRL | Qt::Key_Backspace));
+    mInsertKeyframe = makeAction(tr("&Insert Keyframe"), Qt::Key_I);
+    mDeleteKeyframes = makeAction(tr("&Delete Keyframes"), QKeySequence::Delete);
+    mDuplicateKeyframe = makeAction(tr("D&uplicate Keyframe"), QKeySequence(Qt::CTRL | Qt::Key_D));
+    mPlayPause = makeAction(tr("&Play"), Qt::Key_Space);
+    mPlayPause->setCheckable(true);
+    mPlayPause->setObjectName(QStringLiteral("play")); // MainWindow::startPlayback finds it by name
+    mPlayPause->setToolTip(tr("Play / pause (Space)"));
+    mLoop = makeAction(tr("&Loop"), QKeySequence(Qt::CTRL | Qt::Key_L));
+    mLoop->setCheckable(true);
+    mLoop->setChecked(true);
+    mFirstFrame = makeAction(tr("&First Frame"), Qt::Key_Home);
+    mLastFrame = makeAction(tr("La&st Frame"), Qt::Key_End);
+    mPreviousFrame = makeAction(tr("P&revious Frame"), Qt::Key_Left);
+    mNextFrame = makeAction(tr("&Next Frame"), Qt::Key_Right);
+    mPreviousKeyframe = makeAction(tr("Previous &Keyframe"), QKeySequence(Qt::ALT | Qt::Key_Left));
+    mNextKeyframe = makeAction(tr("Next K&eyframe"), QKeySequence(Qt::ALT | Qt::Key_Right));
+}
+
+std::vector<QAction *> Actions::playbackActions() const
+{
+    return {mPlayPause, mLoop, mFirstFrame, mLastFrame, mPreviousFrame, mNextFrame, mPreviousKeyframe,
+            mNextKeyframe};
 }
 
 QAction *Actions::makeAction(const QString &text, const QKeySequence &shortcut)

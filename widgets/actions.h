@@ -21,16 +21,65 @@ public:
     explicit Actions(QObject *parent = nullptr);
 
     QAction *quit() const { return mQuit; }
+    // File menu
+    QAction *newProject() const { return mNewProject; }
+    QAction *openProject() const { return mOpenProject; }
+    QAction *saveProject() const { return mSaveProject; }
+    QAction *saveProjectAs() const { return mSaveProjectAs; }
+    QAction *exportAnimation() const { return mExportAnimation; }
+    QAction *preferences() const { return mPreferences; }
     QAction *frameCharacter() const { return mFrameCharacter; }
+    QAction *importCharacter() const { return mImportCharacter; }
+    /** Checkable: new strokes are secondary lines (SketchTool::setSecondary). */
+    QAction *secondaryLine() const { return mSecondaryLine; }
+    // Edit menu: keyframes and strokes (the timeline acts on its selection, else the current frame)
+    QAction *removeLastStroke() const { return mRemoveLastStroke; }
+    QAction *insertKeyframe() const { return mInsertKeyframe; }
+    QAction *deleteKeyframes() const { return mDeleteKeyframes; }
+    QAction *duplicateKeyframe() const { return mDuplicateKeyframe; }
+    // Playback menu
+    /** Checkable: checked while playing. */
+    QAction *playPause() const { return mPlayPause; }
+    /** Checkable: playback loops at the end of the sequence. */
+    QAction *loop() const { return mLoop; }
+    QAction *firstFrame() const { return mFirstFrame; }
+    QAction *lastFrame() const { return mLastFrame; }
+    QAction *previousFrame() const { return mPreviousFrame; }
+    QAction *nextFrame() const { return mNextFrame; }
+    QAction *previousKeyframe() const { return mPreviousKeyframe; }
+    QAction *nextKeyframe() const { return mNextKeyframe; }
+    /** The playback actions in menu order. */
+    std::vector<QAction *> playbackActions() const;
     /** The view presets in menu order, each with its preset. */
     const std::vector<std::pair<ViewPreset, QAction *>> &viewPresets() const { return mViewPresets; }
 
 private:
     QAction *makeAction(const QString &text, const QKeySequence &shortcut);
+    void createTimelineActions();
 
     QAction *mQuit;
+    QAction *mNewProject;
+    QAction *mOpenProject;
+    QAction *mSaveProject;
+    QAction *mSaveProjectAs;
+    QAction *mExportAnimation;
+    QAction *mPreferences;
     QAction *mFrameCharacter;
+    QAction *mImportCharacter;
+    QAction *mSecondaryLine;
     std::vector<std::pair<ViewPreset, QAction *>> mViewPresets;
+    QAction *mRemoveLastStroke;
+    QAction *mInsertKeyframe;
+    QAction *mDeleteKeyframes;
+    QAction *mDuplicateKeyframe;
+    QAction *mPlayPause;
+    QAction *mLoop;
+    QAction *mFirstFrame;
+    QAction *mLastFrame;
+    QAction *mPreviousFrame;
+    QAction *mNextFrame;
+    QAction *mPreviousKeyframe;
+    QAction *mNextKeyframe;
 };
 
 } // namespace linea

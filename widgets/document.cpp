@@ -1,12 +1,24 @@
 #include "document.h"
 
+#include "commands/addkeyframecommand.h"
 #include "commands/addstrokecommand.h"
+#include "commands/duplicatekeyframecommand.h"
+#include "commands/editcommand.h"
+#include "commands/movekeyframescommand.h"
+#include "commands/removekeyframescommand.h"
+#include "commands/removelaststrokecommand.h"
+#include "commands/setfpscommand.h"
+#include "commands/setinterpolationcommand.h"
+#include "commands/setsequencelengthcommand.h"
 
 #include "anim/keyframeops.h"
+#include "anim/posedata.h"
 #include "anim/sampler.h"
 #include "anim/strokeops.h"
 
 #include <QUndoStack>
+
+#include <algorithm>
 
 namespace linea {
 
@@ -21,8 +33,32 @@ void Document::setCharacter(Character character)
     mCharacter = std::make_unique<Character>(std::move(character));
     mProject.character = mCharacter->spec;
     mPose = Pose::rest(mCharacter->skeleton);
+    mBakedValid = false; // baked for the old skeleton
     emit characterChanged();
     emit poseChanged();
+}
+
+void Document::resetProject(Project project, Character character, const QString &filePath)
+{
+    mUndoStack->clear(); // the commands point into the old project
+    mProject = std::move(project);
+    mCharacter = std::make_unique<Character>(std::move(character));
+    mBakedValid = false;
+    mCurrentFrame = 0;
+    setFilePath(filePath);
+    emit characterChanged();
+    emit currentFrameChanged(0);
+    projectEdited();
+    mUndoStack->setClean();
+    emit projectReset();
+}
+
+void Document::setFilePath(const QString &filePath)
+{
+    if (filePath == mFilePath)
+        return;
+    mFilePath = filePath;
+    emit filePathChanged(filePath);
 }
 
 void Document::setPose(Pose pose)
@@ -33,38 +69,156 @@ void Document::setPose(Pose pose)
 
 void Document::setCurrentFrame(int frame)
 {
+    frame = std::clamp(frame, 0, std::max(mProject.length - 1, 0));
     if (frame == mCurrentFrame)
         return;
     mCurrentFrame = frame;
     emit currentFrameChanged(frame);
-    projectEdited();
+    updatePose(); // the project did not change: sample the cached sequence, no rebake
+    emit poseChanged();
 }
 
 QString Document::addStroke(Stroke stroke)
 {
     if (!mCharacter)
         return tr("There is no character to pose.");
+    return pushEdit(new AddStrokeCommand(this, mCurrentFrame, std::move(stroke)));
+}
+
+QString Document::pushEdit(QUndoCommand *command)
+{
     mLastRefusal.clear();
-    // push() runs redo(); a refused stroke makes the command obsolete and push() drops it.
-    mUndoStack->push(new AddStrokeCommand(this, mCurrentFrame, std::move(stroke)));
+    if (auto *edit = dynamic_cast<EditCommand *>(command)) {
+        // Apply it first: a refused edit is dropped here, before push() would discard redo history.
+        edit->redo();
+        if (edit->isObsolete()) {
+            delete edit;
+            return mLastRefusal;
+        }
+        edit->markApplied();
+    }
+    // push() runs redo() (skipped for an applied EditCommand); an obsolete command is dropped.
+    mUndoStack->push(command);
     return mLastRefusal;
+}
+
+QString Document::removeLastStroke()
+{
+    if (!mCharacter)
+        return tr("There is no character to pose.");
+    return pushEdit(new RemoveLastStrokeCommand(this, mCurrentFrame));
+}
+
+QString Document::addKeyframe(int frame)
+{
+    Keyframe key;
+    key.frame = frame;
+    if (mCharacter)
+        key.pose = toPoseData(mCharacter->skeleton, poseAt(frame));
+    return pushEdit(new AddKeyframeCommand(this, std::move(key)));
+}
+
+QString Document::removeKeyframes(std::vector<int> frames)
+{
+    if (frames.empty())
+        return tr("Select a keyframe first.");
+    return pushEdit(new RemoveKeyframesCommand(this, std::move(frames)));
+}
+
+QString Document::moveKeyframes(std::vector<int> frames, int delta, int dragId)
+{
+    if (frames.empty())
+        return tr("Select a keyframe first.");
+    return pushEdit(new MoveKeyframesCommand(this, std::move(frames), delta, dragId));
+}
+
+QString Document::duplicateKeyframe(int from, int to)
+{
+    return pushEdit(new DuplicateKeyframeCommand(this, from, to));
+}
+
+QString Document::setInterpolation(std::vector<int> frames, Interpolation interpolation)
+{
+    if (frames.empty())
+        return tr("Select a keyframe first.");
+    return pushEdit(new SetInterpolationCommand(this, std::move(frames), interpolation));
+}
+
+QString Document::setSequenceLength(int length)
+{
+    return pushEdit(new SetSequenceLengthCommand(this, length));
+}
+
+QString Document::setFps(double fps)
+{
+    return pushEdit(new SetFpsCommand(this, fps));
+}
+
+int Document::previousKeyframe(int frame) const
+{
+    int found = -1;
+    for (const Keyframe &key : mProject.keyframes)
+        if (key.frame < frame)
+            found = key.frame;
+    return found;
+}
+
+int Document::nextKeyframe(int frame) const
+{
+    for (const Keyframe &key : mProject.keyframes)
+        if (key.frame > frame)
+            return key.frame;
+    return -1;
+}
+
+const BakedSequence *Document::bakedSequence() const
+{
+    if (!mBakedValid && mCharacter) {
+        auto baked = bakeProject(mCharacter->skeleton, mProject, nullptr);
+        mBaked = baked ? std::optional<BakedSequence>(std::move(*baked)) : std::nullopt;
+        mBakedValid = true;
+    }
+    return mBaked ? &*mBaked : nullptr;
+}
+
+Pose Document::poseAt(int frame) const
+{
+    if (!mCharacter)
+        return {};
+    const Skeleton &sk = mCharacter->skeleton;
+    if (const int index = findKeyframe(mProject, frame); index >= 0)
+        return keyframeFinalPose(mProject, sk, index);
+    if (const BakedSequence *sequence = bakedSequence())
+        return samplePose(*sequence, frame);
+    return Pose::rest(sk);
+}
+
+void Document::updatePose()
+{
+    if (mCharacter)
+        mPose = poseAt(mCurrentFrame);
 }
 
 void Document::projectEdited()
 {
-    if (mCharacter) {
-        const Skeleton &sk = mCharacter->skeleton;
-        const int index = findKeyframe(mProject, mCurrentFrame);
-        if (index >= 0) {
-            mPose = keyframeFinalPose(mProject, sk, index);
-        } else if (auto sequence = bakeProject(sk, mProject, nullptr)) {
-            mPose = samplePose(*sequence, mCurrentFrame);
-        } else {
-            mPose = Pose::rest(sk);
-        }
+    mBakedValid = false;
+    if (mCurrentFrame >= mProject.length) { // a shorter sequence: stay inside it
+        mCurrentFrame = std::max(mProject.length - 1, 0);
+        emit currentFrameChanged(mCurrentFrame);
     }
+    updatePose();
     emit projectChanged();
     emit poseChanged();
+}
+
+std::unique_ptr<Character> Document::exchangeCharacter(std::unique_ptr<Character> character)
+{
+    std::swap(mCharacter, character);
+    mBakedValid = false; // baked for the other rig
+    mPose = mCharacter ? Pose::rest(mCharacter->skeleton) : Pose{}; // never a pose of the other rig
+    emit characterChanged();
+    projectEdited();
+    return character;
 }
 
 } // namespace linea

@@ -1,6 +1,7 @@
 #pragma once
 // The open document: the core project, its character, the current frame and pose, the undo stack.
 
+#include "anim/sampler.h"
 #include "character/character.h"
 #include "project/project.h"
 #include "skeleton/skeleton.h"
@@ -9,7 +10,10 @@
 #include <QObject>
 
 #include <memory>
+#include <optional>
+#include <vector>
 
+class QUndoCommand;
 class QUndoStack;
 
 namespace linea {
@@ -35,6 +39,14 @@ public:
 
     /** Replaces the character (and the project's character spec); the pose goes to rest. */
     void setCharacter(Character character);
+    /**
+     * Replaces the whole project and its character (New, Open, recovery): clears the undo stack,
+     * marks it clean, goes to frame 0 and remembers the file path ("" for an untitled project).
+     */
+    void resetProject(Project project, Character character, const QString &filePath);
+    /** The .linea file the project was loaded from or last saved to; empty when untitled. */
+    const QString &filePath() const { return mFilePath; }
+    void setFilePath(const QString &filePath);
     void setPose(Pose pose);
     void setCurrentFrame(int frame);
 
@@ -45,17 +57,68 @@ public:
      */
     QString addStroke(Stroke stroke);
 
+    // Undoable edits, one undo step each. Each returns an empty string, or core's message when
+    // the edit is refused (then nothing changes and nothing is pushed on the undo stack).
+
+    /** Removes the current frame's keyframe's last stroke and replays the others. */
+    QString removeLastStroke();
+    /** Adds a keyframe at frame holding the pose the sequence has there now (so nothing moves). */
+    QString addKeyframe(int frame);
+    /** Removes the keyframes at frames (all or none). */
+    QString removeKeyframes(std::vector<int> frames);
+    /**
+     * Retimes the keyframes at frames by delta (all or none). Calls with the same non-zero
+     * dragId merge into one undo step: a whole mouse drag of keys is undone at once.
+     */
+    QString moveKeyframes(std::vector<int> frames, int delta, int dragId = 0);
+    /** Copies the keyframe at from to the free frame to. */
+    QString duplicateKeyframe(int from, int to);
+    /** Sets the interpolation of the segments that start at the keyframes at frames. */
+    QString setInterpolation(std::vector<int> frames, Interpolation interpolation);
+    QString setSequenceLength(int length);
+    QString setFps(double fps);
+
+    /** The frame of the nearest keyframe strictly before / after frame, or -1. */
+    int previousKeyframe(int frame) const;
+    int nextKeyframe(int frame) const;
+    /** The pose the sequence has at frame: the keyframe's pose there, else the sampled one. */
+    Pose poseAt(int frame) const;
+    /** A fresh id for moveKeyframes' dragId. */
+    int newDragId() { return ++mLastDragId; }
+
+    /** For undo commands only: the message of an edit core refused (the command goes obsolete). */
+    void refuse(const QString &message) { mLastRefusal = message; }
+
     /** For undo commands only: the project they edit. Call projectEdited() after each edit. */
     Project &projectForEdit() { return mProject; }
     StrokeSolver &strokeSolver() { return mSolver; }
     /** Re-derives the current pose from the project and tells the views. */
     void projectEdited();
+    /**
+     * For undo commands only: puts `character` (may be null) in place of the loaded one and returns
+     * it. Edit the project for the new rig first; this emits characterChanged, then projectEdited().
+     */
+    std::unique_ptr<Character> exchangeCharacter(std::unique_ptr<Character> character);
+
+    /** Pushes an edit; returns the message it refused with (see refuse()), or "". */
+    QString pushEdit(QUndoCommand *command);
 
 signals:
     void characterChanged();
     void poseChanged();
     void projectChanged();
     void currentFrameChanged(int frame);
+    // Emitted by the keyframe commands around their edits; keyframesChanged follows every one.
+    void keyframeAdded(int frame);
+    void keyframeAboutToBeRemoved(int frame);
+    void keyframeRemoved(int frame);
+    void keyframeMoved(int from, int to);
+    void keyframesChanged();
+    /** The sequence's length or fps changed. */
+    void sequenceChanged();
+    /** After resetProject: everything may have changed. */
+    void projectReset();
+    void filePathChanged(const QString &filePath);
 
 private:
     Project mProject;
@@ -65,8 +128,15 @@ private:
     QUndoStack *mUndoStack;
     StrokeSolver mSolver;
     QString mLastRefusal;
+    QString mFilePath;
 
-    friend class AddStrokeCommand; // sets mLastRefusal when its stroke is refused
+    /** The baked sequence, baked on first use after an edit; nullptr when it does not bake. */
+    const BakedSequence *bakedSequence() const;
+    void updatePose();
+
+    mutable std::optional<BakedSequence> mBaked; ///< cache: scrubbing samples, edits rebake
+    mutable bool mBakedValid = false;
+    int mLastDragId = 0;
 };
 
 } // namespace linea

@@ -14,9 +14,17 @@ struct FrameBenchResult {
     int frames = 0;
     double medianPaintMs = 0; ///< paintGL up to glFinish: the GL work of one frame
     double medianFrameMs = 0; ///< a whole synchronous repaint, including compositing the window
+    double medianStillPaintMs = 0; ///< paint of a frame after the view stopped (antialiased)
+    double medianCpuMs = 0;   ///< CPU time of that repaint over all threads (load-independent)
+    /// Medians by pass: character, backdrop (+ reference image, ghosts), antialiasing, overlay.
+    double sceneMs = 0, backdropMs = 0, antialiasMs = 0, overlayMs = 0;
+    const char *antialiasing = "none";
 };
 
-/** Repaints a shown canvas n times, turning the camera a little each frame, and takes medians. */
+/**
+ * Repaints a shown canvas n times, turning the camera a little each frame, and takes medians;
+ * then a few still frames (with the antialiasing moving frames skip on software GL).
+ */
 FrameBenchResult benchFrames(SketchCanvas &canvas, int n);
 
 } // namespace linea

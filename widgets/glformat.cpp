@@ -11,9 +11,11 @@ void setDefaultSurfaceFormat()
     format.setVersion(3, 3);
     format.setProfile(QSurfaceFormat::CoreProfile);
     format.setDepthBufferSize(24);
-    // LINEA_GL_SAMPLES overrides the 4x MSAA, for measuring its cost on software GL.
+    // No multisampled default framebuffer: QOpenGLWidget would resolve it every frame. The canvas
+    // picks its own antialiasing once it knows the GL (gl/antialiasing.h). LINEA_GL_SAMPLES still
+    // forces samples on the widget's framebuffer, for comparisons.
     const bool override = qEnvironmentVariableIsSet("LINEA_GL_SAMPLES");
-    format.setSamples(override ? qEnvironmentVariableIntValue("LINEA_GL_SAMPLES") : 4);
+    format.setSamples(override ? qEnvironmentVariableIntValue("LINEA_GL_SAMPLES") : 0);
     QSurfaceFormat::setDefaultFormat(format);
 }
 

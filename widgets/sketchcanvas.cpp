@@ -1,25 +1,36 @@
 #include "sketchcanvas.h"
 
+#include "canvas/canvasoverlay.h"
+#include "canvas/referenceimage.h"
 #include "document.h"
 #include "gl/shaders.h"
 #include "scenegeometry.h"
+#include "sketchtool.h"
 #include "skeleton/skinning.h"
 
+#include "anim/keyframeops.h"
+
+#include <QImageReader>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QWheelEvent>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace linea {
 
 namespace {
-constexpr double kStrokeWidthPx = 3.0;
 constexpr double kWheelStep = 120.0; // one notch of angleDelta()
+constexpr int kStillMs = 150;        // FXAA frames follow this long after the last motion
 Vec2 toVec2(const QPointF &p)
 {
     return {p.x(), p.y()};
+}
+double msSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 } // namespace
 
@@ -27,11 +38,24 @@ SketchCanvas::SketchCanvas(Document *document, QWidget *parent) : QOpenGLWidget(
 {
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
+    setAttribute(Qt::WA_TabletTracking, false);
     mOrbit.setPreset(ViewPreset::ThreeQuarter);
     mTransitionTicks.setInterval(15);
     connect(&mTransitionTicks, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+    mStillFrame.setSingleShot(true);
+    mStillFrame.setInterval(kStillMs);
+    connect(&mStillFrame, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+    mAnimationTicks.setInterval(15);
+    connect(&mAnimationTicks, &QTimer::timeout, this, &SketchCanvas::tickAnimation);
+    SolveOptions preview; // a preview must fit in a frame: fewer iterations, the same solver
+    preview.solver.maxIterations = 12;
+    mPreviewSolver = StrokeSolver(preview);
+    mOnion = OnionSkinSettings::fromSettings();
     connect(mDocument, &Document::characterChanged, this, &SketchCanvas::onCharacterChanged);
     connect(mDocument, &Document::poseChanged, this, &SketchCanvas::onPoseChanged);
+    connect(mDocument, &Document::projectChanged, this, &SketchCanvas::onProjectChanged);
+    connect(mDocument, &Document::currentFrameChanged, this, &SketchCanvas::onProjectChanged);
+    connect(this, &SketchCanvas::cameraChanged, this, &SketchCanvas::markOverlayDirty);
     onCharacterChanged();
 }
 
@@ -49,6 +73,59 @@ Viewport SketchCanvas::viewport() const
     return {static_cast<double>(std::max(width(), 1)), static_cast<double>(std::max(height(), 1))};
 }
 
+void SketchCanvas::setSketchTool(SketchTool *tool)
+{
+    if (mTool)
+        disconnect(mTool, nullptr, this, nullptr);
+    mTool = tool;
+    if (mTool)
+        connect(mTool, &SketchTool::changed, this, &SketchCanvas::markOverlayDirty);
+    markOverlayDirty();
+}
+
+void SketchCanvas::setShowLineOfAction(bool on)
+{
+    mShowLineOfAction = on;
+    markOverlayDirty();
+}
+
+void SketchCanvas::setShowStrokeHistory(bool on)
+{
+    mShowHistory = on;
+    markOverlayDirty();
+}
+
+void SketchCanvas::setOnionSkinEnabled(bool on)
+{
+    mOnion.enabled = on;
+    onProjectChanged();
+}
+
+void SketchCanvas::setOnionSkinFrames(int before, int after)
+{
+    mOnion.before = std::clamp(before, 0, 10);
+    mOnion.after = std::clamp(after, 0, 10);
+    onProjectChanged();
+}
+
+void SketchCanvas::setOnionSkinOpacity(double opacity)
+{
+    mOnion.opacity = std::clamp(opacity, 0.0, 1.0);
+    onProjectChanged();
+}
+
+void SketchCanvas::reloadOnionSkinSettings()
+{
+    mOnion = OnionSkinSettings::fromSettings();
+    onProjectChanged();
+}
+
+void SketchCanvas::markOverlayDirty()
+{
+    mOverlayDirty = true;
+    update();
+}
+
 void SketchCanvas::setOrbitCamera(const OrbitCamera &orbit, bool animate)
 {
     mNeedsFraming = false; // an explicit view wins over the automatic first framing
@@ -63,8 +140,15 @@ void SketchCanvas::setOrbitCamera(const OrbitCamera &orbit, bool animate)
     moveCamera(orbit);
 }
 
+bool SketchCanvas::antialiasesNextFrame() const
+{
+    return mAaMode == AaMode::Msaa ||
+           (mAaMode == AaMode::Fxaa && (!mMotionClock.isValid() || mMotionClock.elapsed() >= kStillMs));
+}
+
 void SketchCanvas::moveCamera(const OrbitCamera &orbit)
 {
+    markMotion();
     mOrbit = orbit;
     emit cameraChanged();
     update();
@@ -94,17 +178,23 @@ void SketchCanvas::onCharacterChanged()
 {
     mMeshDirty = true;
     mNeedsFraming = true;
+    mAnimation.clear();
+    mRestJoints.clear();
+    if (const Character *character = mDocument->character())
+        for (const RigidTransform &t : restWorldTransforms(character->skeleton))
+            mRestJoints.push_back(t.translation);
+    onProjectChanged();
     onPoseChanged();
 }
 
 void SketchCanvas::onPoseChanged()
 {
     mPoseDirty = true;
+    markOverlayDirty();
     const Character *character = mDocument->character();
     if (!character) {
         mSkinning.clear();
-        mGround.setShadow({});
-        update();
+        mBackdrop.setShadow({});
         return;
     }
     // Everything the frame needs from the pose is computed here, on the CPU, with core's FK.
@@ -113,22 +203,53 @@ void SketchCanvas::onPoseChanged()
     const double margin = 0.45 * sceneUnit(character);
     const Vec4 area(box.center().x(), box.center().z(), box.sizes().x() / 2 + margin,
                     box.sizes().z() / 2 + margin);
-    mGround.setShadow(
+    mBackdrop.setShadow(
         contactShadowImage(contactShadowBones(*character, mDocument->pose(), shaders::kMaxShadowBones), area,
                            sceneUnit(character), shaders::kShadowImageSize));
-    update();
+}
+
+void SketchCanvas::onProjectChanged()
+{
+    const Character *character = mDocument->character();
+    mGhosts = character ? onionGhosts(mDocument->project(), character->skeleton, mDocument->currentFrame(), mOnion)
+                        : std::vector<OnionGhost>{};
+    const ReferenceImage *image = referenceImageFor(mDocument->project(), mDocument->currentFrame());
+    const QString path = image ? resolveReferencePath(image->path, mDocument->filePath()) : QString();
+    mImageOpacity = image ? static_cast<float>(image->opacity) : 0.0f;
+    if (path != mImagePath) {
+        mImagePath = path;
+        mImageDirty = true;
+    }
+    markOverlayDirty();
+}
+
+void SketchCanvas::updateReferenceImage()
+{
+    QImage image;
+    if (!mImagePath.isEmpty()) {
+        QImageReader reader(mImagePath);
+        reader.setAutoTransform(true);
+        image = reader.read();
+        if (image.isNull())
+            qWarning("linea: the reference image %s could not be read", qPrintable(mImagePath));
+    }
+    mImageSize = image.size();
+    mImage.setImage(image);
+    mImageDirty = false;
 }
 
 void SketchCanvas::initializeGL()
 {
     initializeOpenGLFunctions();
     connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &SketchCanvas::releaseGl);
-    const bool ok = mBackground.initialize(this) && mMesh.initialize(this) && mGround.initialize(this) &&
-                    mStrokeRenderer.initialize(this);
+    const bool ok = mBackdrop.initialize(this) && mMesh.initialize(this) && mOverlay.initialize(this) &&
+                    mImage.initialize(this) && mFxaa.initialize(this);
     if (!ok)
         qWarning("linea: the canvas could not build its shaders; it will stay empty");
+    mMsaa.initialize(this);
+    mAaMode = chooseAaMode(reinterpret_cast<const char *>(glGetString(GL_RENDERER)));
     mGlReady = true;
-    mMeshDirty = mPoseDirty = mStrokeDirty = true;
+    mMeshDirty = mPoseDirty = mOverlayDirty = mImageDirty = true;
 }
 
 void SketchCanvas::releaseGl()
@@ -136,10 +257,12 @@ void SketchCanvas::releaseGl()
     if (!mGlReady)
         return;
     makeCurrent();
-    mBackground.release();
+    mBackdrop.release();
     mMesh.release();
-    mGround.release();
-    mStrokeRenderer.release();
+    mOverlay.release();
+    mImage.release();
+    mFxaa.release();
+    mMsaa.release();
     mGlReady = false;
     doneCurrent();
 }
@@ -150,16 +273,50 @@ void SketchCanvas::resizeGL(int, int)
         emit cameraChanged();
 }
 
+std::vector<Vec3> SketchCanvas::shownJoints() const
+{
+    std::vector<Vec3> joints(mRestJoints.size());
+    for (size_t j = 0; j < joints.size() && j < mShownSkinning.size(); ++j)
+        joints[j] = mShownSkinning[j].apply(mRestJoints[j]);
+    return joints;
+}
+
+std::vector<OverlayVertex> SketchCanvas::overlayVertices() const
+{
+    const std::vector<Vec3> joints = shownJoints();
+    CanvasOverlayInput in;
+    in.character = mDocument->character();
+    in.joints = joints;
+    in.camera = camera();
+    in.viewport = viewport();
+    in.keyframe = keyframeAt(mDocument->project(), mDocument->currentFrame());
+    in.showLineOfAction = mShowLineOfAction && mDrag != Drag::Stroke;
+    in.showHistory = mShowHistory;
+    if (mTool)
+        in.hoveredLine = mTool->hoveredBodyLine().toStdString();
+    in.stroke = mStroke;
+    in.strokeWidths = mStrokeWidths;
+    return buildCanvasOverlay(in);
+}
+
 void SketchCanvas::uploadScene()
 {
     const Character *character = mDocument->character();
     if (mMeshDirty && character)
-        mMesh.setCharacter(*character);
-    if (mPoseDirty && !mSkinning.empty())
-        mMesh.setSkinning(mSkinning);
-    if (mStrokeDirty)
-        mStrokeRenderer.setTriangles(polylineTriangles(mStroke, kStrokeWidthPx));
-    mMeshDirty = mPoseDirty = mStrokeDirty = false;
+        mMesh.setCharacter(*character, static_cast<float>(sceneUnit(character)));
+    const double elapsed = static_cast<double>(mAnimationClock.isValid() ? mAnimationClock.elapsed() : 1e9);
+    const std::vector<RigidTransform> &shown = mPreviewSkinning        ? *mPreviewSkinning
+                                               : mAnimation.playing(elapsed) ? mAnimation.skinningAt(elapsed)
+                                                                             : mSkinning;
+    if (mPoseDirty || !mGhosts.empty() || shown.size() != mShownSkinning.size()) {
+        mShownSkinning = shown;
+        mMesh.setSkinning(mShownSkinning);
+    }
+    if (mImageDirty)
+        updateReferenceImage();
+    if (mOverlayDirty)
+        mOverlay.setVertices(overlayVertices());
+    mMeshDirty = mPoseDirty = mOverlayDirty = false;
 }
 
 void SketchCanvas::advanceTransition()
@@ -174,6 +331,7 @@ void SketchCanvas::advanceTransition()
         mTransitionTicks.stop();
         return;
     }
+    markMotion();
     mOrbit = mTransition.at(static_cast<double>(mTransitionClock.elapsed()));
     emit cameraChanged();
     if (!mTransition.isActive())
@@ -190,6 +348,7 @@ RenderFrame SketchCanvas::renderFrame() const
     const Mat4 viewProjection = projectionMatrix(cam, vp, zNear, zFar) * viewMatrix(cam);
     const ViewFrame fr = viewFrame(cam);
     const Vec3 back(-fr.forward.x(), 0.0, -fr.forward.z());
+    const double tanHalf = std::tan(cam.fovDeg * M_PI / 360.0);
 
     RenderFrame frame;
     frame.viewProjection = viewProjection.cast<float>();
@@ -198,38 +357,106 @@ RenderFrame SketchCanvas::renderFrame() const
     // Lights ride with the camera so every view reads well: key from upper left, fill from right.
     frame.keyDir = (-0.55 * fr.right + 0.9 * Vec3::UnitY() + 0.6 * back).normalized().cast<float>();
     frame.fillDir = (0.8 * fr.right + 0.2 * Vec3::UnitY() + 0.3 * back).normalized().cast<float>();
+    frame.rayBase = fr.forward.cast<float>();
+    frame.rayX = (fr.right * tanHalf * vp.aspect()).cast<float>();
+    frame.rayY = (fr.up * tanHalf).cast<float>();
     frame.unit = static_cast<float>(unit);
     frame.width = static_cast<float>(vp.width);
     frame.height = static_cast<float>(vp.height);
+    frame.fbWidth = static_cast<int>(std::lround(width() * devicePixelRatioF()));
+    frame.fbHeight = static_cast<int>(std::lround(height() * devicePixelRatioF()));
     return frame;
 }
 
-void SketchCanvas::drawScene()
+QRect SketchCanvas::characterRectFb(const RenderFrame &frame) const
+{
+    // The joints' screen box, padded by the body's thickness at its distance (a tight bound is
+    // not needed: FXAA leaves flat pixels as they are, the box only limits its cost).
+    const Viewport vp = viewport();
+    const double focal = vp.height / (2.0 * std::tan(camera().fovDeg * M_PI / 360.0));
+    QRectF box;
+    for (const Vec3 &p : shownJoints()) {
+        const double depth = std::max((p - camera().eye).dot(viewFrame(camera()).forward), 1e-6);
+        const double pad = 0.16 * frame.unit * focal / depth + 3.0;
+        const Vec2 q = projectToPixels(camera(), vp, p);
+        box |= QRectF(q.x() - pad, q.y() - pad, 2 * pad, 2 * pad);
+    }
+    const double s = devicePixelRatioF();
+    return QRect(static_cast<int>(box.left() * s), static_cast<int>(frame.fbHeight - box.bottom() * s),
+                 static_cast<int>(box.width() * s) + 1, static_cast<int>(box.height() * s) + 1);
+}
+
+void SketchCanvas::drawCharacterPasses(const RenderFrame &frame)
+{
+    auto clock = std::chrono::steady_clock::now();
+    const auto lap = [&](double &slot) {
+        if (!mFrameTiming)
+            return;
+        glFinish();
+        slot = msSince(clock);
+        clock = std::chrono::steady_clock::now();
+    };
+    glViewport(0, 0, frame.fbWidth, frame.fbHeight);
+    glClearDepthf(1.0f);
+    // Only depth: the character and the full-screen backdrop together cover every pixel.
+    glClear(GL_DEPTH_BUFFER_BIT);
+    if (!mGhosts.empty())
+        mMesh.setSkinning(mShownSkinning);
+    mMesh.draw(frame);
+    lap(mTimes.scene);
+    mBackdrop.draw(frame);
+    if (mImage.hasImage())
+        mImage.draw(frame, fitImageRect(mImageSize, QSizeF(frame.width, frame.height)), mImageOpacity);
+    for (const OnionGhost &ghost : mGhosts) {
+        mMesh.setSkinning(ghost.skinning);
+        MeshLook look;
+        look.tint = ghost.before ? Vec3f(0.25f, 0.45f, 0.95f) : Vec3f(0.95f, 0.40f, 0.25f);
+        look.tintAmount = 0.6f;
+        look.opacity = ghost.opacity;
+        mMesh.draw(frame, look);
+    }
+    lap(mTimes.backdrop);
+}
+
+void SketchCanvas::drawScene(GLuint target)
 {
     const RenderFrame frame = renderFrame();
-    glViewport(0, 0, static_cast<GLsizei>(width() * devicePixelRatioF()),
-               static_cast<GLsizei>(height() * devicePixelRatioF()));
-    glClearColor(0.7f, 0.7f, 0.7f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    mBackground.draw();
-    mMesh.draw(frame);
-    mGround.draw(frame);
-    mStrokeRenderer.draw(frame);
+    const auto start = std::chrono::steady_clock::now();
+    const bool msaa = mAaMode == AaMode::Msaa && mMsaa.ensure(frame.fbWidth, frame.fbHeight);
+    if (msaa)
+        mMsaa.bind();
+    drawCharacterPasses(frame);
+    auto clock = std::chrono::steady_clock::now();
+    // FXAA costs as much as the rest of a software frame: moving frames go without it, and
+    // the still frame that follows is smoothed.
+    if (mAaMode == AaMode::Fxaa && !mRestJoints.empty()) {
+        if (antialiasesNextFrame())
+            mFxaa.apply(characterRectFb(frame), frame.fbWidth, frame.fbHeight);
+        else
+            mStillFrame.start();
+    }
+    if (mFrameTiming) {
+        glFinish();
+        mTimes.antialias = msSince(clock);
+        clock = std::chrono::steady_clock::now();
+    }
+    mOverlay.draw(frame);
+    if (msaa)
+        mMsaa.resolveInto(target);
+    if (mFrameTiming) {
+        glFinish();
+        mTimes.overlay = msSince(clock);
+        mTimes.total = msSince(start);
+    }
 }
 
 void SketchCanvas::paintGL()
 {
     if (!mGlReady)
         return;
-    const auto start = std::chrono::steady_clock::now();
     advanceTransition();
     uploadScene();
-    drawScene();
-    if (mFrameTiming) {
-        glFinish();
-        mLastFrameMs =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    }
+    drawScene(defaultFramebufferObject());
 }
 
 void SketchCanvas::mousePressEvent(QMouseEvent *event)
@@ -239,12 +466,8 @@ void SketchCanvas::mousePressEvent(QMouseEvent *event)
         mDrag = Drag::Orbit;
     else if (event->button() == Qt::MiddleButton)
         mDrag = Drag::Pan;
-    else if (event->button() == Qt::LeftButton) {
-        mDrag = Drag::Stroke;
-        mStroke = {toVec2(event->position())};
-        mStrokeDirty = true;
-        update();
-    }
+    else if (event->button() == Qt::LeftButton && !mTabletDown)
+        beginStroke(event->position(), -1);
     if (mDrag == Drag::Orbit || mDrag == Drag::Pan)
         mTransition.stop();
     mLastMouse = event->position();
@@ -265,9 +488,8 @@ void SketchCanvas::mouseMoveEvent(QMouseEvent *event)
         moveCamera(orbit);
         break;
     case Drag::Stroke:
-        mStroke.push_back(toVec2(event->position()));
-        mStrokeDirty = true;
-        update();
+        if (!mTabletDown)
+            extendStroke(event->position(), -1);
         break;
     case Drag::None:
         break;
@@ -276,17 +498,12 @@ void SketchCanvas::mouseMoveEvent(QMouseEvent *event)
 
 void SketchCanvas::mouseReleaseEvent(QMouseEvent *event)
 {
-    const bool drewStroke = mDrag == Drag::Stroke && event->button() == Qt::LeftButton;
-    mDrag = Drag::None;
-    if (!drewStroke || mStroke.size() < 2)
+    if (mDrag == Drag::Stroke && event->button() == Qt::LeftButton && !mTabletDown) {
+        finishStroke(event->modifiers() & Qt::ShiftModifier);
         return;
-    Stroke stroke;
-    stroke.kind = (event->modifiers() & Qt::ShiftModifier) ? StrokeKind::Secondary : StrokeKind::LineOfAction;
-    stroke.camera = camera();
-    stroke.viewport = viewport();
-    stroke.points = mStroke;
-    if (const QString refused = mDocument->addStroke(std::move(stroke)); !refused.isEmpty())
-        emit strokeRefused(refused);
+    }
+    if (mDrag != Drag::Stroke)
+        mDrag = Drag::None;
 }
 
 void SketchCanvas::wheelEvent(QWheelEvent *event)

@@ -1,25 +1,43 @@
 #pragma once
-// The 3-D view: the shaded, GPU-skinned character on a grid, with an orbit camera.
+// The 3-D view: the shaded, GPU-skinned character on a grid, with an orbit camera, and the
+// sketching of lines of action over it.
 
-#include "gl/backgroundrenderer.h"
-#include "gl/groundrenderer.h"
+#include "canvas/onionskin.h"
+#include "canvas/solveanimation.h"
+#include "gl/antialiasing.h"
+#include "gl/backdroprenderer.h"
+#include "gl/imagerenderer.h"
 #include "gl/meshrenderer.h"
-#include "gl/strokerenderer.h"
+#include "gl/overlayrenderer.h"
 #include "orbitcamera.h"
+#include "solve/bodylinechoice.h"
 
 #include <QElapsedTimer>
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLWidget>
+#include <QPointer>
 #include <QTimer>
+
+#include <optional>
+
+class QTabletEvent;
 
 namespace linea {
 
 class Document;
+class SketchTool;
+
+/** Milliseconds of one canvas frame, whole and by pass (measured with glFinish between passes). */
+struct FrameTimes {
+    double total = 0, scene = 0, backdrop = 0, antialias = 0, overlay = 0;
+};
 
 /**
  * Draws the document's character in its current pose. Right drag or Alt + left drag orbits,
- * middle drag pans, the wheel zooms towards the cursor; left drag draws a line of action (Shift:
- * a secondary line), solved on release through the document's undo stack. Its camera projects exactly like core's projectToPixels over viewport().
+ * middle drag pans, the wheel zooms towards the cursor; left drag (mouse or tablet) draws a line
+ * of action (Shift or the tool's secondary mode: a secondary line) on the tool's body line,
+ * solved on release through the document's undo stack, then shown converging. Its camera
+ * projects exactly like core's projectToPixels over viewport().
  */
 class SketchCanvas : public QOpenGLWidget, protected QOpenGLExtraFunctions
 {
@@ -35,14 +53,43 @@ public:
     const OrbitCamera &orbitCamera() const { return mOrbit; }
     void setOrbitCamera(const OrbitCamera &orbit, bool animate = false);
     const std::vector<Vec2> &strokePoints() const { return mStroke; }
+    /** Widths (pixels) of the stroke being drawn, from the tablet's pressure (fixed for a mouse). */
+    const std::vector<double> &strokeWidths() const { return mStrokeWidths; }
 
-    /** Reports GPU-complete paint times (adds a glFinish a frame); for benchmarks. */
+    /** The tool whose body line, secondary mode and hovered line strokes use (may be null). */
+    void setSketchTool(SketchTool *tool);
+
+    bool showsLineOfAction() const { return mShowLineOfAction; }
+    bool showsStrokeHistory() const { return mShowHistory; }
+    const OnionSkinSettings &onionSkin() const { return mOnion; }
+    /** The AA the canvas chose for this GL (known after the first frame). */
+    AaMode antialiasing() const { return mAaMode; }
+    /** Poses shown by the last stroke's converging animation (0 before any stroke). */
+    int solveAnimationFrames() const { return mAnimation.frameCount(); }
+    /** Live previews solved while drawing the current / last stroke. */
+    int previewCount() const { return mPreviewCount; }
+
+    /**
+     * True when the next frame is antialiased. With FXAA (software GL) frames drawn while the
+     * view moves skip it and a still frame follows 150 ms later; MSAA is always on.
+     */
+    bool antialiasesNextFrame() const;
+
+    /** Reports GPU-complete paint times (adds glFinish calls a frame); for benchmarks. */
     void setFrameTiming(bool on) { mFrameTiming = on; }
-    double lastFrameMs() const { return mLastFrameMs; }
+    double lastFrameMs() const { return mTimes.total; }
+    const FrameTimes &lastFrameTimes() const { return mTimes; }
 
 public slots:
     void setViewPreset(linea::ViewPreset preset);
     void frameCharacter();
+    void setShowLineOfAction(bool on);
+    void setShowStrokeHistory(bool on);
+    void setOnionSkinEnabled(bool on);
+    void setOnionSkinFrames(int before, int after);
+    void setOnionSkinOpacity(double opacity);
+    /** Re-reads the onion/... QSettings keys (after the preferences dialog wrote them). */
+    void reloadOnionSkinSettings();
 
 signals:
     void cameraChanged();
@@ -56,6 +103,7 @@ protected:
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
     void mouseReleaseEvent(QMouseEvent *event) override;
+    void tabletEvent(QTabletEvent *event) override;
     void wheelEvent(QWheelEvent *event) override;
 
 private:
@@ -64,33 +112,83 @@ private:
     void releaseGl();
     void onCharacterChanged();
     void onPoseChanged();
+    void onProjectChanged();
     void uploadScene();
     void advanceTransition();
-    void drawScene();
+    void drawScene(GLuint target);
+    void drawCharacterPasses(const RenderFrame &frame);
+    QRect characterRectFb(const RenderFrame &frame) const;
     RenderFrame renderFrame() const;
     OrbitCamera framedCamera(const OrbitCamera &from) const;
     void moveCamera(const OrbitCamera &orbit);
+    void markOverlayDirty();
+    void markMotion() { mMotionClock.start(); }
+    std::vector<OverlayVertex> overlayVertices() const;
+    std::vector<Vec3> shownJoints() const;
+    void updateReferenceImage();
+
+    // sketchcanvasstroke.cpp: drawing strokes, the live preview and the converging animation.
+    void beginStroke(const QPointF &at, double pressure);
+    void extendStroke(const QPointF &at, double pressure);
+    void finishStroke(bool secondaryModifier);
+    Stroke strokeToSolve(bool secondaryModifier) const;
+    std::string primaryLineFor(const Stroke &stroke) const;
+    void runPreview();
+    void tickAnimation();
 
     Document *mDocument;
+    QPointer<SketchTool> mTool;
     OrbitCamera mOrbit;
     ViewTransition mTransition;
     QElapsedTimer mTransitionClock;
+    QElapsedTimer mMotionClock; ///< since the view last moved: FXAA waits for a still frame
+    QTimer mStillFrame;
     QTimer mTransitionTicks;
-    BackgroundRenderer mBackground;
+    BackdropRenderer mBackdrop;
     MeshRenderer mMesh;
-    GroundRenderer mGround;
-    StrokeRenderer mStrokeRenderer;
+    OverlayRenderer mOverlay;
+    ImageRenderer mImage;
+    FxaaPass mFxaa;
+    MsaaTarget mMsaa;
+    AaMode mAaMode = AaMode::None;
     bool mGlReady = false;
     bool mMeshDirty = true;
     bool mPoseDirty = true;
-    bool mStrokeDirty = false;
+    bool mOverlayDirty = true;
+    bool mImageDirty = true;
     bool mNeedsFraming = true;
     Drag mDrag = Drag::None;
     QPointF mLastMouse;
+    bool mTabletDown = false;
     std::vector<Vec2> mStroke;
-    std::vector<RigidTransform> mSkinning;
+    std::vector<double> mStrokeWidths;
+    std::vector<RigidTransform> mSkinning;     ///< the document's pose
+    std::vector<RigidTransform> mShownSkinning; ///< what is drawn: animation, preview or mSkinning
+    std::vector<Vec3> mRestJoints;
+
+    // The pose converging after release, and the live preview while drawing.
+    SolveAnimation mAnimation;
+    QElapsedTimer mAnimationClock;
+    QTimer mAnimationTicks;
+    StrokeSolver mAnimationSolver;
+    StrokeSolver mPreviewSolver;
+    Pose mStrokeStart;
+    std::optional<std::vector<RigidTransform>> mPreviewSkinning;
+    QElapsedTimer mPreviewClock;
+    double mLastPreviewMs = 0;
+    qint64 mLastPreviewAt = -1;
+    int mPreviewCount = 0;
+
+    bool mShowLineOfAction = true;
+    bool mShowHistory = false;
+    OnionSkinSettings mOnion;
+    std::vector<OnionGhost> mGhosts;
+    QString mImagePath;
+    float mImageOpacity = 0;
+    QSizeF mImageSize;
+
     bool mFrameTiming = false;
-    double mLastFrameMs = 0;
+    FrameTimes mTimes;
 };
 
 } // namespace linea

@@ -14,5 +14,7 @@ struct BenchOptions {
 void benchSolver(const BenchOptions &options, nlohmann::ordered_json &out);
 /** sample_us, bvh_export_ms_10k, ... (benchanim.cpp). */
 void benchAnimation(const BenchOptions &options, nlohmann::ordered_json &out);
+/** project_load_ms_2000, project_save_ms_2000, peak_rss_mb_2000, ... (benchproject.cpp). */
+void benchProject(const BenchOptions &options, nlohmann::ordered_json &out);
 
 } // namespace linea::cli

@@ -10,8 +10,9 @@ namespace linea::cli {
 namespace {
 const char *kUsage = R"(usage: linea-cli bench [--json] [--quick] [--cases N]
 
-Measures the solver, curve fitting, pose sampling and exporters on generated data and prints
-median figures. --json prints one JSON object; otherwise one "name: value" line each.
+Measures the solver, curve fitting, pose sampling, exporters and a 2,000-keyframe project on
+generated data and prints median figures. --json prints one JSON object; otherwise one
+"name: value" line each.
   --cases N   strokes (or samples) per figure, default 200
   --quick     fewer repetitions (a smoke run, not for quoting)
 )";
@@ -42,6 +43,7 @@ int runBench(const std::vector<std::string> &argv)
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
     benchSolver(options, out);
     benchAnimation(options, out);
+    benchProject(options, out);
     if (args.has("--json")) {
         std::cout << out.dump(2) << '\n';
     } else {

@@ -1,8 +1,12 @@
 // linea: the desktop app. Parses the command line, loads the character, shows the main window.
 #include "mainwindow.h"
 
+#include "language.h"
+#include "settings.h"
+
 #include "character/character.h"
 #include "document.h"
+#include "files/filecontroller.h"
 #include "framebench.h"
 #include "glformat.h"
 #include "sketchcanvas.h"
@@ -27,10 +31,14 @@ int runFrameBench(linea::Document &document, int frames)
     const linea::FrameBenchResult r = linea::benchFrames(canvas, frames);
     std::printf("frames %d at 1600x1000: median paint %.2f ms (GL to glFinish), median frame %.2f ms\n",
                 r.frames, r.medianPaintMs, r.medianFrameMs);
+    std::printf("  by pass (medians): character %.2f, backdrop %.2f, antialiasing (%s) %.2f, overlay %.2f ms\n",
+                r.sceneMs, r.backdropMs, r.antialiasing, r.antialiasMs, r.overlayMs);
+    std::printf("  CPU time of a repaint, all threads: %.2f ms; still (antialiased) frame paint %.2f ms\n",
+                r.medianCpuMs, r.medianStillPaintMs);
     return 0;
 }
 
-void addOptions(QCommandLineParser &parser, QCommandLineOption &bench)
+void addOptions(QCommandLineParser &parser, QCommandLineOption &bench, const QCommandLineOption &play)
 {
     parser.setApplicationDescription(
         QCoreApplication::translate("main", "Pose characters by sketching lines of action."));
@@ -38,6 +46,18 @@ void addOptions(QCommandLineParser &parser, QCommandLineOption &bench)
     parser.addVersionOption();
     bench.setFlags(QCommandLineOption::HiddenFromHelp);
     parser.addOption(bench);
+    parser.addOption(play);
+    parser.addPositionalArgument(QStringLiteral("file"),
+                                 QCoreApplication::translate("main", "A .linea project to open."),
+                                 QStringLiteral("[FILE.linea]"));
+}
+
+/** Opens the project named on the command line, unless a crashed session's work was recovered. */
+void openStartupFile(linea::MainWindow &window, const QCommandLineParser &parser)
+{
+    if (window.offerRecovery() || parser.positionalArguments().isEmpty())
+        return;
+    window.files()->openFile(parser.positionalArguments().constFirst());
 }
 
 bool wantsInfoOnly(int argc, char **argv)
@@ -56,18 +76,22 @@ int main(int argc, char **argv)
     QCommandLineParser parser;
     QCommandLineOption bench(QStringLiteral("bench-frames"), QStringLiteral("benchmark N frames"),
                              QStringLiteral("N"));
+    QCommandLineOption play(QStringLiteral("play"), QStringLiteral("start playing the animation once open"));
     if (wantsInfoOnly(argc, argv)) { // --help and --version need no display
         QCoreApplication app(argc, argv);
         QCoreApplication::setApplicationVersion(QStringLiteral(LINEA_VERSION));
-        addOptions(parser, bench);
+        addOptions(parser, bench, play);
         parser.process(app);
         return 0;
     }
     linea::setDefaultSurfaceFormat();
     QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("Linea"));
     QApplication::setApplicationName(QStringLiteral("Linea"));
     QApplication::setApplicationVersion(QStringLiteral(LINEA_VERSION));
-    addOptions(parser, bench);
+    linea::Translations translations;
+    translations.install(linea::localeFor(linea::Settings().language()));
+    addOptions(parser, bench, play);
     parser.process(app);
 
     linea::Document document;
@@ -76,6 +100,10 @@ int main(int argc, char **argv)
         return runFrameBench(document, std::max(parser.value(bench).toInt(), 1));
 
     linea::MainWindow window(&document);
+    window.restoreLayout();
     window.show();
+    openStartupFile(window, parser);
+    if (parser.isSet(play))
+        window.startPlayback();
     return app.exec();
 }

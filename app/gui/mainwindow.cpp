@@ -1,7 +1,9 @@
 #include "mainwindow.h"
 
 #include "actions.h"
+#include "canvas/canvasactions.h"
 #include "document.h"
+#include "settings.h"
 #include "sketchcanvas.h"
 
 #include <QAction>
@@ -14,12 +16,14 @@ namespace linea {
 
 MainWindow::MainWindow(Document *document, QWidget *parent)
     : QMainWindow(parent), mDocument(document), mActions(new Actions(this)),
-      mCanvas(new SketchCanvas(document, this))
+      mCanvas(new SketchCanvas(document, this)), mSettings(std::make_unique<Settings>())
 {
-    setWindowTitle(tr("Linea"));
     setCentralWidget(mCanvas);
+    setupFiles();
     createMenus();
-    connect(mActions->quit(), &QAction::triggered, qApp, &QApplication::quit);
+    setupSketching();
+    // close(), not quit(): the window asks about unsaved changes first.
+    connect(mActions->quit(), &QAction::triggered, this, &QWidget::close);
     connect(mActions->frameCharacter(), &QAction::triggered, mCanvas, &SketchCanvas::frameCharacter);
     for (const auto &[preset, action] : mActions->viewPresets())
         connect(action, &QAction::triggered, mCanvas,
@@ -29,9 +33,14 @@ MainWindow::MainWindow(Document *document, QWidget *parent)
     resize(1400, 900);
 }
 
+MainWindow::~MainWindow() = default;
+
 void MainWindow::createMenus()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
+    createFileMenu(file);
+    file->addAction(mActions->importCharacter());
+    file->addSeparator();
     file->addAction(mActions->quit());
     QMenu *edit = menuBar()->addMenu(tr("&Edit"));
     QAction *undo = mDocument->undoStack()->createUndoAction(this, tr("&Undo"));
@@ -45,6 +54,8 @@ void MainWindow::createMenus()
         view->addAction(entry.second);
     view->addSeparator();
     view->addAction(mActions->frameCharacter());
+    addCanvasActions(view, mCanvas, mDocument, this); // overlays, onion skin, reference image
+    createTimeline(edit, view);
 }
 
 } // namespace linea

@@ -3,11 +3,21 @@
 
 #include <QMainWindow>
 
+#include <memory>
+
+class QMenu;
+
 namespace linea {
 
 class Actions;
+class Autosave;
+class BodyLinePanel;
 class Document;
+class FileController;
+class Settings;
 class SketchCanvas;
+class TimelinePanel;
+class SketchTool;
 
 class MainWindow : public QMainWindow
 {
@@ -15,15 +25,65 @@ class MainWindow : public QMainWindow
 
 public:
     explicit MainWindow(Document *document, QWidget *parent = nullptr);
+    ~MainWindow() override;
 
     SketchCanvas *canvas() const { return mCanvas; }
+    TimelinePanel *timeline() const { return mTimeline; }
+    Actions *actions() const { return mActions; }
+    FileController *files() const { return mFiles; }
+    Autosave *autosave() const { return mAutosave; }
+    Settings *settings() const { return mSettings.get(); }
+    SketchTool *sketchTool() const { return mTool; }
+    BodyLinePanel *bodyLinePanel() const { return mBodyLinePanel; }
+
+    /** Restores the saved geometry and dock layout; call once every dock exists. */
+    void restoreLayout();
+    /** Offers to recover a crashed session's autosave; true when one was loaded. */
+    bool offerRecovery();
+    /** Starts playback (linea --play). */
+    void startPlayback();
+
+public slots:
+    /** Opens the import dialog on a rig file; on OK the character changes as one undo step. */
+    void importCharacterFile(const QString &path);
+
+signals:
+    /**
+     * A character file (.bvh, .fbx, .gltf, .glb, .dae) was dropped on the window; the character
+     * import connects here. Without a receiver the window says importing is not available.
+     */
+    void characterFileDropped(const QString &path);
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+    void dragEnterEvent(QDragEnterEvent *event) override;
+    void dropEvent(QDropEvent *event) override;
 
 private:
     void createMenus();
+    // mainwindowtimeline.cpp: the timeline and Undo History docks, keyframe and playback menus.
+    void createTimeline(QMenu *edit, QMenu *view);
+    // mainwindowfiles.cpp: the File menu, title, autosave, drag and drop.
+    void setupFiles();
+    void createFileMenu(QMenu *file);
+    void fillRecentMenu();
+    void updateTitle();
+    void showPreferences();
+    void openDropped(const QString &path);
+    // mainwindowpanels.cpp: the sketch tool, the body-line panel, the main toolbar, import.
+    void setupSketching();
+    void chooseCharacterFile();
 
     Document *mDocument;
     Actions *mActions;
     SketchCanvas *mCanvas;
+    std::unique_ptr<Settings> mSettings;
+    FileController *mFiles = nullptr;
+    Autosave *mAutosave = nullptr;
+    QMenu *mRecentMenu = nullptr;
+    TimelinePanel *mTimeline = nullptr;
+    SketchTool *mTool = nullptr;
+    BodyLinePanel *mBodyLinePanel = nullptr;
 };
 
 } // namespace linea

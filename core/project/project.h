@@ -34,6 +34,18 @@ struct Keyframe {
     std::optional<PoseData> pose;
 };
 
+/**
+ * A photo or drawing shown behind the character (screen-space backdrop), for posing from a
+ * reference. `path` is relative to the project file's folder (or absolute), like `character`.
+ */
+struct ReferenceImage {
+    std::string path;
+    double opacity = 0.5;     ///< 0..1
+    std::optional<int> frame; ///< shown on this frame only; absent: on the whole sequence
+
+    bool operator==(const ReferenceImage &) const = default;
+};
+
 /** The whole .linea document. Keyframes are kept sorted by frame, frames unique. */
 struct Project {
     std::string character = "builtin:mannequin";
@@ -41,6 +53,7 @@ struct Project {
     double fps = 24;
     int length = 48;
     std::vector<Keyframe> keyframes;
+    std::vector<ReferenceImage> referenceImages; ///< optional "reference_images"
 };
 
 constexpr int kProjectFormatVersion = 1;

@@ -5,6 +5,7 @@
 #include "anim/posedata.h"
 #include "project/jsonpath.h"
 #include "project/projectdom.h"
+#include "project/projectreaderjson.h"
 
 #include <nlohmann/json.hpp>
 
@@ -209,6 +210,18 @@ Keyframe readKeyframe(const json &v, const Path &p)
     return k;
 }
 
+ReferenceImage readReferenceImage(const json &v, const Path &p)
+{
+    object(v, p);
+    ReferenceImage r;
+    r.path = string(required(v, p, "path"), p["path"]);
+    if (const json *o = optional(v, "opacity"))
+        r.opacity = number(*o, p["opacity"]);
+    if (const json *f = optional(v, "frame"))
+        r.frame = integer(*f, p["frame"]);
+    return r;
+}
+
 void readHeader(const json &doc, const Path &root)
 {
     const json *format = optional(doc, "format");
@@ -242,6 +255,12 @@ Project readProject(const json &doc)
     p.keyframes.reserve(keys.size());
     for (size_t i = 0; i < keys.size(); ++i)
         p.keyframes.push_back(readKeyframe(keys[i], root["keyframes"][i]));
+    if (const json *refs = optional(doc, "reference_images")) {
+        const Path rp = root["reference_images"];
+        array(*refs, rp);
+        for (size_t i = 0; i < refs->size(); ++i)
+            p.referenceImages.push_back(readReferenceImage((*refs)[i], rp[i]));
+    }
     return p;
 }
 
@@ -258,7 +277,10 @@ void normalizeRotations(Project &p)
 
 Expected<Project> parseProject(std::string_view text)
 {
-    Expected<json> parsed = projectdom::parse(text);
+    // Well-formed files take the fast reader; anything it declines is read again by the
+    // reference parser, which alone writes the error messages.
+    std::optional<json> fast = projectjson::parseFast(text);
+    Expected<json> parsed = fast ? Expected<json>(std::move(*fast)) : projectdom::parse(text);
     if (!parsed)
         return parsed.error();
     json doc = std::move(parsed).value();

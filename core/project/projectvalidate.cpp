@@ -99,6 +99,17 @@ void checkKeyframe(const Keyframe &k, const std::string &path, int length)
         checkPose(*k.pose, path + ".pose");
 }
 
+void checkReferenceImage(const ReferenceImage &r, const std::string &path, int length)
+{
+    if (r.path.empty())
+        fail(path + ".path", "expected a non-empty image file path");
+    if (!std::isfinite(r.opacity) || r.opacity < 0 || r.opacity > 1)
+        fail(path + ".opacity", "expected a number from 0 to 1, got " + number(r.opacity));
+    if (r.frame && (*r.frame < 0 || *r.frame >= length))
+        fail(path + ".frame", "expected a frame from 0 to " + std::to_string(length - 1) + ", got " +
+                                  std::to_string(*r.frame));
+}
+
 void checkProject(const Project &p)
 {
     if (p.character.empty())
@@ -119,6 +130,8 @@ void checkProject(const Project &p)
             fail(path + ".frame", std::to_string(p.keyframes[i].frame) + " is already used by keyframes" +
                                       jsonpath::index(it->second));
     }
+    for (size_t i = 0; i < p.referenceImages.size(); ++i)
+        checkReferenceImage(p.referenceImages[i], "reference_images" + jsonpath::index(i), p.length);
 }
 
 } // namespace

@@ -201,6 +201,28 @@ void writeHumanoid(Writer &w, const std::map<std::string, std::string> &humanoid
     w.newline(1);
 }
 
+void writeReferenceImages(Writer &w, const std::vector<ReferenceImage> &images)
+{
+    w.raw("\"reference_images\": [");
+    for (size_t i = 0; i < images.size(); ++i) {
+        const ReferenceImage &r = images[i];
+        w.raw(i ? "," : "");
+        w.newline(2);
+        w.raw("{\"path\": ");
+        w.string(r.path);
+        w.raw(", \"opacity\": ");
+        w.number(r.opacity);
+        if (r.frame) {
+            w.raw(", \"frame\": ");
+            w.integer(*r.frame);
+        }
+        w.raw("}");
+    }
+    w.newline(1);
+    w.raw("],");
+    w.newline(1);
+}
+
 // About 40 bytes a point and 1 KB a keyframe's other fields: one allocation for typical files.
 size_t estimateSize(const Project &p)
 {
@@ -240,6 +262,8 @@ std::string serializeProject(const Project &project)
     w.integer(project.length);
     w.raw(",");
     w.newline(1);
+    if (!project.referenceImages.empty())
+        writeReferenceImages(w, project.referenceImages);
     w.raw("\"keyframes\": [");
     // By frame, whatever the vector's order, so that files are canonical.
     std::vector<size_t> order(project.keyframes.size());

@@ -188,10 +188,14 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     const int count = static_cast<int>(mCandidates.size());
     const bool fixedLine = stroke.bodyLine != "auto";
     const int refine = std::min(count, fixedLine ? 1 : std::max(mOptions.refineCount, 1));
-    const int coarse = count > refine ? mOptions.coarseIterations : 0;
-    // The score adds the warp's regularisers to energy (1): otherwise a candidate can lower (1) by
-    // collapsing its correspondence onto one spot of the stroke, where tangents match trivially.
-    auto score = [&](Candidate &c) { c.score = c.state.energy + mSolver.warpRegularisation(c.setup, c.state); };
+    const int coarse = count <= refine ? 0 : fixedLine ? mOptions.fixedCoarseIterations : mOptions.coarseIterations;
+    // §4 compares energy (1). The warp's E_kappa + E_C can be added (warpScoreWeight), but they are
+    // mostly the stroke's own curvature, a baseline shared by every line that hid the differences.
+    auto score = [&](Candidate &c) {
+        c.score = c.state.energy;
+        if (mOptions.warpScoreWeight > 0)
+            c.score += mOptions.warpScoreWeight * mSolver.warpRegularisation(c.setup, c.state);
+    };
     for (Candidate &c : mCandidates) {
         mSolver.start(c.setup, c.state);
         if (coarse > 0)

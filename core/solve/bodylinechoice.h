@@ -20,8 +20,12 @@ struct SolveOptions {
     HermiteFitOptions fit;
     PoseSolverOptions solver;
     int coarseIterations = 3;     ///< §4 choice: iterations run on every candidate first
+    int fixedCoarseIterations = 2; ///< a given line: iterations on each drawing direction first
     int refineCount = 2;          ///< then the best few are converged
-    double choiceMargin = 0.10;   ///< energies within (1 + margin) x best count as similar (§4)
+    double choiceMargin = 0.50;   ///< energies (1) within (1 + margin) x best count as similar (§4)
+    /// Weight of the warp's E_kappa + E_C in the choice's score; 0: energy (1) alone, as in §4
+    /// (docs/solver.md, "Body-line choice": the regularisers' common baseline hid the differences).
+    double warpScoreWeight = 0.0;
     double pruneRatio = 2.5;      ///< drop lines whose in-plane length differs from the stroke's by more
     int minFreeSlots = 2;         ///< secondary strokes: a candidate keeps at least this many free joints
     double minFreeFraction = 0.5; ///< ... and this fraction of its rotating joints

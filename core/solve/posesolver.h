@@ -31,7 +31,7 @@ struct PoseSolverOptions {
     /// principal bones; 0: they lie across the LOA and their tangents slide the line (solver.md).
     double nonPrincipalTangentFactor = 0;
     int maxIterations = 60;           ///< Levenberg-Marquardt iterations (each one also updates the warp)
-    double functionTolerance = 1e-6;  ///< stop when an accepted step lowers the energy by less (relative)
+    double functionTolerance = 1e-5;  ///< stop when an accepted step lowers the energy by less (relative)
     double gradientTolerance = 1e-10; ///< stop when max |gradient| falls below
     double stepTolerance = 1e-8;      ///< stop when the step's norm falls below (radians / units)
     double initialDamping = 1e-3;     ///< lambda of Levenberg-Marquardt, relative to diag(J^T J)

@@ -79,7 +79,7 @@ double headFraction(const Character &ch, const std::vector<Vec2> &stroke, const 
 
 } // namespace
 
-TEST_CASE("a long S stroke keeps the head at its top with the full warp and not with closest points (Fig. 4)")
+TEST_CASE("a long S stroke keeps the head at its top with the full warp and not with closest points (Fig. 4)", "[solver]")
 {
     const Character ch = makeMannequin();
     const BodyLine *line = ch.findBodyLine("head-left_foot");
@@ -121,7 +121,7 @@ StrokeSolveSummary chooseFor(const Character &ch, const Pose &target, const char
 
 } // namespace
 
-TEST_CASE("the automatic choice finds head to right foot when the legs are apart, either way round")
+TEST_CASE("the automatic choice finds head to right foot when the legs are apart, either way round", "[solver]")
 {
     const Character ch = makeMannequin();
     const Pose lean = viewPlanePose(ch.skeleton, viewingPlaneAxis(frontCamera()),
@@ -138,5 +138,49 @@ TEST_CASE("the automatic choice finds head to right foot when the legs are apart
                          << (s.result.reversed ? " reversed" : ""));
         CHECK(s.result.bodyLine == "head-right_foot");
         CHECK(s.result.reversed == reversed);
+    }
+}
+
+TEST_CASE("the automatic choice finds a bent hand-to-hand line from the front, either way round",
+          "[bodylinechoice][solver]")
+{
+    const Character ch = makeMannequin();
+    const Vec3 axis = viewingPlaneAxis(frontCamera());
+    // Arms raised 0.9 rad and forearms bent 0.4 further (docs/solver.md, known gap until fixed),
+    // and the same arms lowered.
+    for (double k : {-1.0, 1.0}) {
+        const Pose arms = viewPlanePose(ch.skeleton, axis,
+                                        {{"LeftArm", 0.9 * k},
+                                         {"RightArm", -0.9 * k},
+                                         {"LeftForeArm", 0.4 * k},
+                                         {"RightForeArm", -0.4 * k}});
+        for (bool reversed : {false, true}) {
+            const StrokeSolveSummary s = chooseFor(ch, arms, "left_hand-right_hand", reversed, Pose::rest(ch.skeleton));
+            INFO("arms " << k << " reversed " << reversed << ": chose " << s.result.bodyLine
+                         << (s.result.reversed ? " reversed" : ""));
+            CHECK(s.result.bodyLine == "left_hand-right_hand");
+            CHECK(s.result.reversed == reversed);
+        }
+    }
+}
+
+TEST_CASE("the automatic choice reports the drawing direction of a wide-stance foot-to-foot line",
+          "[bodylinechoice][solver]")
+{
+    const Character ch = makeMannequin();
+    const Vec3 axis = viewingPlaneAxis(frontCamera());
+    for (double spread : {0.3, 0.5, 0.7}) {
+        for (double knee : {0.0, 0.1}) {
+            const Pose stance = viewPlanePose(ch.skeleton, axis,
+                                              {{"LeftUpLeg", -spread}, {"RightUpLeg", spread}, {"LeftLeg", knee}, {"RightLeg", -knee}});
+            for (bool reversed : {false, true}) {
+                const StrokeSolveSummary s =
+                    chooseFor(ch, stance, "left_foot-right_foot", reversed, Pose::rest(ch.skeleton));
+                INFO("spread " << spread << " knee " << knee << " reversed " << reversed << ": chose "
+                               << s.result.bodyLine << (s.result.reversed ? " reversed" : ""));
+                CHECK(s.result.bodyLine == "left_foot-right_foot");
+                CHECK(s.result.reversed == reversed);
+            }
+        }
     }
 }

@@ -14,7 +14,7 @@ std::vector<Vec2> sampled(std::vector<Vec2> pts)
 }
 } // namespace
 
-TEST_CASE("a circular arc fits a C-shaped curve with its end points at the stroke's ends")
+TEST_CASE("a circular arc fits a C-shaped curve with its end points at the stroke's ends", "[solver]")
 {
     std::vector<Vec2> arc;
     for (int i = 0; i <= 100; ++i) {
@@ -35,7 +35,7 @@ TEST_CASE("a circular arc fits a C-shaped curve with its end points at the strok
     CHECK(std::cos(t0.angle) * (s[1] - s[0]).x() + std::sin(t0.angle) * (s[1] - s[0]).y() > 0);
 }
 
-TEST_CASE("a sine period fits an S-shaped curve with one inflexion")
+TEST_CASE("a sine period fits an S-shaped curve with one inflexion", "[solver]")
 {
     std::vector<Vec2> wave;
     for (int i = 0; i <= 200; ++i) {
@@ -48,7 +48,7 @@ TEST_CASE("a sine period fits an S-shaped curve with one inflexion")
     CHECK(c.residualPx < 6);
 }
 
-TEST_CASE("a single segment fit is the least-squares minimum over its tangents")
+TEST_CASE("a single segment fit is the least-squares minimum over its tangents", "[solver]")
 {
     std::vector<Vec2> arc;
     for (int i = 0; i <= 50; ++i) {
@@ -76,7 +76,7 @@ TEST_CASE("a single segment fit is the least-squares minimum over its tangents")
     }
 }
 
-TEST_CASE("the arc-length curve spaces w uniformly along the fitted curve")
+TEST_CASE("the arc-length curve spaces w uniformly along the fitted curve", "[solver]")
 {
     std::vector<Vec2> line{{0, 0}, {100, 0}, {400, 0}};
     const ArcLengthCurve c(fitLoaCurve(sampled(line)));

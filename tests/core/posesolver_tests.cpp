@@ -46,7 +46,7 @@ Run solveThrough(const Character &ch, const Pose &target, const std::string &lin
 
 } // namespace
 
-TEST_CASE("a stroke through a bent head-to-foot line is matched from rest")
+TEST_CASE("a stroke through a bent head-to-foot line is matched from rest", "[solver]")
 {
     const Character ch = makeMannequin();
     const Camera cam = frontCamera();
@@ -59,7 +59,7 @@ TEST_CASE("a stroke through a bent head-to-foot line is matched from rest")
     CHECK(allUnit(run.pose));
 }
 
-TEST_CASE("a stroke drawn foot to head is solved as reversed with the same accuracy")
+TEST_CASE("a stroke drawn foot to head is solved as reversed with the same accuracy", "[solver]")
 {
     const Character ch = makeMannequin();
     const Camera cam = frontCamera();
@@ -71,7 +71,7 @@ TEST_CASE("a stroke drawn foot to head is solved as reversed with the same accur
     CHECK(run.jointError < 0.02 * run.lineLength);
 }
 
-TEST_CASE("noisy strokes from an oblique camera still match the generating pose")
+TEST_CASE("noisy strokes from an oblique camera still match the generating pose", "[solver]")
 {
     const Character ch = makeMannequin();
     const Camera cam = lookAt({1.5, 0.9, 3.9}, {0, 0.9, 0});
@@ -89,7 +89,7 @@ TEST_CASE("noisy strokes from an oblique camera still match the generating pose"
     }
 }
 
-TEST_CASE("strokes scaled by 15 percent are followed as closely as rigid bones allow")
+TEST_CASE("strokes scaled by 15 percent are followed as closely as rigid bones allow", "[solver]")
 {
     const Character ch = makeMannequin();
     const Camera cam = frontCamera();
@@ -109,7 +109,7 @@ TEST_CASE("strokes scaled by 15 percent are followed as closely as rigid bones a
     }
 }
 
-TEST_CASE("wild strokes never give a NaN or a non-unit quaternion")
+TEST_CASE("wild strokes never give a NaN or a non-unit quaternion", "[solver]")
 {
     const Character ch = makeMannequin();
     const Camera cam = frontCamera();
@@ -136,7 +136,7 @@ TEST_CASE("wild strokes never give a NaN or a non-unit quaternion")
     }
 }
 
-TEST_CASE("a stroke with one point or a bad camera is an error, not a pose")
+TEST_CASE("a stroke with one point or a bad camera is an error, not a pose", "[solver]")
 {
     const Character ch = makeMannequin();
     StrokeSolver solver;
@@ -173,7 +173,7 @@ Stroke strokeThrough(const Character &ch, const Pose &target, const char *line, 
 
 } // namespace
 
-TEST_CASE("solveKeyframes replays strokes in order and starts each keyframe from the previous one")
+TEST_CASE("solveKeyframes replays strokes in order and starts each keyframe from the previous one", "[solver]")
 {
     const Character ch = makeMannequin();
     const Skeleton &sk = ch.skeleton;
@@ -223,7 +223,7 @@ TEST_CASE("solveKeyframes replays strokes in order and starts each keyframe from
     CHECK(poseDistance(thenLine, second) > 1e-3);
 }
 
-TEST_CASE("solveKeyframes starts from a stored base_pose instead of the previous keyframe")
+TEST_CASE("solveKeyframes starts from a stored base_pose instead of the previous keyframe", "[solver]")
 {
     const Character ch = makeMannequin();
     const Skeleton &sk = ch.skeleton;

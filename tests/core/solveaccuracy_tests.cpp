@@ -13,7 +13,7 @@ std::vector<Vec2> strokeFor(const Character &ch, const Pose &p, const char *line
 }
 } // namespace
 
-TEST_CASE("a side-view bend of the spine survives a later front-view stroke (paper section 5)")
+TEST_CASE("a side-view bend of the spine survives a later front-view stroke (paper section 5)", "[solver]")
 {
     const Character ch = makeMannequin();
     const Skeleton &sk = ch.skeleton;
@@ -37,7 +37,7 @@ TEST_CASE("a side-view bend of the spine survives a later front-view stroke (pap
     CHECK((w2[head] - w1[head]).norm() > 0.01); // and the front stroke did move the body
 }
 
-TEST_CASE("a secondary hand-to-hand line after a head-to-foot line moves arms, not the spine or root")
+TEST_CASE("a secondary hand-to-hand line after a head-to-foot line moves arms, not the spine or root", "[solver]")
 {
     const Character ch = makeMannequin();
     const Skeleton &sk = ch.skeleton;

@@ -8,7 +8,7 @@
 
 using namespace linea;
 
-TEST_CASE("a stroke with one point is refused with a message the user can act on")
+TEST_CASE("a stroke with one point is refused with a message the user can act on", "[solver]")
 {
     const std::vector<Vec2> one{{10, 10}};
     const auto r = prepareStroke(one);
@@ -16,7 +16,7 @@ TEST_CASE("a stroke with one point is refused with a message the user can act on
     CHECK(r.message() == "stroke has 1 point; draw a longer line");
 }
 
-TEST_CASE("duplicate points, tiny strokes and non-finite coordinates are refused")
+TEST_CASE("duplicate points, tiny strokes and non-finite coordinates are refused", "[solver]")
 {
     CHECK_FALSE(prepareStroke(std::vector<Vec2>{{5, 5}, {5, 5}, {5, 5}}).ok());
     CHECK_FALSE(prepareStroke(std::vector<Vec2>{{5, 5}, {6, 6}}).ok()); // 1.4 px
@@ -26,7 +26,7 @@ TEST_CASE("duplicate points, tiny strokes and non-finite coordinates are refused
     CHECK_FALSE(prepareStroke(std::vector<Vec2>{}).ok());
 }
 
-TEST_CASE("preparation resamples by arc length and keeps the extremities")
+TEST_CASE("preparation resamples by arc length and keeps the extremities", "[solver]")
 {
     std::vector<Vec2> pts;
     for (int i = 0; i <= 10; ++i) // uneven spacing, with jitter duplicates
@@ -42,7 +42,7 @@ TEST_CASE("preparation resamples by arc length and keeps the extremities")
         CHECK((r->samples[i] - r->samples[i - 1]).norm() == Approx(300.0 / 64).epsilon(1e-6));
 }
 
-TEST_CASE("a 100000-point looping stroke is downsampled and stays finite")
+TEST_CASE("a 100000-point looping stroke is downsampled and stays finite", "[solver]")
 {
     std::vector<Vec2> pts;
     for (int i = 0; i < 100000; ++i) {

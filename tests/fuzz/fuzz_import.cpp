@@ -1,5 +1,6 @@
 // libFuzzer target: character import through Assimp, from memory. The first byte picks the format
-// hint so one corpus covers BVH, FBX, glTF, Collada and DirectX .x.
+// hint so one corpus covers BVH, FBX, glTF, Collada, DirectX .x and OBJ
+// (seeds in corpus/import/ start with that byte: 00 bvh, 01 fbx, 02 gltf, 03 glb, 04 dae, 05 x, 06 obj).
 #include "character/character.h"
 
 #include <cstdint>
@@ -7,7 +8,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, size_t size)
 {
-    static const char *const kHints[] = {"bvh", "fbx", "gltf", "glb", "dae", "x"};
+    static const char *const kHints[] = {"bvh", "fbx", "gltf", "glb", "dae", "x", "obj"};
     if (size < 1)
         return 0;
     const char *hint = kHints[data[0] % (sizeof(kHints) / sizeof(kHints[0]))];

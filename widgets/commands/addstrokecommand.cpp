@@ -1,5 +1,6 @@
 #include "addstrokecommand.h"
 
+#include "commandids.h"
 #include "document.h"
 
 #include "anim/keyframeops.h"
@@ -15,6 +16,11 @@ AddStrokeCommand::AddStrokeCommand(Document *document, int frame, Stroke stroke)
     setText(QCoreApplication::translate("AddStrokeCommand", "Draw Stroke"));
 }
 
+int AddStrokeCommand::id() const
+{
+    return commandId(CommandId::AddStroke);
+}
+
 void AddStrokeCommand::putKeyframe(const std::optional<Keyframe> &keyframe)
 {
     Project &project = mDocument->projectForEdit();
@@ -25,11 +31,14 @@ void AddStrokeCommand::putKeyframe(const std::optional<Keyframe> &keyframe)
         addKeyframe(project, *keyframe);
     else if (index >= 0)
         removeKeyframe(project, mFrame);
+    emit mDocument->keyframesChanged();
     mDocument->projectEdited();
 }
 
 void AddStrokeCommand::redo()
 {
+    if (alreadyApplied())
+        return;
     if (mAfter) {
         putKeyframe(mAfter);
         return;
@@ -44,7 +53,7 @@ void AddStrokeCommand::redo()
         Keyframe key;
         key.frame = mFrame;
         if (auto added = addKeyframe(project, key); !added) {
-            mDocument->mLastRefusal = QString::fromStdString(added.message());
+            mDocument->refuse(QString::fromStdString(added.message()));
             setObsolete(true);
             return;
         }
@@ -53,11 +62,12 @@ void AddStrokeCommand::redo()
     if (!solved) {
         if (index < 0)
             removeKeyframe(project, mFrame);
-        mDocument->mLastRefusal = QString::fromStdString(solved.message());
+        mDocument->refuse(QString::fromStdString(solved.message()));
         setObsolete(true); // QUndoStack::push drops it: a refused stroke is no undo step
         return;
     }
     mAfter = project.keyframes[findKeyframe(project, mFrame)];
+    emit mDocument->keyframesChanged();
     mDocument->projectEdited();
 }
 

@@ -3,7 +3,7 @@
 
 #include "project/project.h"
 
-#include <QUndoCommand>
+#include "commands/editcommand.h"
 
 #include <optional>
 
@@ -16,13 +16,14 @@ class Document;
  * the keyframe's pose (anim/strokeops.h) and keeps the keyframe as it was before and after, so
  * undo and redo restore it exactly without solving again.
  */
-class AddStrokeCommand : public QUndoCommand
+class AddStrokeCommand : public EditCommand
 {
 public:
     AddStrokeCommand(Document *document, int frame, Stroke stroke);
 
     void redo() override;
     void undo() override;
+    int id() const override;
 
 private:
     void putKeyframe(const std::optional<Keyframe> &keyframe);

@@ -4,6 +4,7 @@
 #include "gl/shaders.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 namespace linea {
@@ -17,14 +18,41 @@ struct GpuVertex {
     GLint joints[4];
 };
 
-std::vector<GpuVertex> gpuVertices(const SkinnedMesh &mesh)
+// Wood grain, once per vertex on the CPU (value noise of the bind-space position): the shader
+// used to evaluate eight hashes a pixel, the largest cost of a software-rendered frame.
+float hash(const Vec3f &q)
+{
+    Vec3f p = (q * 0.3183099f + Vec3f::Constant(0.1f)).unaryExpr([](float x) { return x - std::floor(x); });
+    p *= 17.0f;
+    const float h = p.x() * p.y() * p.z() * (p.x() + p.y() + p.z());
+    return h - std::floor(h);
+}
+
+float noise(const Vec3f &x)
+{
+    const Vec3f i = x.unaryExpr([](float v) { return std::floor(v); });
+    Vec3f f = x - i;
+    f = f.cwiseProduct(f).cwiseProduct(Vec3f::Constant(3.0f) - 2.0f * f);
+    const auto h = [&](float a, float b, float c) { return hash(i + Vec3f(a, b, c)); };
+    const auto mix = [](float a, float b, float t) { return a + (b - a) * t; };
+    return mix(mix(mix(h(0, 0, 0), h(1, 0, 0), f.x()), mix(h(0, 1, 0), h(1, 1, 0), f.x()), f.y()),
+               mix(mix(h(0, 0, 1), h(1, 0, 1), f.x()), mix(h(0, 1, 1), h(1, 1, 1), f.x()), f.y()), f.z());
+}
+
+float grain(const Vec3f &p, float unit)
+{
+    const Vec3f q = (p / unit).cwiseProduct(Vec3f(9.0f, 1.6f, 9.0f));
+    return 0.93f + 0.07f * std::sin((noise(q) * 7.0f + q.x() * 0.7f) * 6.2831853f);
+}
+
+std::vector<GpuVertex> gpuVertices(const SkinnedMesh &mesh, float unit)
 {
     std::vector<GpuVertex> out(mesh.vertexCount());
     const Vec3f woodFallback(0.72f, 0.48f, 0.28f);
     for (size_t i = 0; i < out.size(); ++i) {
         GpuVertex &v = out[i];
         const Vec3f n = i < mesh.normals.size() ? mesh.normals[i] : Vec3f::UnitY();
-        const Vec3f c = i < mesh.colors.size() ? mesh.colors[i] : woodFallback;
+        const Vec3f c = (i < mesh.colors.size() ? mesh.colors[i] : woodFallback) * grain(mesh.positions[i], unit);
         for (int k = 0; k < 3; ++k) {
             v.position[k] = mesh.positions[i][k];
             v.normal[k] = n[k];
@@ -84,11 +112,11 @@ void MeshRenderer::clearMeshes()
     mMeshes.clear();
 }
 
-void MeshRenderer::setCharacter(const Character &character)
+void MeshRenderer::setCharacter(const Character &character, float unit)
 {
     clearMeshes();
     for (const SkinnedMesh &mesh : character.meshes) {
-        const std::vector<GpuVertex> vertices = gpuVertices(mesh);
+        const std::vector<GpuVertex> vertices = gpuVertices(mesh, unit);
         GpuMesh m;
         m.indexCount = static_cast<GLsizei>(mesh.indices.size());
         mGl->glGenVertexArrays(1, &m.vao);
@@ -128,7 +156,7 @@ void MeshRenderer::setSkinning(std::span<const RigidTransform> skinning)
     mGl->glBindBuffer(GL_UNIFORM_BUFFER, 0);
 }
 
-void MeshRenderer::draw(const RenderFrame &frame)
+void MeshRenderer::draw(const RenderFrame &frame, const MeshLook &look)
 {
     if (!mProgram || mMeshes.empty())
         return;
@@ -141,6 +169,14 @@ void MeshRenderer::draw(const RenderFrame &frame)
     mProgram->setUniformValue("uKeyDir", frame.keyDir.x(), frame.keyDir.y(), frame.keyDir.z());
     mProgram->setUniformValue("uFillDir", frame.fillDir.x(), frame.fillDir.y(), frame.fillDir.z());
     mProgram->setUniformValue("uUnit", frame.unit);
+    mProgram->setUniformValue("uTint", look.tint.x(), look.tint.y(), look.tint.z(), look.opacity);
+    mProgram->setUniformValue("uTintAmount", look.tintAmount);
+    const bool ghost = look.opacity < 1.0f;
+    if (ghost) { // translucent and behind whatever is already drawn: no depth writes
+        mGl->glDepthMask(GL_FALSE);
+        mGl->glEnable(GL_BLEND);
+        mGl->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    }
     mGl->glBindBufferBase(GL_UNIFORM_BUFFER, kJointBlockBinding, mJointBuffer);
     for (const GpuMesh &m : mMeshes) {
         mGl->glBindVertexArray(m.vao);
@@ -148,6 +184,10 @@ void MeshRenderer::draw(const RenderFrame &frame)
     }
     mGl->glBindVertexArray(0);
     mProgram->release();
+    if (ghost) {
+        mGl->glDepthMask(GL_TRUE);
+        mGl->glDisable(GL_BLEND);
+    }
 }
 
 } // namespace linea

@@ -2,26 +2,9 @@
 
 namespace linea::shaders {
 
-// A full-screen triangle with a soft vertical gradient and a faint vignette.
-const char *const kBackgroundVertex = R"(#version 330 core
-out vec2 vUv;
-void main() {
-    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-    vUv = p;
-    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
-})";
-
-const char *const kBackgroundFragment = R"(#version 330 core
-in vec2 vUv;
-uniform vec3 uTop;
-uniform vec3 uBottom;
-out vec4 fragColor;
-void main() {
-    vec3 c = mix(uBottom, uTop, smoothstep(0.0, 1.0, vUv.y));
-    vec2 d = vUv - 0.5;
-    c *= 1.0 - 0.18 * dot(d, d);
-    fragColor = vec4(c, 1.0);
-})";
+// Written for Mesa's llvmpipe as much as for GPUs: on a CPU rasteriser every fragment-shader
+// instruction is paid 1.6 million times a frame, so per-pixel work is kept to what cannot be
+// interpolated (pow by multiplications, gamma by sqrt, the wood grain baked into vertex colours).
 
 // Linear blend skinning: four joints a vertex, joint matrices world_pose * world_rest^-1.
 const char *const kMeshVertex = R"(#version 330 core
@@ -32,10 +15,11 @@ layout(location = 3) in vec4 aWeights;
 layout(location = 4) in ivec4 aJoints;
 layout(std140) uniform JointBlock { mat4 uJoints[256]; };
 uniform mat4 uViewProjection;
+uniform float uUnit;
 out vec3 vWorld;
 out vec3 vNormal;
 out vec3 vColor;
-out vec3 vRest;
+out float vContact;
 void main() {
     mat4 skin = aWeights.x * uJoints[aJoints.x] + aWeights.y * uJoints[aJoints.y]
               + aWeights.z * uJoints[aJoints.z] + aWeights.w * uJoints[aJoints.w];
@@ -43,81 +27,79 @@ void main() {
     vWorld = world.xyz;
     vNormal = mat3(skin) * aNormal;
     vColor = aColor;
-    vRest = aPosition;
+    vContact = mix(0.55, 1.0, smoothstep(0.0, 0.18 * uUnit, world.y)); // darker near the floor
     gl_Position = uViewProjection * world;
 })";
 
-// Warm wood: wrapped diffuse key + fill, hemisphere ambient, soft Blinn specular, a faint rim,
-// procedural grain from the bind-space position so it sticks to the body as it moves.
+// Warm wood: wrapped diffuse key + fill, hemisphere ambient, soft Blinn specular, a faint rim.
+// uTint mixes towards a colour and sets the opacity (onion-skin ghosts); (0, 0, 0, 1) for the
+// character itself.
 const char *const kMeshFragment = R"(#version 330 core
 in vec3 vWorld;
 in vec3 vNormal;
 in vec3 vColor;
-in vec3 vRest;
+in float vContact;
 uniform vec3 uEye;
 uniform vec3 uKeyDir;
 uniform vec3 uFillDir;
-uniform float uUnit;
+uniform vec4 uTint;
+uniform float uTintAmount;
 out vec4 fragColor;
-
-float hash(vec3 p) {
-    p = fract(p * 0.3183099 + 0.1);
-    p *= 17.0;
-    return fract(p.x * p.y * p.z * (p.x + p.y + p.z));
-}
-float noise(vec3 x) {
-    vec3 i = floor(x), f = fract(x);
-    f = f * f * (3.0 - 2.0 * f);
-    return mix(mix(mix(hash(i), hash(i + vec3(1, 0, 0)), f.x),
-                   mix(hash(i + vec3(0, 1, 0)), hash(i + vec3(1, 1, 0)), f.x), f.y),
-               mix(mix(hash(i + vec3(0, 0, 1)), hash(i + vec3(1, 0, 1)), f.x),
-                   mix(hash(i + vec3(0, 1, 1)), hash(i + vec3(1, 1, 1)), f.x), f.y), f.z);
-}
-float grain(vec3 p) {
-    vec3 q = p / uUnit * vec3(9.0, 1.6, 9.0);
-    float rings = sin((noise(q) * 7.0 + q.x * 0.7) * 6.2831);
-    return 0.93 + 0.07 * rings;
-}
 void main() {
     vec3 n = normalize(vNormal);
     if (!gl_FrontFacing) n = -n;
     vec3 v = normalize(uEye - vWorld);
-    vec3 base = vColor * grain(vRest);
+    vec3 base = mix(vColor, uTint.rgb, uTintAmount);
 
-    float key = max((dot(n, uKeyDir) + 0.25) / 1.25, 0.0);
-    float fill = max((dot(n, uFillDir) + 0.4) / 1.4, 0.0);
-    vec3 sky = vec3(0.62, 0.66, 0.75), bounce = vec3(0.34, 0.27, 0.21);
-    vec3 ambient = mix(bounce, sky, n.y * 0.5 + 0.5);
-    float contact = mix(0.55, 1.0, smoothstep(0.0, 0.18 * uUnit, vWorld.y));
+    float key = max((dot(n, uKeyDir) + 0.25) * 0.8, 0.0);
+    float fill = max((dot(n, uFillDir) + 0.4) * 0.714, 0.0);
+    vec3 ambient = mix(vec3(0.34, 0.27, 0.21), vec3(0.62, 0.66, 0.75), n.y * 0.5 + 0.5);
 
     vec3 h = normalize(uKeyDir + v);
-    float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(h, v), 0.0), 5.0);
-    float spec = pow(max(dot(n, h), 0.0), 28.0) * fresnel * 1.6;
-    float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * 0.12;
+    float f = 1.0 - max(dot(h, v), 0.0);
+    float f2 = f * f;
+    float fresnel = 0.04 + 0.96 * f2 * f2 * f;
+    float s = max(dot(n, h), 0.0);
+    float s4 = s * s; s4 *= s4;
+    float s8 = s4 * s4;
+    float spec = s8 * s8 * s8 * s4 * fresnel * 1.6; // s^28
+    float r = 1.0 - max(dot(n, v), 0.0);
+    float rim = r * r * r * 0.12;
 
-    vec3 c = base * (ambient * 0.42 * contact + vec3(1.0, 0.95, 0.86) * key * 0.95
+    vec3 c = base * (ambient * 0.42 * vContact + vec3(1.0, 0.95, 0.86) * key * 0.95
                      + vec3(0.55, 0.62, 0.75) * fill * 0.22)
-           + vec3(1.0, 0.96, 0.9) * spec * contact + vec3(0.85, 0.9, 1.0) * rim * contact;
+           + (vec3(1.0, 0.96, 0.9) * spec + vec3(0.85, 0.9, 1.0) * rim) * vContact;
     c = c / (1.0 + 0.25 * c);
-    fragColor = vec4(pow(c, vec3(1.0 / 2.2)), 1.0);
+    fragColor = vec4(sqrt(c), uTint.a);
 })";
 
-// The floor y = 0: an antialiased grid that fades with distance, and the contact shadow of the
-// bones near the floor (soft capsules whose blur grows with height).
-const char *const kGroundVertex = R"(#version 330 core
-layout(location = 0) in vec2 aXz;
-uniform mat4 uViewProjection;
-uniform vec2 uCenter;
-uniform float uExtent;
-out vec3 vWorld;
+// One full-screen triangle at the far plane for the backdrop and the floor together: drawn after
+// the character with GL_LEQUAL, so llvmpipe's early depth test skips the pixels the body covers
+// and every other pixel is shaded once. The view ray is linear in NDC, so it is interpolated.
+const char *const kBackdropVertex = R"(#version 330 core
+uniform vec3 uRayBase;
+uniform vec3 uRayX;
+uniform vec3 uRayY;
+out vec2 vUv;
+out vec3 vRay;
 void main() {
-    vWorld = vec3(uCenter.x + aXz.x * uExtent, 0.0, uCenter.y + aXz.y * uExtent);
-    gl_Position = uViewProjection * vec4(vWorld, 1.0);
+    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+    vec2 ndc = p * 2.0 - 1.0;
+    vUv = p;
+    vRay = uRayBase + ndc.x * uRayX + ndc.y * uRayY;
+    gl_Position = vec4(ndc, 1.0, 1.0);
 })";
 
-const char *const kGroundFragment = R"(#version 330 core
-in vec3 vWorld;
-uniform vec3 uFadeCenter;
+// The gradient with a faint vignette, then the floor y = 0 where the view ray meets it: an
+// antialiased grid fading with distance and the contact shadow (a texture of soft capsules).
+const char *const kBackdropFragment = R"(#version 330 core
+in vec2 vUv;
+in vec3 vRay;
+uniform vec3 uTop;
+uniform vec3 uBottom;
+uniform vec3 uEye;
+uniform float uFloorVisible;
+uniform vec2 uFadeCenter;
 uniform float uUnit;
 uniform vec3 uLineColor;
 uniform vec4 uShadowArea;
@@ -131,38 +113,114 @@ float gridLine(vec2 coord) {
     return line * (1.0 - smoothstep(0.2, 0.5, max(w.x, w.y)));
 }
 
-vec4 over(vec4 src, vec4 dst) {
-    float a = src.a + dst.a * (1.0 - src.a);
-    vec3 c = (src.rgb * src.a + dst.rgb * dst.a * (1.0 - src.a)) / max(a, 1e-5);
-    return vec4(c, a);
-}
-
 void main() {
-    vec2 q = vWorld.xz;
-    float fade = 1.0 - smoothstep(1.2 * uUnit, 6.5 * uUnit, length(q - uFadeCenter.xz));
-    float minor = gridLine(q / (0.25 * uUnit));
-    float major = gridLine(q / uUnit);
-    float grid = max(minor * 0.2, major * 0.5) * fade;
-
-    vec2 uv = (q - uShadowArea.xy) / max(uShadowArea.zw, vec2(1e-6)) * 0.5 + 0.5;
-    float inside = step(0.0, uv.x) * step(uv.x, 1.0) * step(0.0, uv.y) * step(uv.y, 1.0);
-    float shade = texture(uShadow, uv).r * inside;
-    vec4 acc = over(vec4(uLineColor, grid), vec4(vec3(0.40, 0.40, 0.43), 0.10 * fade));
-    acc = over(vec4(vec3(0.07, 0.06, 0.06), shade * 0.72), acc);
-    fragColor = acc;
+    vec3 c = mix(uBottom, uTop, vUv.y);
+    vec2 d = vUv - 0.5;
+    c *= 1.0 - 0.18 * dot(d, d);
+    float t = -uEye.y / min(vRay.y, -1e-6);
+    vec2 q = uEye.xz + t * vRay.xz;
+    float r = length(q - uFadeCenter);
+    // Most of the screen is sky or floor beyond the fade: skip the grid there (llvmpipe skips a
+    // branch for a whole block of pixels; fwidth still sees the block's neighbours).
+    if (vRay.y < 0.0 && uFloorVisible > 0.0 && r < 6.5 * uUnit) {
+        float fade = 1.0 - smoothstep(1.2 * uUnit, 6.5 * uUnit, r);
+        float minor = gridLine(q * (4.0 / uUnit));
+        float major = gridLine(q / uUnit);
+        c = mix(c, vec3(0.40, 0.40, 0.43), 0.10 * fade);
+        c = mix(c, uLineColor, max(minor * 0.2, major * 0.5) * fade);
+        vec2 uv = (q - uShadowArea.xy) / max(uShadowArea.zw, vec2(1e-6)) * 0.5 + 0.5;
+        if (all(greaterThan(uv, vec2(0.0))) && all(lessThan(uv, vec2(1.0))))
+            c = mix(c, vec3(0.07, 0.06, 0.06), textureLod(uShadow, uv, 0.0).r * 0.72);
+    }
+    fragColor = vec4(c, 1.0);
 })";
 
-// A 2-D overlay in widget pixels (origin top-left, y down), for the stroke being drawn.
-const char *const kStrokeVertex = R"(#version 330 core
+// A 2-D overlay in widget pixels (origin top-left, y down): strokes, curves, bones. aEdge is
+// (signed distance from the centre line, half width) in pixels: coverage is computed from it,
+// so lines are antialiased without multisampling.
+const char *const kOverlayVertex = R"(#version 330 core
 layout(location = 0) in vec2 aPixel;
+layout(location = 1) in vec4 aColor;
+layout(location = 2) in vec2 aEdge;
 uniform vec2 uViewport;
+out vec4 vColor;
+out vec2 vEdge;
 void main() {
+    vColor = aColor;
+    vEdge = aEdge;
     gl_Position = vec4(aPixel.x / uViewport.x * 2.0 - 1.0, 1.0 - aPixel.y / uViewport.y * 2.0, 0.0, 1.0);
 })";
 
-const char *const kStrokeFragment = R"(#version 330 core
-uniform vec4 uColor;
+const char *const kOverlayFragment = R"(#version 330 core
+in vec4 vColor;
+in vec2 vEdge;
 out vec4 fragColor;
-void main() { fragColor = uColor; })";
+void main() {
+    float coverage = clamp(vEdge.y - abs(vEdge.x) + 0.5, 0.0, 1.0);
+    fragColor = vec4(vColor.rgb, vColor.a * coverage);
+})";
+
+// A textured screen rectangle (the reference image), in widget pixels like the overlay.
+const char *const kImageVertex = R"(#version 330 core
+uniform vec4 uRect; // x, y, width, height in widget pixels
+uniform vec2 uViewport;
+out vec2 vUv;
+void main() {
+    vec2 p = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
+    vUv = p;
+    vec2 pixel = uRect.xy + p * uRect.zw;
+    gl_Position = vec4(pixel.x / uViewport.x * 2.0 - 1.0, 1.0 - pixel.y / uViewport.y * 2.0, 1.0, 1.0);
+})";
+
+const char *const kImageFragment = R"(#version 330 core
+in vec2 vUv;
+uniform sampler2D uImage;
+uniform float uOpacity;
+out vec4 fragColor;
+void main() {
+    vec4 c = texture(uImage, vUv);
+    fragColor = vec4(c.rgb, c.a * uOpacity);
+})";
+
+// FXAA (Lottes' console variant): on software GL, where 4x MSAA costs more than the whole frame,
+// it smooths the character's edges inside its screen rectangle only. uScene holds a copy of that
+// rectangle; uOrigin is its lower-left corner in framebuffer pixels.
+const char *const kFxaaVertex = R"(#version 330 core
+uniform vec4 uRect; // x, y, width, height in framebuffer pixels, GL origin
+uniform vec2 uFramebuffer;
+void main() {
+    vec2 p = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
+    vec2 pixel = uRect.xy + p * uRect.zw;
+    gl_Position = vec4(pixel / uFramebuffer * 2.0 - 1.0, 0.0, 1.0);
+})";
+
+const char *const kFxaaFragment = R"(#version 330 core
+uniform sampler2D uScene;
+uniform vec2 uOrigin;
+uniform vec2 uTexel;
+out vec4 fragColor;
+float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
+void main() {
+    vec2 uv = (gl_FragCoord.xy - uOrigin) * uTexel;
+    vec3 m = textureLod(uScene, uv, 0.0).rgb;
+    float lNW = luma(textureLod(uScene, uv + vec2(-0.5, -0.5) * uTexel, 0.0).rgb);
+    float lNE = luma(textureLod(uScene, uv + vec2(0.5, -0.5) * uTexel, 0.0).rgb);
+    float lSW = luma(textureLod(uScene, uv + vec2(-0.5, 0.5) * uTexel, 0.0).rgb);
+    float lSE = luma(textureLod(uScene, uv + vec2(0.5, 0.5) * uTexel, 0.0).rgb);
+    float lM = luma(m);
+    float lMin = min(lM, min(min(lNW, lNE), min(lSW, lSE)));
+    float lMax = max(lM, max(max(lNW, lNE), max(lSW, lSE)));
+    if (lMax - lMin < max(0.04, lMax * 0.125)) {
+        fragColor = vec4(m, 1.0);
+        return;
+    }
+    vec2 dir = vec2(-((lNW + lNE) - (lSW + lSE)), (lNW + lSW) - (lNE + lSE));
+    float reduce = max((lNW + lNE + lSW + lSE) * 0.03125, 1.0 / 128.0);
+    dir = clamp(dir / (min(abs(dir.x), abs(dir.y)) + reduce), -4.0, 4.0) * uTexel;
+    vec3 a = 0.5 * (textureLod(uScene, uv - dir * 0.1667, 0.0).rgb + textureLod(uScene, uv + dir * 0.1667, 0.0).rgb);
+    vec3 b = 0.5 * a + 0.25 * (textureLod(uScene, uv - dir * 0.5, 0.0).rgb + textureLod(uScene, uv + dir * 0.5, 0.0).rgb);
+    float lB = luma(b);
+    fragColor = vec4((lB < lMin || lB > lMax) ? a : b, 1.0);
+})";
 
 } // namespace linea::shaders

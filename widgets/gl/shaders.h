@@ -7,13 +7,15 @@ constexpr int kMaxJoints = 256;       ///< 256 mat4 = 16 KiB, GL 3.3's minimum u
 constexpr int kMaxShadowBones = 32;   ///< bones that cast the contact shadow
 constexpr int kShadowImageSize = 128; ///< texels a side of the contact shadow
 
-extern const char *const kBackgroundVertex;
-extern const char *const kBackgroundFragment;
 extern const char *const kMeshVertex;
 extern const char *const kMeshFragment;
-extern const char *const kGroundVertex;
-extern const char *const kGroundFragment;
-extern const char *const kStrokeVertex;
-extern const char *const kStrokeFragment;
+extern const char *const kBackdropVertex;
+extern const char *const kBackdropFragment;
+extern const char *const kOverlayVertex;
+extern const char *const kOverlayFragment;
+extern const char *const kImageVertex;
+extern const char *const kImageFragment;
+extern const char *const kFxaaVertex;
+extern const char *const kFxaaFragment;
 
 } // namespace linea::shaders

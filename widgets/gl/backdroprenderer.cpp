@@ -1,26 +1,15 @@
-#include "gl/groundrenderer.h"
+#include "gl/backdroprenderer.h"
 
 #include "gl/glprogram.h"
 #include "gl/shaders.h"
 
-#include <algorithm>
-
 namespace linea {
 
-bool GroundRenderer::initialize(QOpenGLExtraFunctions *gl)
+bool BackdropRenderer::initialize(QOpenGLExtraFunctions *gl)
 {
     mGl = gl;
-    mProgram = buildProgram(shaders::kGroundVertex, shaders::kGroundFragment);
-    // A unit square scaled in draw() around the view target; two triangles.
-    const float square[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
-    mGl->glGenVertexArrays(1, &mVao);
-    mGl->glGenBuffers(1, &mBuffer);
-    mGl->glBindVertexArray(mVao);
-    mGl->glBindBuffer(GL_ARRAY_BUFFER, mBuffer);
-    mGl->glBufferData(GL_ARRAY_BUFFER, sizeof(square), square, GL_STATIC_DRAW);
-    mGl->glEnableVertexAttribArray(0);
-    mGl->glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-    mGl->glBindVertexArray(0);
+    mProgram = buildProgram(shaders::kBackdropVertex, shaders::kBackdropFragment);
+    mGl->glGenVertexArrays(1, &mVao); // core profile draws need a bound VAO, even an empty one
     mGl->glGenTextures(1, &mShadowTexture);
     mGl->glBindTexture(GL_TEXTURE_2D, mShadowTexture);
     mGl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -32,24 +21,23 @@ bool GroundRenderer::initialize(QOpenGLExtraFunctions *gl)
     return mProgram != nullptr;
 }
 
-void GroundRenderer::release()
+void BackdropRenderer::release()
 {
     if (mVao) {
         mGl->glDeleteVertexArrays(1, &mVao);
-        mGl->glDeleteBuffers(1, &mBuffer);
         mGl->glDeleteTextures(1, &mShadowTexture);
     }
-    mVao = mBuffer = mShadowTexture = 0;
+    mVao = mShadowTexture = 0;
     mProgram.reset();
 }
 
-void GroundRenderer::setShadow(ShadowImage shadow)
+void BackdropRenderer::setShadow(ShadowImage shadow)
 {
     mShadow = std::move(shadow);
     mShadowDirty = true;
 }
 
-void GroundRenderer::uploadShadow()
+void BackdropRenderer::uploadShadow()
 {
     const bool empty = mShadow.size == 0;
     const unsigned char none = 0;
@@ -61,21 +49,23 @@ void GroundRenderer::uploadShadow()
     mShadowDirty = false;
 }
 
-void GroundRenderer::draw(const RenderFrame &frame)
+void BackdropRenderer::draw(const RenderFrame &frame)
 {
     if (!mProgram)
         return;
     mGl->glEnable(GL_DEPTH_TEST);
+    mGl->glDepthFunc(GL_LEQUAL);
     mGl->glDepthMask(GL_FALSE);
-    mGl->glEnable(GL_BLEND);
-    mGl->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     mProgram->bind();
-    mGl->glUniformMatrix4fv(mProgram->uniformLocation("uViewProjection"), 1, GL_FALSE,
-                            frame.viewProjection.data());
-    // The floor is a square around the target, big enough for the grid's fade-out radius.
-    mProgram->setUniformValue("uCenter", frame.target.x(), frame.target.z());
-    mProgram->setUniformValue("uExtent", 8.0f * frame.unit);
-    mProgram->setUniformValue("uFadeCenter", frame.target.x(), 0.0f, frame.target.z());
+    mProgram->setUniformValue("uRayBase", frame.rayBase.x(), frame.rayBase.y(), frame.rayBase.z());
+    mProgram->setUniformValue("uRayX", frame.rayX.x(), frame.rayX.y(), frame.rayX.z());
+    mProgram->setUniformValue("uRayY", frame.rayY.x(), frame.rayY.y(), frame.rayY.z());
+    mProgram->setUniformValue("uTop", 0.50f, 0.53f, 0.58f);
+    mProgram->setUniformValue("uBottom", 0.78f, 0.77f, 0.75f);
+    mProgram->setUniformValue("uEye", frame.eye.x(), frame.eye.y(), frame.eye.z());
+    // Seen from below, the floor would hide the character (it is not depth tested): leave it out.
+    mProgram->setUniformValue("uFloorVisible", frame.eye.y() > 0 ? 1.0f : 0.0f);
+    mProgram->setUniformValue("uFadeCenter", frame.target.x(), frame.target.z());
     mProgram->setUniformValue("uUnit", frame.unit);
     mProgram->setUniformValue("uLineColor", 0.30f, 0.31f, 0.34f);
     const Vec4 &area = mShadow.area;
@@ -87,12 +77,12 @@ void GroundRenderer::draw(const RenderFrame &frame)
     mGl->glActiveTexture(GL_TEXTURE0);
     mGl->glBindTexture(GL_TEXTURE_2D, mShadowTexture);
     mGl->glBindVertexArray(mVao);
-    mGl->glDrawArrays(GL_TRIANGLES, 0, 6);
+    mGl->glDrawArrays(GL_TRIANGLES, 0, 3);
     mGl->glBindVertexArray(0);
     mGl->glBindTexture(GL_TEXTURE_2D, 0);
     mProgram->release();
-    mGl->glDisable(GL_BLEND);
     mGl->glDepthMask(GL_TRUE);
+    mGl->glDepthFunc(GL_LESS);
 }
 
 } // namespace linea

@@ -7,12 +7,15 @@
 #include <QOpenGLShaderProgram>
 
 #include <memory>
-#include <vector>
 
 namespace linea {
 
-/** The floor y = 0: a grid fading with distance plus the character's soft contact shadow. */
-class GroundRenderer
+/**
+ * The gradient backdrop and the floor y = 0 (a grid fading with distance plus the character's
+ * soft contact shadow) in one full-screen pass at the far plane. Draw it after the opaque
+ * character: the depth test then skips the pixels the character covers.
+ */
+class BackdropRenderer
 {
 public:
     bool initialize(QOpenGLExtraFunctions *gl);
@@ -24,7 +27,7 @@ public:
 private:
     QOpenGLExtraFunctions *mGl = nullptr;
     std::unique_ptr<QOpenGLShaderProgram> mProgram;
-    GLuint mVao = 0, mBuffer = 0, mShadowTexture = 0;
+    GLuint mVao = 0, mShadowTexture = 0;
     ShadowImage mShadow;
     bool mShadowDirty = false;
 

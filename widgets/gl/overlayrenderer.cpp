@@ -1,25 +1,32 @@
-#include "gl/strokerenderer.h"
+#include "gl/overlayrenderer.h"
 
 #include "gl/glprogram.h"
 #include "gl/shaders.h"
 
+#include <cstddef>
+
 namespace linea {
 
-bool StrokeRenderer::initialize(QOpenGLExtraFunctions *gl)
+bool OverlayRenderer::initialize(QOpenGLExtraFunctions *gl)
 {
     mGl = gl;
-    mProgram = buildProgram(shaders::kStrokeVertex, shaders::kStrokeFragment);
+    mProgram = buildProgram(shaders::kOverlayVertex, shaders::kOverlayFragment);
     mGl->glGenVertexArrays(1, &mVao);
     mGl->glGenBuffers(1, &mBuffer);
     mGl->glBindVertexArray(mVao);
     mGl->glBindBuffer(GL_ARRAY_BUFFER, mBuffer);
-    mGl->glEnableVertexAttribArray(0);
-    mGl->glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    const auto offset = [](size_t o) { return reinterpret_cast<const void *>(o); };
+    const GLsizei stride = sizeof(OverlayVertex);
+    for (GLuint a = 0; a < 3; ++a)
+        mGl->glEnableVertexAttribArray(a);
+    mGl->glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, offset(offsetof(OverlayVertex, x)));
+    mGl->glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride, offset(offsetof(OverlayVertex, r)));
+    mGl->glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, offset(offsetof(OverlayVertex, edge)));
     mGl->glBindVertexArray(0);
     return mProgram != nullptr;
 }
 
-void StrokeRenderer::release()
+void OverlayRenderer::release()
 {
     if (mVao) {
         mGl->glDeleteVertexArrays(1, &mVao);
@@ -29,15 +36,15 @@ void StrokeRenderer::release()
     mProgram.reset();
 }
 
-void StrokeRenderer::setTriangles(const std::vector<float> &xy)
+void OverlayRenderer::setVertices(const std::vector<OverlayVertex> &vertices)
 {
-    mVertexCount = static_cast<GLsizei>(xy.size() / 2);
+    mVertexCount = static_cast<GLsizei>(vertices.size());
     mGl->glBindBuffer(GL_ARRAY_BUFFER, mBuffer);
-    mGl->glBufferData(GL_ARRAY_BUFFER, xy.size() * sizeof(float), xy.data(), GL_DYNAMIC_DRAW);
+    mGl->glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(OverlayVertex), vertices.data(), GL_DYNAMIC_DRAW);
     mGl->glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void StrokeRenderer::draw(const RenderFrame &frame)
+void OverlayRenderer::draw(const RenderFrame &frame)
 {
     if (!mProgram || mVertexCount == 0)
         return;
@@ -46,7 +53,6 @@ void StrokeRenderer::draw(const RenderFrame &frame)
     mGl->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     mProgram->bind();
     mProgram->setUniformValue("uViewport", frame.width, frame.height);
-    mProgram->setUniformValue("uColor", 0.13f, 0.17f, 0.32f, 1.0f);
     mGl->glBindVertexArray(mVao);
     mGl->glDrawArrays(GL_TRIANGLES, 0, mVertexCount);
     mGl->glBindVertexArray(0);

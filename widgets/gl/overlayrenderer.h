@@ -1,5 +1,6 @@
 #pragma once
 
+#include "canvas/overlaygeometry.h"
 #include "gl/renderframe.h"
 
 #include <QOpenGLExtraFunctions>
@@ -10,14 +11,13 @@
 
 namespace linea {
 
-/** The stroke being drawn, as a thick polyline in widget pixels over the scene. */
-class StrokeRenderer
+/** The 2-D overlay over the scene: antialiased strips in widget pixels (overlaygeometry.h). */
+class OverlayRenderer
 {
 public:
     bool initialize(QOpenGLExtraFunctions *gl);
     void release();
-    /** Triangles from polylineTriangles(), x, y pairs in widget pixels. */
-    void setTriangles(const std::vector<float> &xy);
+    void setVertices(const std::vector<OverlayVertex> &vertices);
     void draw(const RenderFrame &frame);
 
 private:

@@ -1,0 +1,76 @@
+// The main window's sketching wiring: the sketch tool shared by the canvas and the body-line
+// panel, the main toolbar, and File > Import Character.
+#include "mainwindow.h"
+
+#include "actions.h"
+#include "commands/changecharactercommand.h"
+#include "dialogs/importcharacterdialog.h"
+#include "document.h"
+#include "panels/bodylinepanel.h"
+#include "settings.h"
+#include "sketchcanvas.h"
+#include "sketchtool.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QToolBar>
+#include <QUndoStack>
+
+namespace linea {
+
+void MainWindow::setupSketching()
+{
+    mTool = new SketchTool(this);
+    mCanvas->setSketchTool(mTool);
+    mBodyLinePanel = new BodyLinePanel(mDocument, mTool, this);
+    addDockWidget(Qt::LeftDockWidgetArea, mBodyLinePanel);
+
+    QToolBar *toolbar = addToolBar(tr("Main Toolbar"));
+    toolbar->setObjectName(QStringLiteral("mainToolBar")); // for the saved dock layout
+    toolbar->addAction(mActions->secondaryLine());
+    toolbar->addSeparator();
+    for (const auto &entry : mActions->viewPresets())
+        toolbar->addAction(entry.second);
+    toolbar->addAction(mActions->frameCharacter());
+
+    connect(mActions->secondaryLine(), &QAction::toggled, mTool, &SketchTool::setSecondary);
+    connect(mTool, &SketchTool::secondaryChanged, mActions->secondaryLine(), &QAction::setChecked);
+    connect(mActions->importCharacter(), &QAction::triggered, this, &MainWindow::chooseCharacterFile);
+    connect(this, &MainWindow::characterFileDropped, this, &MainWindow::importCharacterFile);
+}
+
+void MainWindow::chooseCharacterFile()
+{
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Import Character"), mSettings->lastFolder(QStringLiteral("character")),
+        tr("Characters (*.bvh *.fbx *.gltf *.glb *.dae *.x);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    mSettings->setLastFolder(QStringLiteral("character"), QFileInfo(path).absolutePath());
+    importCharacterFile(path);
+}
+
+void MainWindow::importCharacterFile(const QString &path)
+{
+    ImportCharacterDialog dialog(path, this); // a file that does not load is explained there
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    QString error;
+    QApplication::setOverrideCursor(Qt::WaitCursor); // every keyframe is solved again
+    auto command = ChangeCharacterCommand::create(mDocument, dialog.takeCharacter(), dialog.humanoidOverride(), &error);
+    QApplication::restoreOverrideCursor();
+    if (!command) {
+        QMessageBox::warning(this, tr("Import Character"),
+                             tr("The strokes of this project do not pose that character, so it was not "
+                                "imported:\n%1")
+                                 .arg(error));
+        return;
+    }
+    mDocument->undoStack()->push(command.release());
+    mCanvas->frameCharacter();
+}
+
+} // namespace linea

@@ -1,0 +1,346 @@
+// The timeline and playback under Xvfb: scrubbing poses the canvas, key drags retime in one undo
+// step, playback runs in real time and loops, and the frame keys move the cursor.
+#include <catch2/catch.hpp>
+
+#include "actions.h"
+#include "document.h"
+#include "framebench.h"
+#include "playback.h"
+#include "sketchcanvas.h"
+#include "timeline/rulerscale.h"
+#include "timeline/timelinepanel.h"
+#include "timeline/timelineview.h"
+
+#include "anim/keyframeops.h"
+#include "anim/posedata.h"
+
+#include <QAction>
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QMouseEvent>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTest>
+#include <QThread>
+#include <QUndoStack>
+#include <QVBoxLayout>
+#include <QWheelEvent>
+
+#include <cmath>
+#include <iostream>
+#include <set>
+
+using namespace linea;
+
+namespace {
+
+/** A mannequin document keyed at rest on frame 0 and with a raised arm and shifted root on 24. */
+void keyTwoPoses(Document &document)
+{
+    const Skeleton &sk = document.character()->skeleton;
+    Project &project = document.projectForEdit();
+    Keyframe a, b;
+    a.frame = 0;
+    a.pose = toPoseData(sk, Pose::rest(sk));
+    Pose raised = Pose::rest(sk);
+    raised.root += Vec3(0.4, 0, 0);
+    for (int j = 0; j < sk.size(); ++j)
+        if (sk.names[j].find("Arm") != std::string::npos || sk.names[j].find("Shoulder") != std::string::npos)
+            raised.rotations[j] = Quat(Eigen::AngleAxisd(0.8, Vec3::UnitZ()));
+    b.frame = 24;
+    b.pose = toPoseData(sk, raised);
+    project.keyframes = {a, b};
+    document.projectEdited();
+}
+
+/** The canvas over the timeline panel in one shown window, with the app's actions wired. */
+struct ShownTimeline {
+    Document document;
+    QWidget window;
+    Actions actions;
+    SketchCanvas *canvas;
+    TimelinePanel *panel;
+
+    ShownTimeline()
+    {
+        document.setCharacter(makeMannequin());
+        keyTwoPoses(document);
+        auto *layout = new QVBoxLayout(&window);
+        canvas = new SketchCanvas(&document, &window);
+        panel = new TimelinePanel(&document, &window);
+        layout->addWidget(canvas, 1);
+        layout->addWidget(panel);
+        panel->bindActions(&actions);
+        for (QAction *action : actions.playbackActions())
+            window.addAction(action);
+        window.resize(900, 700);
+        window.show();
+        REQUIRE(waitForExposed(*canvas));
+        canvas->repaint();
+    }
+    TimelineView &view() { return *panel->view(); }
+    QPointF rulerPoint(int frame) { return {view().frameX(frame), TimelineView::kRulerHeight / 2.0}; }
+    QPointF keyPoint(int frame) { return {view().frameX(frame), double(view().trackY())}; }
+};
+
+void wait(int ms)
+{
+    QElapsedTimer clock;
+    clock.start();
+    while (clock.elapsed() < ms) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+        QThread::msleep(1);
+    }
+}
+
+void send(QWidget &w, QEvent::Type type, QPointF pos, Qt::MouseButton button, Qt::MouseButtons buttons,
+          Qt::KeyboardModifiers mods = Qt::NoModifier)
+{
+    QMouseEvent event(type, pos, w.mapToGlobal(pos), button, buttons, mods);
+    QCoreApplication::sendEvent(&w, &event);
+}
+
+void drag(QWidget &w, QPointF from, QPointF to, Qt::KeyboardModifiers mods = {}, int steps = 10)
+{
+    send(w, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, mods);
+    for (int i = 1; i <= steps; ++i)
+        send(w, QEvent::MouseMove, from + (to - from) * (double(i) / steps), Qt::NoButton, Qt::LeftButton, mods);
+    send(w, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, mods);
+}
+
+void click(QWidget &w, QPointF at, Qt::KeyboardModifiers mods = {})
+{
+    send(w, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, mods);
+    send(w, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, mods);
+}
+
+double rootX(const Document &d)
+{
+    return d.pose().root.x();
+}
+
+} // namespace
+
+TEST_CASE("ruler labels adapt to zoom and fps", "[timeline]")
+{
+    CHECK(rulerLabelStep(14, 24) == 5);  // 70 px between labels
+    CHECK(rulerLabelStep(3, 24) == 24);  // one label a second once decimal steps no longer fit
+    CHECK(rulerLabelStep(3, 30) == 30);
+    CHECK(rulerLabelStep(0.5, 24) == 120); // 5 s
+    CHECK(rulerLabelStep(60, 24) == 1);
+    CHECK(rulerTickStep(5, 14) == 1);
+    CHECK(rulerTickStep(24, 3) == 2);
+}
+
+TEST_CASE("scrubbing the ruler poses the canvas live", "[timeline]")
+{
+    ShownTimeline shown;
+    QSignalSpy swapped(shown.canvas, &QOpenGLWidget::frameSwapped);
+    const QImage atRest = shown.canvas->grabFramebuffer();
+    const double restX = rootX(shown.document);
+    std::vector<int> frames;
+    QObject::connect(&shown.document, &Document::currentFrameChanged, [&](int f) { frames.push_back(f); });
+    drag(shown.view(), shown.rulerPoint(0), shown.rulerPoint(24));
+    REQUIRE(shown.document.currentFrame() == 24);
+    CHECK(frames.size() >= 8); // it followed the drag, frame by frame, not only on release
+    CHECK(rootX(shown.document) == Approx(restX + 0.4));
+    wait(100);
+    CHECK(swapped.count() >= 1); // the canvas repainted
+    CHECK(shown.canvas->grabFramebuffer() != atRest);
+    click(shown.view(), shown.rulerPoint(12)); // a click scrubs too: halfway, smooth
+    REQUIRE(shown.document.currentFrame() == 12);
+    CHECK(rootX(shown.document) == Approx(restX + 0.2).margin(0.01));
+}
+
+TEST_CASE("dragging a key retimes it with exactly one undo step", "[timeline]")
+{
+    ShownTimeline shown;
+    QUndoStack &undo = *shown.document.undoStack();
+    drag(shown.view(), shown.keyPoint(24), shown.keyPoint(30));
+    REQUIRE(findKeyframe(shown.document.project(), 30) == 1);
+    CHECK(findKeyframe(shown.document.project(), 24) < 0);
+    CHECK(undo.count() == 1);
+    CHECK(shown.view().selectedFrames() == std::vector<int>{30}); // the selection follows the key
+    undo.undo();
+    CHECK(findKeyframe(shown.document.project(), 24) == 1);
+    CHECK(shown.view().selectedFrames() == std::vector<int>{24});
+    // A drag onto the other key stops next to it and is still one step.
+    drag(shown.view(), shown.keyPoint(24), shown.keyPoint(0), {}, 20);
+    CHECK(findKeyframe(shown.document.project(), 1) == 1);
+    CHECK(undo.count() == 1);
+    CHECK(undo.index() == 1);
+}
+
+TEST_CASE("Ctrl and Shift click select keys that then move together", "[timeline]")
+{
+    ShownTimeline shown;
+    REQUIRE(shown.document.addKeyframe(12).isEmpty());
+    click(shown.view(), shown.keyPoint(0));
+    click(shown.view(), shown.keyPoint(24), Qt::ShiftModifier);
+    CHECK(shown.view().selectedFrames() == std::vector<int>{0, 12, 24});
+    click(shown.view(), shown.keyPoint(12), Qt::ControlModifier);
+    CHECK(shown.view().selectedFrames() == std::vector<int>{0, 24});
+    const int steps = shown.document.undoStack()->count();
+    drag(shown.view(), shown.keyPoint(0), shown.keyPoint(3));
+    CHECK(shown.view().selectedFrames() == std::vector<int>{3, 27});
+    CHECK(findKeyframe(shown.document.project(), 12) == 1); // not selected: stayed
+    CHECK(shown.document.undoStack()->count() == steps + 1);
+    click(shown.view(), {shown.view().frameX(40), double(shown.view().trackY())}); // empty track clears
+    CHECK(shown.view().selectedFrames().empty());
+}
+
+TEST_CASE("the timeline's key edits and the length box report what core refuses", "[timeline]")
+{
+    ShownTimeline shown;
+    QSignalSpy refused(shown.panel, &TimelinePanel::editRefused);
+    shown.view().insertKeyframe(6);
+    CHECK(findKeyframe(shown.document.project(), 6) == 1);
+    shown.view().duplicateSelected(); // to the next free frame
+    CHECK(findKeyframe(shown.document.project(), 7) == 2);
+    shown.view().setSelectedInterpolation(Interpolation::Step);
+    CHECK(keyframeAt(shown.document.project(), 7)->interpolation == Interpolation::Step);
+    shown.view().deleteSelected();
+    CHECK(findKeyframe(shown.document.project(), 7) < 0);
+    CHECK(refused.count() == 0);
+    shown.panel->lengthBox()->setValue(10); // the key at 24 would fall off
+    CHECK(refused.count() == 1);
+    CHECK(shown.document.project().length == 48);
+    CHECK(shown.panel->lengthBox()->value() == 48);
+    shown.panel->lengthBox()->setValue(60);
+    CHECK(shown.document.project().length == 60);
+}
+
+TEST_CASE("Ctrl + wheel zooms the ruler about the mouse", "[timeline]")
+{
+    ShownTimeline shown;
+    TimelineView &view = shown.view();
+    const double before = view.pixelsPerFrame();
+    const QPointF at(view.frameX(10), 5);
+    QWheelEvent wheel(at, view.mapToGlobal(at), {}, QPoint(0, 240), Qt::NoButton, Qt::ControlModifier,
+                      Qt::NoScrollPhase, false);
+    QCoreApplication::sendEvent(&view, &wheel);
+    CHECK(view.pixelsPerFrame() == Approx(before * 1.25 * 1.25));
+    CHECK(view.frameX(10) == Approx(at.x()).margin(0.01)); // frame 10 stayed under the mouse
+}
+
+TEST_CASE("play advances with the clock at the sequence's fps and loops", "[timeline]")
+{
+    ShownTimeline shown;
+    Playback &playback = *shown.panel->playback();
+    REQUIRE(shown.document.setSequenceLength(30).isEmpty());
+    shown.document.setCurrentFrame(0);
+    int loops = 0, previous = 0;
+    QObject::connect(&shown.document, &Document::currentFrameChanged, [&](int f) {
+        loops += f < previous;
+        previous = f;
+    });
+    QElapsedTimer clock;
+    clock.start();
+    shown.actions.playPause()->trigger();
+    REQUIRE(playback.isPlaying());
+    CHECK(shown.actions.playPause()->isChecked());
+    wait(500);
+    const double expected = clock.nsecsElapsed() * 1e-9 * 24;
+    INFO("frame " << shown.document.currentFrame() << ", expected about " << expected);
+    // A loaded machine may run the event loop late (a frame shown late), never early.
+    CHECK(shown.document.currentFrame() <= expected + 1);
+    CHECK(shown.document.currentFrame() >= expected - 4);
+    wait(1000); // 1.5 s at 24 fps is 36 frames: past the end of 30
+    CHECK(loops == 1);
+    shown.actions.playPause()->trigger();
+    CHECK_FALSE(playback.isPlaying());
+    const int stopped = shown.document.currentFrame();
+    wait(200);
+    CHECK(shown.document.currentFrame() == stopped);
+
+    shown.actions.loop()->setChecked(false); // without loop, play stops on the last frame
+    shown.document.setCurrentFrame(26);
+    playback.play();
+    wait(400);
+    CHECK_FALSE(playback.isPlaying());
+    CHECK(shown.document.currentFrame() == 29);
+}
+
+TEST_CASE("Home, End, arrows and Alt + arrows move the current frame", "[timeline]")
+{
+    ShownTimeline shown;
+    REQUIRE(shown.document.addKeyframe(10).isEmpty());
+    shown.window.activateWindow();
+    REQUIRE(QTest::qWaitForWindowActive(&shown.window));
+    shown.canvas->setFocus();
+    auto key = [&](Qt::Key k, Qt::KeyboardModifiers mods = {}) {
+        QTest::keyClick(shown.canvas, k, mods);
+        return shown.document.currentFrame();
+    };
+    CHECK(key(Qt::Key_End) == 47);
+    CHECK(key(Qt::Key_Home) == 0);
+    CHECK(key(Qt::Key_Right) == 1);
+    CHECK(key(Qt::Key_Right) == 2);
+    CHECK(key(Qt::Key_Left) == 1);
+    CHECK(key(Qt::Key_Left) == 0);
+    CHECK(key(Qt::Key_Left) == 0); // stays inside the sequence
+    CHECK(key(Qt::Key_Right, Qt::AltModifier) == 10);
+    CHECK(key(Qt::Key_Right, Qt::AltModifier) == 24);
+    CHECK(key(Qt::Key_Right, Qt::AltModifier) == 24); // no key after the last
+    CHECK(key(Qt::Key_Left, Qt::AltModifier) == 10);
+    key(Qt::Key_Space);
+    CHECK(shown.panel->playback()->isPlaying());
+    key(Qt::Key_Space);
+    CHECK_FALSE(shown.panel->playback()->isPlaying());
+}
+
+// A bench (run with "[.bench]"): under Xvfb's software GL on a loaded machine the canvas itself
+// draws the mannequin at about 11 frames a second, and SketchCanvas::onPoseChanged's CPU work
+// halves that; the document's sampling is not the limit (see the printed figures).
+TEST_CASE("playing and scrubbing update the canvas as fast as it can draw", "[.bench][timeline_bench]")
+{
+    ShownTimeline shown;
+    // The canvas's own rate (same pose each time) and the document's sampling rate, for reference.
+    QElapsedTimer raw;
+    raw.start();
+    int rawFrames = 0;
+    while (raw.elapsed() < 1000 && ++rawFrames)
+        shown.canvas->repaint();
+    const double rawRate = rawFrames / (raw.nsecsElapsed() * 1e-9);
+    Document alone; // no views: what the document's cached sampling costs by itself
+    alone.setCharacter(makeMannequin());
+    keyTwoPoses(alone);
+    raw.restart();
+    int samples = 0;
+    while (raw.elapsed() < 200) {
+        ++samples;
+        alone.setCurrentFrame(samples % 48);
+    }
+    const double sampleRate = samples / (raw.nsecsElapsed() * 1e-9);
+    std::cout << "timeline: canvas alone " << rawRate << " repaints/s; document samples " << sampleRate
+              << " frames/s\n";
+    CHECK(sampleRate >= 300); // sampling the cached sequence is never what limits the frame rate
+    REQUIRE(shown.document.setFps(60).isEmpty());
+    QSignalSpy swapped(shown.canvas, &QOpenGLWidget::frameSwapped);
+    std::set<int> poses;
+    QObject::connect(&shown.document, &Document::poseChanged, [&] { poses.insert(shown.document.currentFrame()); });
+    QElapsedTimer clock;
+    clock.start();
+    shown.panel->playback()->play();
+    wait(2000);
+    shown.panel->playback()->pause();
+    const double seconds = clock.nsecsElapsed() * 1e-9;
+    const double updates = swapped.count() / seconds;
+    std::cout << "timeline: playing the mannequin at 60 fps, " << shown.canvas->width() << "x"
+              << shown.canvas->height() << ": " << updates << " canvas updates/s, "
+              << shown.panel->playback()->droppedFrames() << " frames dropped of "
+              << shown.panel->playback()->shownFrames() + shown.panel->playback()->droppedFrames() << "\n";
+    CHECK(updates >= 0.7 * std::min(rawRate, 60.0)); // >= 30 wherever the canvas draws >= 43 a second
+    CHECK(poses.size() >= 0.7 * std::min(rawRate, 60.0) * 2); // distinct frames posed, not one repainted
+
+    // Scrubbing as fast as the canvas repaints: sample and draw each frame synchronously.
+    clock.restart();
+    int frames = 0;
+    while (clock.elapsed() < 1000) {
+        shown.document.setCurrentFrame(frames++ % 48);
+        shown.canvas->repaint();
+    }
+    const double scrub = frames / (clock.nsecsElapsed() * 1e-9);
+    std::cout << "timeline: scrubbing the mannequin: " << scrub << " canvas updates/s\n";
+    CHECK(scrub >= 0.7 * rawRate);
+}

@@ -1,0 +1,104 @@
+#include "canvas/canvasoverlay.h"
+
+#include "stroke/hermitefit.h"
+#include "stroke/strokeprep.h"
+
+#include <cmath>
+
+namespace linea {
+
+namespace {
+
+constexpr double kBoneWidthPx = 6.0;
+constexpr double kCurveWidthPx = 2.5;
+constexpr double kHistoryWidthPx = 2.0;
+
+bool close(const Vec3 &a, const Vec3 &b)
+{
+    return (a - b).norm() <= 1e-9 * std::max(1.0, a.norm());
+}
+
+/** The body line's joints on screen, as a polyline with a disc at every joint. */
+void appendBodyLine(std::vector<OverlayVertex> &out, const CanvasOverlayInput &in, const std::string &id,
+                    const Rgba &color, double width)
+{
+    const BodyLine *line = in.character ? in.character->findBodyLine(id) : nullptr;
+    if (!line)
+        return;
+    std::vector<Vec2> pixels;
+    for (const int j : line->joints)
+        if (j >= 0 && j < static_cast<int>(in.joints.size()))
+            pixels.push_back(projectToPixels(in.camera, in.viewport, in.joints[j]));
+    appendPolyline(out, pixels, width, color);
+    for (const Vec2 &p : pixels)
+        appendDisc(out, p, width * 0.75, color);
+}
+
+/** Index of the keyframe's last stroke of a kind with a result, or -1. */
+int lastSolved(const Keyframe &key, StrokeKind kind)
+{
+    for (int i = static_cast<int>(key.strokes.size()) - 1; i >= 0; --i)
+        if (key.strokes[i].kind == kind && key.strokes[i].result)
+            return i;
+    return -1;
+}
+
+void appendLineOfAction(std::vector<OverlayVertex> &out, const CanvasOverlayInput &in)
+{
+    const Keyframe &key = *in.keyframe;
+    const int loa = lastSolved(key, StrokeKind::LineOfAction);
+    const int last = key.strokes.empty() ? -1 : static_cast<int>(key.strokes.size()) - 1;
+    const auto draw = [&](int i) {
+        const Stroke &s = key.strokes[i];
+        if (!s.result)
+            return;
+        appendBodyLine(out, in, s.result->bodyLine, overlaycolors::kSolvedBones, kBoneWidthPx);
+        // The drawn curve only means something in the view it was drawn in; elsewhere the
+        // yellow bones are the line of action, projected from the pose (paper Fig. 9).
+        if (sameView(s.camera, s.viewport, in.camera, in.viewport))
+            appendPolyline(out, fittedCurvePixels(s), kCurveWidthPx, overlaycolors::kCurve);
+    };
+    if (loa >= 0)
+        draw(loa);
+    if (last >= 0 && last != loa) // a secondary line after it: its bones too
+        draw(last);
+}
+
+} // namespace
+
+bool sameView(const Camera &a, const Viewport &va, const Camera &b, const Viewport &vb)
+{
+    return close(a.eye, b.eye) && close(a.target, b.target) && close(a.up, b.up) &&
+           std::abs(a.fovDeg - b.fovDeg) < 1e-9 && std::abs(va.width - vb.width) < 0.5 &&
+           std::abs(va.height - vb.height) < 0.5;
+}
+
+std::vector<Vec2> fittedCurvePixels(const Stroke &stroke, int samples)
+{
+    auto prepared = prepareStroke(stroke.points);
+    if (!prepared || prepared->samples.size() < 3)
+        return {};
+    const LoaCurve curve = fitLoaCurve(prepared->samples);
+    std::vector<Vec2> out;
+    for (int k = 0; k <= samples; ++k)
+        out.push_back(curve.position(double(k) / samples));
+    return out;
+}
+
+std::vector<OverlayVertex> buildCanvasOverlay(const CanvasOverlayInput &in)
+{
+    std::vector<OverlayVertex> out;
+    if (in.keyframe && in.showHistory)
+        for (const Stroke &s : in.keyframe->strokes)
+            if (sameView(s.camera, s.viewport, in.camera, in.viewport))
+                appendPolyline(out, s.points, kHistoryWidthPx, overlaycolors::kHistory);
+    if (in.keyframe && in.showLineOfAction)
+        appendLineOfAction(out, in);
+    if (!in.hoveredLine.empty())
+        appendBodyLine(out, in, in.hoveredLine, overlaycolors::kHoveredBones, kBoneWidthPx + 2);
+    if (in.stroke.size() > 1)
+        appendPolyline(out, in.stroke, in.strokeWidths, overlaycolors::kStroke);
+    return out;
+}
+
+} // namespace linea

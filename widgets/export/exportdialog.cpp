@@ -1,0 +1,106 @@
+#include "exportdialog.h"
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+
+namespace linea {
+
+ExportDialog::ExportDialog(int length, double projectFps, const QString &suggestedPath, QWidget *parent)
+    : QDialog(parent), mFormat(new QComboBox(this)), mPath(new QLineEdit(this)), mFirst(new QSpinBox(this)),
+      mLast(new QSpinBox(this)), mFps(new QDoubleSpinBox(this)),
+      mButtons(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this))
+{
+    setWindowTitle(tr("Export Animation"));
+    mFormat->addItem(tr("BVH motion (*.bvh)"), int(ExportFormat::Bvh));
+    mFormat->addItem(tr("FBX binary 7.4 (*.fbx)"), int(ExportFormat::Fbx));
+    mFormat->addItem(tr("glTF binary (*.glb)"), int(ExportFormat::Glb));
+    mPath->setText(suggestedPath);
+    auto *browse = new QPushButton(tr("&Browse…"), this);
+    auto *fileRow = new QHBoxLayout;
+    fileRow->addWidget(mPath, 1);
+    fileRow->addWidget(browse);
+    mFirst->setRange(0, length - 1);
+    mLast->setRange(0, length - 1);
+    mLast->setValue(length - 1);
+    mFps->setRange(1, 1000);
+    mFps->setDecimals(3);
+    mFps->setValue(projectFps);
+    mFps->setSuffix(tr(" fps"));
+    mButtons->button(QDialogButtonBox::Ok)->setText(tr("&Export"));
+
+    auto *form = new QFormLayout(this);
+    form->addRow(tr("&Format:"), mFormat);
+    form->addRow(tr("F&ile:"), fileRow);
+    form->addRow(tr("F&irst frame:"), mFirst);
+    form->addRow(tr("&Last frame:"), mLast);
+    form->addRow(tr("Frame &rate:"), mFps);
+    form->addRow(mButtons);
+
+    connect(browse, &QPushButton::clicked, this, &ExportDialog::browse);
+    connect(mFormat, &QComboBox::currentIndexChanged, this, &ExportDialog::formatChanged);
+    connect(mPath, &QLineEdit::textChanged, this, &ExportDialog::updateOk);
+    connect(mFirst, &QSpinBox::valueChanged, this, &ExportDialog::updateOk);
+    connect(mLast, &QSpinBox::valueChanged, this, &ExportDialog::updateOk);
+    connect(mButtons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(mButtons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    formatChanged();
+}
+
+ExportRequest ExportDialog::request() const
+{
+    ExportRequest r;
+    r.format = ExportFormat(mFormat->currentData().toInt());
+    r.path = mPath->text().trimmed();
+    r.firstFrame = mFirst->value();
+    r.lastFrame = mLast->value();
+    r.fps = mFps->value();
+    return r;
+}
+
+void ExportDialog::setFormat(ExportFormat format)
+{
+    mFormat->setCurrentIndex(mFormat->findData(int(format)));
+}
+
+void ExportDialog::setPath(const QString &path)
+{
+    mPath->setText(path);
+}
+
+void ExportDialog::browse()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export Animation"), mPath->text(),
+                                                      mFormat->currentText());
+    if (!path.isEmpty())
+        mPath->setText(path);
+    formatChanged();
+}
+
+void ExportDialog::formatChanged()
+{
+    // The suffix names the format, as for linea-cli export.
+    const QString text = mPath->text().trimmed();
+    if (!text.isEmpty()) {
+        const QFileInfo info(text);
+        const QString suffix = exportSuffix(ExportFormat(mFormat->currentData().toInt()));
+        const QString base = info.suffix().isEmpty() ? text : text.left(text.size() - info.suffix().size() - 1);
+        mPath->setText(base + QLatin1Char('.') + suffix);
+    }
+    updateOk();
+}
+
+void ExportDialog::updateOk()
+{
+    const bool ok = !mPath->text().trimmed().isEmpty() && mFirst->value() <= mLast->value();
+    mButtons->button(QDialogButtonBox::Ok)->setEnabled(ok);
+}
+
+} // namespace linea

@@ -1,0 +1,29 @@
+#pragma once
+// export/: running an export with a cancellable progress dialog.
+
+#include "export/exportjob.h"
+
+#include <functional>
+
+class QWidget;
+
+namespace linea {
+
+class Document;
+class Settings;
+
+/** Shows messages to the user; tests replace it to read them without a modal box. */
+using ExportMessageFn = std::function<void(const QString &message)>;
+
+/**
+ * Exports the document with a QProgressDialog (Cancel stops it; nothing is written then).
+ * Errors are shown through `report` (a message box when empty). Never changes the document.
+ * Returns true when the file was written.
+ */
+bool runExport(const Document &document, const ExportRequest &request, QWidget *parent,
+               const ExportMessageFn &report = {});
+
+/** The Export Animation dialog, then runExport; remembers the folder in settings. */
+bool exportWithDialog(const Document &document, Settings &settings, QWidget *parent);
+
+} // namespace linea

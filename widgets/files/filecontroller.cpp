@@ -1,0 +1,159 @@
+#include "filecontroller.h"
+
+#include "document.h"
+#include "settings.h"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QUndoStack>
+
+namespace linea {
+
+namespace {
+const char *kProjectFolderKey = "project";
+} // namespace
+
+FileController::FileController(Document *document, Settings *settings, QWidget *window)
+    : QObject(window), mDocument(document), mSettings(settings), mWindow(window)
+{
+}
+
+QString FileController::displayName() const
+{
+    const QString path = mDocument->filePath();
+    return path.isEmpty() ? tr("Untitled") : QFileInfo(path).fileName();
+}
+
+bool FileController::isModified() const
+{
+    return !mDocument->undoStack()->isClean();
+}
+
+bool FileController::maybeSave()
+{
+    if (!isModified())
+        return true;
+    switch (askToSave()) {
+    case SaveChoice::Save: return save();
+    case SaveChoice::Discard: return true;
+    case SaveChoice::Cancel: break;
+    }
+    return false;
+}
+
+bool FileController::newProject()
+{
+    if (!maybeSave())
+        return false;
+    Project project;
+    project.character = kMannequinSpec;
+    adopt(LoadedProject{std::move(project), makeMannequin()}, QString(), false);
+    return true;
+}
+
+bool FileController::open()
+{
+    const QString path = chooseFile(false);
+    return !path.isEmpty() && openFile(path);
+}
+
+bool FileController::openFile(const QString &path)
+{
+    auto loaded = readProjectFile(path); // read first: a bad file never costs the current document
+    if (!loaded) {
+        reportError(QString::fromStdString(loaded.message()));
+        return false;
+    }
+    if (!maybeSave())
+        return false;
+    adopt(std::move(*loaded), path, false);
+    return true;
+}
+
+bool FileController::save()
+{
+    if (mDocument->filePath().isEmpty())
+        return saveAs();
+    return saveTo(mDocument->filePath());
+}
+
+bool FileController::saveAs()
+{
+    QString path = chooseFile(true);
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".linea");
+    return saveTo(path);
+}
+
+bool FileController::saveTo(const QString &path)
+{
+    const QString fromDir = projectFolder(mDocument->filePath());
+    if (Status s = writeProjectFile(mDocument->project(), path, fromDir); !s) {
+        reportError(QString::fromStdString(s.message())); // the document stays modified
+        return false;
+    }
+    // The saved file's relative character path is relative to its own folder from now on.
+    mDocument->projectForEdit().character =
+        rebaseCharacterSpec(mDocument->project().character, fromDir, projectFolder(path));
+    mDocument->setFilePath(QFileInfo(path).absoluteFilePath());
+    mDocument->undoStack()->setClean();
+    mSettings->addRecentFile(path);
+    mSettings->setLastFolder(kProjectFolderKey, QFileInfo(path).absolutePath());
+    emit recentFilesChanged();
+    emit saved();
+    return true;
+}
+
+void FileController::adopt(LoadedProject loaded, const QString &filePath, bool modified)
+{
+    const QString absolute = filePath.isEmpty() ? QString() : QFileInfo(filePath).absoluteFilePath();
+    mDocument->resetProject(std::move(loaded.project), std::move(loaded.character), absolute);
+    if (modified)
+        mDocument->undoStack()->resetClean(); // no undo step returns it to the saved state
+    if (!absolute.isEmpty() && !modified) {
+        mSettings->addRecentFile(absolute);
+        mSettings->setLastFolder(kProjectFolderKey, QFileInfo(absolute).absolutePath());
+        emit recentFilesChanged();
+    }
+}
+
+void FileController::reportError(const QString &message) const
+{
+    if (mReportError)
+        mReportError(message);
+    else
+        QMessageBox::warning(mWindow, tr("Linea"), message);
+}
+
+FileController::SaveChoice FileController::askToSave() const
+{
+    if (mPrompt)
+        return mPrompt();
+    const auto answer = QMessageBox::warning(
+        mWindow, tr("Unsaved Changes"),
+        tr("%1 has unsaved changes. Do you want to save them?").arg(displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save)
+        return SaveChoice::Save;
+    return answer == QMessageBox::Discard ? SaveChoice::Discard : SaveChoice::Cancel;
+}
+
+QString FileController::chooseFile(bool forSave) const
+{
+    if (mChooseFile)
+        return mChooseFile(forSave);
+    const QString filter = tr("Linea projects (*.linea)");
+    const QString folder = mSettings->lastFolder(kProjectFolderKey);
+    if (forSave) {
+        const QString suggested = mDocument->filePath().isEmpty()
+                                      ? folder + QLatin1Char('/') + tr("untitled.linea")
+                                      : mDocument->filePath();
+        return QFileDialog::getSaveFileName(mWindow, tr("Save Project"), suggested, filter);
+    }
+    return QFileDialog::getOpenFileName(mWindow, tr("Open Project"), folder, filter);
+}
+
+} // namespace linea

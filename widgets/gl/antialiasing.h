@@ -1,0 +1,52 @@
+#pragma once
+// Antialiasing the character's edges: 4x MSAA on GPUs; on software GL (Mesa llvmpipe), where
+// MSAA quadruples the cost of a frame, FXAA over the character's screen rectangle only.
+
+#include <QOpenGLExtraFunctions>
+#include <QOpenGLShaderProgram>
+#include <QRect>
+
+#include <memory>
+
+namespace linea {
+
+enum class AaMode { None, Fxaa, Msaa };
+
+/** MSAA on hardware, FXAA on llvmpipe / softpipe; LINEA_AA=none|fxaa|msaa overrides. */
+AaMode chooseAaMode(const char *glRenderer);
+const char *aaModeId(AaMode mode);
+
+/** A 4x multisampled colour + depth framebuffer, resolved into the widget's framebuffer. */
+class MsaaTarget
+{
+public:
+    void initialize(QOpenGLExtraFunctions *gl) { mGl = gl; }
+    void release();
+    /** (Re)allocates at the framebuffer size; false when the driver refuses. */
+    bool ensure(int width, int height, int samples = 4);
+    void bind();
+    void resolveInto(GLuint framebuffer);
+
+private:
+    QOpenGLExtraFunctions *mGl = nullptr;
+    GLuint mFbo = 0, mColor = 0, mDepth = 0;
+    int mWidth = 0, mHeight = 0;
+};
+
+/** FXAA over one rectangle of the bound framebuffer (it copies the rectangle to a texture). */
+class FxaaPass
+{
+public:
+    bool initialize(QOpenGLExtraFunctions *gl);
+    void release();
+    /** region in framebuffer pixels, GL origin (bottom-left); fbWidth/Height the whole target. */
+    void apply(QRect region, int fbWidth, int fbHeight);
+
+private:
+    QOpenGLExtraFunctions *mGl = nullptr;
+    std::unique_ptr<QOpenGLShaderProgram> mProgram;
+    GLuint mVao = 0, mTexture = 0;
+    int mTexWidth = 0, mTexHeight = 0;
+};
+
+} // namespace linea

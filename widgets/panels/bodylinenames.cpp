@@ -1,0 +1,39 @@
+#include "bodylinenames.h"
+
+#include <QCoreApplication>
+
+namespace linea {
+
+QString extremityName(Extremity extremity)
+{
+    switch (extremity) {
+    case Extremity::Head:
+        return QCoreApplication::translate("BodyLineNames", "Head");
+    case Extremity::LeftHand:
+        return QCoreApplication::translate("BodyLineNames", "Left hand");
+    case Extremity::RightHand:
+        return QCoreApplication::translate("BodyLineNames", "Right hand");
+    case Extremity::LeftFoot:
+        return QCoreApplication::translate("BodyLineNames", "Left foot");
+    case Extremity::RightFoot:
+        return QCoreApplication::translate("BodyLineNames", "Right foot");
+    }
+    return {};
+}
+
+QString bodyLineName(const std::string &id)
+{
+    // Extremity ids contain '_' but never '-', so a humanoid id splits at its only '-'.
+    const size_t dash = id.find('-');
+    if (dash != std::string::npos && id.find('-', dash + 1) == std::string::npos) {
+        const auto first = extremityFromId(std::string_view(id).substr(0, dash));
+        const auto second = extremityFromId(std::string_view(id).substr(dash + 1));
+        if (first && second)
+            //: A body line between two extremities, e.g. "Head – Left foot".
+            return QCoreApplication::translate("BodyLineNames", "%1 – %2")
+                .arg(extremityName(*first), extremityName(*second));
+    }
+    return QString::fromStdString(id);
+}
+
+} // namespace linea

@@ -1,0 +1,108 @@
+#include "settings.h"
+
+#include <QDir>
+#include <QSettings>
+#include <QStandardPaths>
+
+#include <algorithm>
+
+namespace linea {
+
+namespace {
+const char *languageId(Language language)
+{
+    switch (language) {
+    case Language::English: return "en";
+    case Language::French: return "fr";
+    case Language::System: break;
+    }
+    return "system";
+}
+} // namespace
+
+Settings::Settings() : mSettings(std::make_unique<QSettings>())
+{
+}
+
+Settings::Settings(const QString &iniFile) : mSettings(std::make_unique<QSettings>(iniFile, QSettings::IniFormat))
+{
+}
+
+Settings::~Settings() = default;
+
+Language Settings::language() const
+{
+    const QString id = mSettings->value("language", "system").toString();
+    if (id == QLatin1String("en"))
+        return Language::English;
+    if (id == QLatin1String("fr"))
+        return Language::French;
+    return Language::System;
+}
+
+void Settings::setLanguage(Language language)
+{
+    mSettings->setValue("language", languageId(language));
+}
+
+int Settings::autosaveSeconds() const
+{
+    return std::max(0, mSettings->value("autosave/seconds", kDefaultAutosaveSeconds).toInt());
+}
+
+void Settings::setAutosaveSeconds(int seconds)
+{
+    mSettings->setValue("autosave/seconds", std::max(0, seconds));
+}
+
+bool Settings::onionEnabled() const { return mSettings->value("onion/enabled", false).toBool(); }
+void Settings::setOnionEnabled(bool enabled) { mSettings->setValue("onion/enabled", enabled); }
+int Settings::onionBefore() const { return mSettings->value("onion/before", 1).toInt(); }
+void Settings::setOnionBefore(int frames) { mSettings->setValue("onion/before", frames); }
+int Settings::onionAfter() const { return mSettings->value("onion/after", 1).toInt(); }
+void Settings::setOnionAfter(int frames) { mSettings->setValue("onion/after", frames); }
+double Settings::onionOpacity() const { return mSettings->value("onion/opacity", 0.35).toDouble(); }
+void Settings::setOnionOpacity(double opacity) { mSettings->setValue("onion/opacity", opacity); }
+
+QStringList Settings::recentFiles() const
+{
+    return mSettings->value("files/recent").toStringList();
+}
+
+void Settings::addRecentFile(const QString &path)
+{
+    const QString absolute = QDir::cleanPath(QDir(path).absolutePath());
+    QStringList files = recentFiles();
+    files.removeAll(absolute);
+    files.prepend(absolute);
+    while (files.size() > kMaxRecentFiles)
+        files.removeLast();
+    mSettings->setValue("files/recent", files);
+}
+
+void Settings::removeRecentFile(const QString &path)
+{
+    QStringList files = recentFiles();
+    files.removeAll(QDir::cleanPath(QDir(path).absolutePath()));
+    mSettings->setValue("files/recent", files);
+}
+
+void Settings::clearRecentFiles() { mSettings->remove("files/recent"); }
+
+QString Settings::lastFolder(const QString &kind) const
+{
+    const QString fallback = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    return mSettings->value("folders/" + kind, fallback).toString();
+}
+
+void Settings::setLastFolder(const QString &kind, const QString &folder)
+{
+    mSettings->setValue("folders/" + kind, folder);
+}
+
+QByteArray Settings::windowGeometry() const { return mSettings->value("window/geometry").toByteArray(); }
+void Settings::setWindowGeometry(const QByteArray &geometry) { mSettings->setValue("window/geometry", geometry); }
+QByteArray Settings::windowState() const { return mSettings->value("window/state").toByteArray(); }
+void Settings::setWindowState(const QByteArray &state) { mSettings->setValue("window/state", state); }
+
+} // namespace linea

@@ -1,0 +1,66 @@
+#pragma once
+// The application's persistent settings (QSettings) behind typed getters and setters.
+
+#include <QString>
+#include <QStringList>
+
+#include <memory>
+
+class QSettings;
+
+namespace linea {
+
+/** The UI language: follow the system locale, or force one. */
+enum class Language { System, English, French };
+
+/**
+ * Typed access to QSettings so keys and defaults live in one place. The default constructor
+ * uses the application's settings; tests pass an .ini file of their own.
+ */
+class Settings
+{
+public:
+    Settings();
+    explicit Settings(const QString &iniFile);
+    ~Settings();
+
+    Language language() const;
+    void setLanguage(Language language);
+
+    /** Seconds between autosaves; 0 turns autosave off. */
+    int autosaveSeconds() const;
+    void setAutosaveSeconds(int seconds);
+
+    // Onion-skin defaults, read by the canvas ("onion/..." keys).
+    bool onionEnabled() const;
+    void setOnionEnabled(bool enabled);
+    int onionBefore() const;
+    void setOnionBefore(int frames);
+    int onionAfter() const;
+    void setOnionAfter(int frames);
+    double onionOpacity() const;
+    void setOnionOpacity(double opacity);
+
+    /** Most recent first, at most kMaxRecentFiles. */
+    QStringList recentFiles() const;
+    void addRecentFile(const QString &path);
+    void removeRecentFile(const QString &path);
+    void clearRecentFiles();
+
+    /** The folder last used for a kind of file ("project", "character", "export"). */
+    QString lastFolder(const QString &kind) const;
+    void setLastFolder(const QString &kind, const QString &folder);
+
+    QByteArray windowGeometry() const;
+    void setWindowGeometry(const QByteArray &geometry);
+    QByteArray windowState() const;
+    void setWindowState(const QByteArray &state);
+
+    static constexpr int kMaxRecentFiles = 10;
+    static constexpr int kDefaultAutosaveSeconds = 60;
+
+private:
+    std::unique_ptr<QSettings> mSettings;
+};
+
+} // namespace linea

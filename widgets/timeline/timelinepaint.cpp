@@ -1,0 +1,152 @@
+// TimelineView's painting, in small const helpers as in Pencil2D's TimeLineCells.
+#include "timeline/timelineview.h"
+
+#include "timeline/rulerscale.h"
+#include "document.h"
+
+#include <QPainter>
+#include <QPainterPath>
+
+#include <algorithm>
+#include <cmath>
+
+namespace linea {
+
+namespace {
+
+QColor segmentColour(Interpolation mode)
+{
+    switch (mode) {
+    case Interpolation::Linear:
+        return QColor(90, 170, 90);
+    case Interpolation::Step:
+        return QColor(220, 140, 50);
+    case Interpolation::Smooth:
+        break;
+    }
+    return QColor(80, 140, 220);
+}
+
+} // namespace
+
+void TimelineView::paintEvent(QPaintEvent *)
+{
+    QPainter p(this);
+    paintBackground(p);
+    paintRuler(p);
+    paintSegments(p);
+    paintKeys(p);
+    paintCursor(p);
+    paintRubberBand(p);
+}
+
+void TimelineView::paintBackground(QPainter &p) const
+{
+    const QPalette &pal = palette();
+    p.fillRect(rect(), pal.color(QPalette::Base));
+    p.fillRect(QRect(0, 0, width(), kRulerHeight), pal.color(QPalette::Window));
+    // Frames past the end of the sequence are greyed: keys cannot go there.
+    const double end = frameX(mDocument->project().length) - mPixelsPerFrame / 2;
+    if (end < width())
+        p.fillRect(QRectF(end, kRulerHeight, width() - end, height() - kRulerHeight),
+                   pal.color(QPalette::AlternateBase).darker(115));
+    p.setPen(pal.color(QPalette::Mid));
+    p.drawLine(0, kRulerHeight, width(), kRulerHeight);
+}
+
+void TimelineView::paintRuler(QPainter &p) const
+{
+    const Project &project = mDocument->project();
+    const int labelStep = rulerLabelStep(mPixelsPerFrame, project.fps);
+    const int tickStep = rulerTickStep(labelStep, mPixelsPerFrame);
+    const int second = std::max(1, static_cast<int>(std::lround(project.fps)));
+    const int first = std::max(0, frameAt(0) - frameAt(0) % tickStep);
+    const int last = std::min(project.length - 1, frameAt(width()) + 1);
+    const QColor text = palette().color(QPalette::WindowText);
+    QFont font = p.font();
+    font.setPointSizeF(std::max(6.0, font.pointSizeF() * 0.8));
+    p.setFont(font);
+    for (int f = first; f <= last; f += tickStep) {
+        const double x = frameX(f);
+        const bool labelled = f % labelStep == 0;
+        const int tick = f % second == 0 ? 10 : labelled ? 7 : 3; // seconds stand out
+        p.setPen(text);
+        p.drawLine(QPointF(x, kRulerHeight - tick), QPointF(x, kRulerHeight));
+        if (labelled)
+            p.drawText(QPointF(x + 2, kRulerHeight - 10), QString::number(f));
+    }
+}
+
+void TimelineView::paintSegments(QPainter &p) const
+{
+    const auto &keys = mDocument->project().keyframes;
+    const double y = trackY();
+    p.setRenderHint(QPainter::Antialiasing);
+    for (size_t i = 0; i + 1 < keys.size(); ++i) {
+        const double x0 = frameX(keys[i].frame), x1 = frameX(keys[i + 1].frame);
+        const Interpolation mode = keys[i].interpolation;
+        QPen pen(segmentColour(mode), 3);
+        if (mode == Interpolation::Step) {
+            // A hold, then a jump at the next key: a dashed line with a riser.
+            pen.setStyle(Qt::DashLine);
+            pen.setWidth(2);
+            p.setPen(pen);
+            p.drawLine(QPointF(x0, y - 5), QPointF(x1, y - 5));
+            p.drawLine(QPointF(x1, y - 5), QPointF(x1, y + 5));
+        } else if (mode == Interpolation::Linear) {
+            p.setPen(pen);
+            p.drawLine(QPointF(x0, y + 5), QPointF(x1, y - 5));
+        } else {
+            QPainterPath ease; // an ease in / ease out S between the keys
+            ease.moveTo(x0, y + 5);
+            ease.cubicTo((x0 + x1) / 2, y + 5, (x0 + x1) / 2, y - 5, x1, y - 5);
+            p.setPen(pen);
+            p.drawPath(ease);
+        }
+    }
+}
+
+void TimelineView::paintKeys(QPainter &p) const
+{
+    const double y = trackY();
+    const QColor selected = palette().color(QPalette::Highlight);
+    for (const Keyframe &key : mDocument->project().keyframes) {
+        const double x = frameX(key.frame);
+        if (x < -10 || x > width() + 10)
+            continue;
+        const bool isSelected = mSelection.count(key.frame) > 0;
+        const double r = isSelected ? 7 : 6;
+        QPolygonF diamond({QPointF(x, y - r), QPointF(x + r, y), QPointF(x, y + r), QPointF(x - r, y)});
+        p.setPen(QPen(isSelected ? selected.darker(150) : QColor(40, 40, 40), isSelected ? 2 : 1));
+        p.setBrush(isSelected ? selected : (key.strokes.empty() ? QColor(170, 170, 170) : QColor(235, 235, 235)));
+        p.drawPolygon(diamond);
+    }
+}
+
+void TimelineView::paintCursor(QPainter &p) const
+{
+    const int frame = mDocument->currentFrame();
+    const double x = frameX(frame);
+    const QColor red(220, 50, 50);
+    p.setPen(QPen(red, 2));
+    p.drawLine(QPointF(x, 0), QPointF(x, height()));
+    const QString label = QString::number(frame);
+    const QRectF box(x - 14, 0, 28, 13);
+    p.setBrush(red);
+    p.drawRoundedRect(box, 3, 3);
+    p.setPen(Qt::white);
+    p.drawText(box, Qt::AlignCenter, label);
+}
+
+void TimelineView::paintRubberBand(QPainter &p) const
+{
+    if (mRubberBand.isNull())
+        return;
+    QColor fill = palette().color(QPalette::Highlight);
+    fill.setAlpha(50);
+    p.setPen(palette().color(QPalette::Highlight));
+    p.setBrush(fill);
+    p.drawRect(mRubberBand);
+}
+
+} // namespace linea
