@@ -415,6 +415,10 @@ void SketchCanvas::drawCharacterPasses(const RenderFrame &frame)
         look.opacity = ghost.opacity;
         mMesh.draw(frame, look);
     }
+    // The mesh now holds a ghost's skinning: the next frame re-uploads the shown pose, even when
+    // the ghosts are gone by then.
+    if (!mGhosts.empty())
+        mPoseDirty = true;
     lap(mTimes.backdrop);
 }
 

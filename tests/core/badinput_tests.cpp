@@ -164,7 +164,7 @@ TEST_CASE("a bad BVH motion file is refused naming the file and the line", "[bad
         const fs::path file = writeTemp(name + ".bvh", bytes);
         const auto motion = importBvhMotion(skeleton, file);
         REQUIRE_FALSE(motion.ok());
-        CHECK(motion.message().rfind(file.filename().string() + ": line ", 0) == 0);
+        CHECK(motion.message().rfind(file.filename().string() + ": BVH line ", 0) == 0);
         CHECK(oneLine(motion.message()));
         fs::remove(file);
     }

@@ -103,7 +103,9 @@ TEST_CASE("onion skin draws ghosts of the neighbouring keyframes when enabled", 
                      qBlue(plain.pixel(x, y)) - qRed(plain.pixel(x, y)) + 20;
     CHECK(bluer > 1000);
     f.canvas.setOnionSkinEnabled(false);
-    CHECK(differingPixels(plain, f.grab()) < 50);
+    // The ghosts go; what may remain is antialiasing along the silhouette (FXAA runs on still
+    // frames only), a few percent of what the ghosts changed.
+    CHECK(differingPixels(plain, f.grab()) < changed / 10);
 }
 
 TEST_CASE("a reference image is shown behind the character and its command undoes", "[canvas]")

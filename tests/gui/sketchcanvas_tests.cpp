@@ -167,10 +167,18 @@ TEST_CASE("a left drag draws the stroke over the scene without moving the camera
     ShownCanvas shown(test::makeBoxFigure());
     shown.view(ViewPreset::Front);
     const OrbitCamera before = shown.canvas.orbitCamera();
-    drag(shown.canvas, {100, 500}, {700, 100}, Qt::LeftButton);
+    // While the button is down the stroke is drawn as it grows; on release the fitted curve
+    // replaces it (canvas_render_tests check that overlay).
+    const QPointF from(100, 500), to(700, 100);
+    send(shown.canvas, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+    for (int i = 1; i <= 10; ++i)
+        send(shown.canvas, QEvent::MouseMove, from + (to - from) * (i / 10.0), Qt::NoButton, Qt::LeftButton);
     REQUIRE(shown.canvas.strokePoints().size() == 11);
     REQUIRE(shown.canvas.orbitCamera().eye() == before.eye());
     const QImage image = shown.grab();
+    send(shown.canvas, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+    REQUIRE(shown.canvas.strokePoints().empty());
+    REQUIRE(shown.canvas.orbitCamera().eye() == before.eye());
     const QRgb onStroke = image.pixel(250, 400); // a quarter of the way along the line
     INFO("stroke pixel " << qRed(onStroke) << "," << qGreen(onStroke) << "," << qBlue(onStroke));
     REQUIRE(qBlue(onStroke) > qRed(onStroke) + 30);
