@@ -21,11 +21,42 @@ void *operator new(std::size_t size)
         return p;
     throw std::bad_alloc();
 }
+// Every form of new that delete may see must come from malloc too (Catch uses the nothrow one;
+// AddressSanitizer reports a new/free mismatch otherwise).
+void *operator new(std::size_t size, const std::nothrow_t &) noexcept
+{
+    ++gAllocations;
+    return std::malloc(size ? size : 1);
+}
+void *operator new[](std::size_t size)
+{
+    return operator new(size);
+}
+void *operator new[](std::size_t size, const std::nothrow_t &tag) noexcept
+{
+    return operator new(size, tag);
+}
 void operator delete(void *p) noexcept
 {
     std::free(p);
 }
 void operator delete(void *p, std::size_t) noexcept
+{
+    std::free(p);
+}
+void operator delete(void *p, const std::nothrow_t &) noexcept
+{
+    std::free(p);
+}
+void operator delete[](void *p) noexcept
+{
+    std::free(p);
+}
+void operator delete[](void *p, std::size_t) noexcept
+{
+    std::free(p);
+}
+void operator delete[](void *p, const std::nothrow_t &) noexcept
 {
     std::free(p);
 }
