@@ -78,12 +78,17 @@ run_sanitized_tests() {
   # read-back tests; Blender's start-up alone would add minutes.
   local xvfb=(xvfb-run -a -s "-screen 0 1600x1000x24 -ac -nolisten tcp")
   local ctest=(ctest --test-dir "$SAN_BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 1800)
-  "${xvfb[@]}" "${ctest[@]}" -E "Blender|^gui: "
+  # Also left out, by name: a wall-clock budget (the 2,000-keyframe load/save, meaningless at
+  # ASan speed) and two solver tests whose drawing-direction choice flips with clang -O1 numerics
+  # for symmetric lines (hand to hand, foot to foot): a known solver fragility (docs/solver.md),
+  # not a memory error; the gcc suite above runs them.
+  local numeric="2,000 keyframes of 5 strokes|bent hand-to-hand line from the front|CMU 01_01: strokes through bent body lines"
+  "${xvfb[@]}" "${ctest[@]}" -E "Blender|^gui:|$numeric"
   # GUI tests with Mesa's llvmpipe preloaded: libGL unloads the driver at exit, and its live state
   # would then be reported as leaked with no module to name (tests/sanitizers/lsan.supp).
   local dri
   dri=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -n 1 || true)
-  "${xvfb[@]}" env LD_PRELOAD="$dri" "${ctest[@]}" -R "^gui: " -E "Blender"
+  "${xvfb[@]}" env LD_PRELOAD="$dri" "${ctest[@]}" -R "^gui:" -E "Blender"
 }
 
 # LeakSanitizer over the CLI on an example project: solve it, then export it in every format.

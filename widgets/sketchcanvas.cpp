@@ -61,6 +61,10 @@ SketchCanvas::SketchCanvas(Document *document, QWidget *parent) : QOpenGLWidget(
 
 SketchCanvas::~SketchCanvas()
 {
+    // QOpenGLWidget's destructor destroys the context, whose aboutToBeDestroyed would then call
+    // releaseGl on an object that is no longer a SketchCanvas (UBSan: dynamic-type-mismatch).
+    if (QOpenGLContext *gl = context())
+        disconnect(gl, nullptr, this, nullptr);
     if (!mGlReady)
         return;
     makeCurrent();
