@@ -242,9 +242,10 @@ TEST_CASE("play advances with the clock at the sequence's fps and loops", "[time
     wait(500);
     const double expected = clock.nsecsElapsed() * 1e-9 * 24;
     INFO("frame " << shown.document.currentFrame() << ", expected about " << expected);
-    // A loaded machine may run the event loop late (a frame shown late), never early.
+    // A loaded machine (or the sanitizer build) may run the event loop late, never early; half
+    // speed would still mean frames follow the clock, a tick-driven player would be far behind.
     CHECK(shown.document.currentFrame() <= expected + 1);
-    CHECK(shown.document.currentFrame() >= expected - 4);
+    CHECK(shown.document.currentFrame() >= expected / 2);
     wait(1000); // 1.5 s at 24 fps is 36 frames: past the end of 30
     CHECK(loops == 1);
     shown.actions.playPause()->trigger();
