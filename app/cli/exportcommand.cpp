@@ -87,25 +87,6 @@ std::string lowerExtension(const std::filesystem::path &p)
     return ext;
 }
 
-/**
- * Solves the keyframes that have strokes but no pose by replaying the stroke history; keyframes
- * that already have a pose keep it exactly as saved.
- */
-Status solveMissingPoses(Project &project, const Character &character)
-{
-    bool needed = false;
-    for (const Keyframe &k : project.keyframes)
-        needed = needed || (!k.pose && !k.strokes.empty());
-    if (!needed)
-        return {};
-    Project solved = project;
-    if (Status s = solveKeyframes(solved, character); !s)
-        return s;
-    for (size_t i = 0; i < project.keyframes.size(); ++i)
-        if (!project.keyframes[i].pose)
-            project.keyframes[i].pose = solved.keyframes[i].pose;
-    return {};
-}
 
 Status exportBvh(const std::filesystem::path &outPath, const Character &character, int frameCount,
                  const BvhFrameSource &sample, double fps, bool tty)

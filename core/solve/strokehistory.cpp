@@ -103,4 +103,20 @@ Status solveKeyframes(Project &project, const Character &character, const SolveO
     return {};
 }
 
+Status solveMissingPoses(Project &project, const Character &character)
+{
+    bool needed = false;
+    for (const Keyframe &k : project.keyframes)
+        needed = needed || (!k.pose && !k.strokes.empty());
+    if (!needed)
+        return {};
+    Project solved = project;
+    if (Status s = solveKeyframes(solved, character); !s)
+        return s;
+    for (size_t i = 0; i < project.keyframes.size(); ++i)
+        if (!project.keyframes[i].pose)
+            project.keyframes[i].pose = solved.keyframes[i].pose;
+    return {};
+}
+
 } // namespace linea

@@ -43,4 +43,10 @@ Pose keyframeStartPose(const Project &project, const Skeleton &skeleton, int ind
 /** The keyframe's final pose: its pose, else where it starts. */
 Pose keyframeFinalPose(const Project &project, const Skeleton &skeleton, int index);
 
+/**
+ * Solves the keyframes that have strokes but no pose by replaying the stroke history; keyframes
+ * that already have a pose keep it exactly as saved.
+ */
+Status solveMissingPoses(Project &project, const Character &character);
+
 } // namespace linea

@@ -16,22 +16,6 @@ namespace {
 // Sampling every frame up front is this share of an FBX or glTF export's work.
 constexpr double kSamplingShare = 0.2;
 
-Status solveMissingPoses(Project &project, const Character &character)
-{
-    bool needed = false;
-    for (const Keyframe &k : project.keyframes)
-        needed = needed || (!k.pose && !k.strokes.empty());
-    if (!needed)
-        return {};
-    Project solved = project;
-    if (Status s = solveKeyframes(solved, character); !s)
-        return s;
-    for (size_t i = 0; i < project.keyframes.size(); ++i)
-        if (!project.keyframes[i].pose)
-            project.keyframes[i].pose = solved.keyframes[i].pose;
-    return {};
-}
-
 Status checkRequest(const Project &project, const ExportRequest &request)
 {
     if (!std::isfinite(request.fps) || request.fps < kMinFps || request.fps > kMaxFps)
