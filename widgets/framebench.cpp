@@ -1,5 +1,6 @@
 #include "framebench.h"
 
+#include "document.h"
 #include "sketchcanvas.h"
 
 #include <QCoreApplication>
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <functional>
 #include <vector>
 
 namespace linea {
@@ -24,12 +26,55 @@ double processCpuMs()
     return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
 }
 
+double msSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 double median(std::vector<double> v)
 {
     if (v.empty())
         return 0;
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
     return v[v.size() / 2];
+}
+
+/** Samples of one kind of frame: whole frames first, then frames timed pass by pass. */
+struct PhaseSamples {
+    std::vector<double> paint, step, cpu, scene, backdrop, antialias, overlay;
+};
+
+/**
+ * n frames, each after `change` (a camera turn or a timeline step), timing the whole GL frame
+ * only; then n / 2 more with a glFinish between passes for the breakdown (those flushes cost
+ * time of their own, so the whole-frame figure comes from the first run).
+ */
+PhaseSamples runPhase(SketchCanvas &canvas, int n, const std::function<void()> &change)
+{
+    PhaseSamples s;
+    canvas.setFrameTiming(FrameTiming::Total);
+    for (int i = 0; i < n; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        const double cpuStart = processCpuMs();
+        change();
+        canvas.repaint();
+        s.cpu.push_back(processCpuMs() - cpuStart);
+        s.step.push_back(msSince(start));
+        s.paint.push_back(canvas.lastFrameTimes().total);
+        QCoreApplication::processEvents();
+    }
+    canvas.setFrameTiming(FrameTiming::Passes);
+    for (int i = 0; i < std::max(n / 2, 3); ++i) {
+        change();
+        canvas.repaint();
+        const FrameTimes &t = canvas.lastFrameTimes();
+        s.scene.push_back(t.scene);
+        s.backdrop.push_back(t.backdrop);
+        s.antialias.push_back(t.antialias);
+        s.overlay.push_back(t.overlay);
+        QCoreApplication::processEvents();
+    }
+    return s;
 }
 } // namespace
 
@@ -49,47 +94,44 @@ bool waitForExposed(QWidget &widget, int timeoutMs)
 
 FrameBenchResult benchFrames(SketchCanvas &canvas, int n)
 {
-    canvas.setFrameTiming(true);
-    std::vector<double> paint, frame, scene, backdrop, aa, overlay, cpu;
-    for (int i = 0; i < n; ++i) {
+    FrameBenchResult r;
+    r.frames = n;
+    const PhaseSamples moving = runPhase(canvas, n, [&] {
         OrbitCamera orbit = canvas.orbitCamera();
         orbit.orbit(2.0, 0.0);
         canvas.setOrbitCamera(orbit);
-        const auto start = std::chrono::steady_clock::now();
-        const double cpuStart = processCpuMs();
-        canvas.repaint();
-        cpu.push_back(processCpuMs() - cpuStart);
-        frame.push_back(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-        const FrameTimes &t = canvas.lastFrameTimes();
-        paint.push_back(t.total);
-        scene.push_back(t.scene);
-        backdrop.push_back(t.backdrop);
-        aa.push_back(t.antialias);
-        overlay.push_back(t.overlay);
-        QCoreApplication::processEvents();
-    }
-    // Still frames: the view has not moved for a while, so software GL adds its FXAA pass.
+    });
+    r.medianPaintMs = median(moving.paint);
+    r.medianFrameMs = median(moving.step);
+    r.medianCpuMs = median(moving.cpu);
+    r.sceneMs = median(moving.scene);
+    r.backdropMs = median(moving.backdrop);
+    r.antialiasMs = median(moving.antialias);
+    r.overlayMs = median(moving.overlay);
+
+    Document *document = canvas.document();
+    const int length = std::max(document->project().length, 1);
+    const PhaseSamples scrub =
+        runPhase(canvas, n, [&] { document->setCurrentFrame((document->currentFrame() + 1) % length); });
+    r.medianScrubPaintMs = median(scrub.paint);
+    r.medianScrubFrameMs = median(scrub.step);
+    r.scrubSceneMs = median(scrub.scene);
+    r.scrubBackdropMs = median(scrub.backdrop);
+    r.scrubOverlayMs = median(scrub.overlay);
+
+    // Still frames: nothing has changed for a while, so software GL adds its FXAA pass.
     std::vector<double> still;
+    canvas.setFrameTiming(FrameTiming::Total);
     QElapsedTimer idle;
     idle.start();
-    while (idle.elapsed() < 200)
+    while (idle.elapsed() < 250)
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
     for (int i = 0; i < std::max(n / 6, 3); ++i) {
         canvas.repaint();
         still.push_back(canvas.lastFrameMs());
     }
-    canvas.setFrameTiming(false);
-    FrameBenchResult r;
+    canvas.setFrameTiming(FrameTiming::Off);
     r.medianStillPaintMs = median(still);
-    r.frames = n;
-    r.medianPaintMs = median(paint);
-    r.medianFrameMs = median(frame);
-    r.medianCpuMs = median(cpu);
-    r.sceneMs = median(scene);
-    r.backdropMs = median(backdrop);
-    r.antialiasMs = median(aa);
-    r.overlayMs = median(overlay);
     r.antialiasing = aaModeId(canvas.antialiasing());
     return r;
 }

@@ -12,18 +12,24 @@ bool waitForExposed(QWidget &widget, int timeoutMs = 5000);
 
 struct FrameBenchResult {
     int frames = 0;
-    double medianPaintMs = 0; ///< paintGL up to glFinish: the GL work of one frame
+    double medianPaintMs = 0; ///< paintGL up to glFinish: the GL work of one frame (camera turning)
     double medianFrameMs = 0; ///< a whole synchronous repaint, including compositing the window
     double medianStillPaintMs = 0; ///< paint of a frame after the view stopped (antialiased)
     double medianCpuMs = 0;   ///< CPU time of that repaint over all threads (load-independent)
-    /// Medians by pass: character, backdrop (+ reference image, ghosts), antialiasing, overlay.
+    /// Scrubbing: the camera still, the document's frame advancing one a repaint (the pose, its
+    /// shadow and the ghosts change): paint, and the whole step from setCurrentFrame to painted.
+    double medianScrubPaintMs = 0, medianScrubFrameMs = 0;
+    double scrubSceneMs = 0, scrubBackdropMs = 0, scrubOverlayMs = 0; ///< its passes' medians
+    /// Medians by pass (from separate frames with a glFinish after each pass): character and
+    /// ghosts, backdrop (+ reference image), antialiasing, overlay.
     double sceneMs = 0, backdropMs = 0, antialiasMs = 0, overlayMs = 0;
     const char *antialiasing = "none";
 };
 
 /**
  * Repaints a shown canvas n times, turning the camera a little each frame, and takes medians;
- * then a few still frames (with the antialiasing moving frames skip on software GL).
+ * then n frames scrubbing the document's timeline with the camera still; then a few still
+ * frames (with the antialiasing moving frames skip on software GL).
  */
 FrameBenchResult benchFrames(SketchCanvas &canvas, int n);
 

@@ -62,21 +62,55 @@ double boneShadow(const Vec2 &q, const ShadowBone &bone, double unit)
 }
 } // namespace
 
+namespace {
+/**
+ * Multiplies into `light` one bone's shadow, over the texels it can darken: past 3.2 blur radii
+ * its gaussian is below 4e-5, and a bone more than ~1.5 units up casts nothing visible. Scrubbing
+ * recomputes the image every frame; skipping those texels took it from ~10 ms to ~1.
+ */
+void applyBoneShadow(std::vector<double> &light, const ShadowImage &image, const ShadowBone &bone, double unit)
+{
+    const double thick = std::max(bone.a.w(), bone.b.w());
+    const double lowest = std::max(std::min(bone.a.y() - bone.a.w(), bone.b.y() - bone.b.w()), 0.0);
+    if (0.85 * std::exp(-lowest / (0.22 * unit)) < 1e-3)
+        return;
+    const double highest = std::max(bone.a.y(), bone.b.y());
+    const double reach = 3.2 * (thick + 0.55 * highest);
+    const Vec4 &area = image.area;
+    const int size = image.size;
+    // Texel i covers s = 2 (i + 0.5) / size - 1, i.e. x = area.x + area.z s.
+    const auto texel = [&](double world, double centre, double half) {
+        return ((world - centre) / half + 1.0) * size / 2.0 - 0.5;
+    };
+    const int i0 = std::max(0, int(std::floor(texel(std::min(bone.a.x(), bone.b.x()) - reach, area.x(), area.z()))));
+    const int i1 = std::min(size - 1, int(std::ceil(texel(std::max(bone.a.x(), bone.b.x()) + reach, area.x(), area.z()))));
+    const int j0 = std::max(0, int(std::floor(texel(std::min(bone.a.z(), bone.b.z()) - reach, area.y(), area.w()))));
+    const int j1 = std::min(size - 1, int(std::ceil(texel(std::max(bone.a.z(), bone.b.z()) + reach, area.y(), area.w()))));
+    for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+            const Vec2 s(2.0 * (i + 0.5) / size - 1.0, 2.0 * (j + 0.5) / size - 1.0);
+            if (s.squaredNorm() >= 1.0)
+                continue;
+            const Vec2 q(area.x() + area.z() * s.x(), area.y() + area.w() * s.y());
+            light[size_t(j) * size + i] *= 1.0 - 0.85 * boneShadow(q, bone, unit);
+        }
+}
+} // namespace
+
 ShadowImage contactShadowImage(const std::vector<ShadowBone> &bones, const Vec4 &area, double unit, int size)
 {
     ShadowImage image{area, size, std::vector<unsigned char>(size_t(size) * size, 0)};
+    std::vector<double> light(size_t(size) * size, 1.0);
+    for (const ShadowBone &bone : bones)
+        applyBoneShadow(light, image, bone, unit);
     for (int j = 0; j < size; ++j)
         for (int i = 0; i < size; ++i) {
             const Vec2 s(2.0 * (i + 0.5) / size - 1.0, 2.0 * (j + 0.5) / size - 1.0);
             const double e = s.squaredNorm();
             if (e >= 1.0)
                 continue;
-            const Vec2 q(area.x() + area.z() * s.x(), area.y() + area.w() * s.y());
-            double light = 1.0;
-            for (const ShadowBone &bone : bones)
-                light *= 1.0 - 0.85 * boneShadow(q, bone, unit);
             const double body = 0.28 * std::exp(-3.0 * e);
-            const double shade = (1.0 - light * (1.0 - body)) * (1.0 - e); // fades out at the rim
+            const double shade = (1.0 - light[size_t(j) * size + i] * (1.0 - body)) * (1.0 - e); // fades out at the rim
             image.darkness[size_t(j) * size + i] = static_cast<unsigned char>(std::lround(255 * shade));
         }
     return image;

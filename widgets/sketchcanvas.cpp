@@ -1,6 +1,7 @@
 #include "sketchcanvas.h"
 
 #include "canvas/canvasoverlay.h"
+#include "canvas/floorgrid.h"
 #include "canvas/referenceimage.h"
 #include "document.h"
 #include "gl/shaders.h"
@@ -193,6 +194,7 @@ void SketchCanvas::onCharacterChanged()
 
 void SketchCanvas::onPoseChanged()
 {
+    markMotion(); // scrubbing, playing or posing: the still frame that follows gets antialiased
     mPoseDirty = true;
     markOverlayDirty();
     const Character *character = mDocument->character();
@@ -251,6 +253,7 @@ void SketchCanvas::initializeGL()
     if (!ok)
         qWarning("linea: the canvas could not build its shaders; it will stay empty");
     mMsaa.initialize(this);
+    mGridValid = false;
     mAaMode = chooseAaMode(reinterpret_cast<const char *>(glGetString(GL_RENDERER)));
     mGlReady = true;
     mMeshDirty = mPoseDirty = mOverlayDirty = mImageDirty = true;
@@ -390,11 +393,11 @@ QRect SketchCanvas::characterRectFb(const RenderFrame &frame) const
                  static_cast<int>(box.width() * s) + 1, static_cast<int>(box.height() * s) + 1);
 }
 
-void SketchCanvas::drawCharacterPasses(const RenderFrame &frame)
+void SketchCanvas::drawCharacterPasses(const RenderFrame &frame, bool multisampled)
 {
     auto clock = std::chrono::steady_clock::now();
     const auto lap = [&](double &slot) {
-        if (!mFrameTiming)
+        if (mFrameTiming != FrameTiming::Passes)
             return;
         glFinish();
         slot = msSince(clock);
@@ -402,15 +405,16 @@ void SketchCanvas::drawCharacterPasses(const RenderFrame &frame)
     };
     glViewport(0, 0, frame.fbWidth, frame.fbHeight);
     glClearDepthf(1.0f);
-    // Only depth: the character and the full-screen backdrop together cover every pixel.
+    // Only depth: the backdrop covers every pixel, drawn first; the character is depth tested.
     glClear(GL_DEPTH_BUFFER_BIT);
+    updateGrid();
+    mBackdrop.draw(frame, multisampled);
+    if (mImage.hasImage())
+        mImage.draw(frame, fitImageRect(mImageSize, QSizeF(frame.width, frame.height)), mImageOpacity);
+    lap(mTimes.backdrop);
     if (!mGhosts.empty())
         mMesh.setSkinning(mShownSkinning);
     mMesh.draw(frame);
-    lap(mTimes.scene);
-    mBackdrop.draw(frame);
-    if (mImage.hasImage())
-        mImage.draw(frame, fitImageRect(mImageSize, QSizeF(frame.width, frame.height)), mImageOpacity);
     for (const OnionGhost &ghost : mGhosts) {
         mMesh.setSkinning(ghost.skinning);
         MeshLook look;
@@ -423,7 +427,26 @@ void SketchCanvas::drawCharacterPasses(const RenderFrame &frame)
     // the ghosts are gone by then.
     if (!mGhosts.empty())
         mPoseDirty = true;
-    lap(mTimes.backdrop);
+    lap(mTimes.scene);
+}
+
+void SketchCanvas::updateGrid()
+{
+    const Camera cam = camera();
+    const Viewport vp = viewport();
+    const double unit = sceneUnit(mDocument->character());
+    if (mGridValid && cam.eye == mGridCamera.eye && cam.target == mGridCamera.target && cam.up == mGridCamera.up &&
+        cam.fovDeg == mGridCamera.fovDeg && vp.width == mGridViewport.width && vp.height == mGridViewport.height &&
+        unit == mGridUnit)
+        return;
+    FloorGridStyle style;
+    style.unit = unit;
+    style.centre = Vec2(cam.target.x(), cam.target.z());
+    mBackdrop.setGrid(floorGridVertices(cam, vp, style));
+    mGridCamera = cam;
+    mGridViewport = vp;
+    mGridUnit = unit;
+    mGridValid = true;
 }
 
 void SketchCanvas::drawScene(GLuint target)
@@ -433,7 +456,7 @@ void SketchCanvas::drawScene(GLuint target)
     const bool msaa = mAaMode == AaMode::Msaa && mMsaa.ensure(frame.fbWidth, frame.fbHeight);
     if (msaa)
         mMsaa.bind();
-    drawCharacterPasses(frame);
+    drawCharacterPasses(frame, msaa);
     auto clock = std::chrono::steady_clock::now();
     // FXAA costs as much as the rest of a software frame: moving frames go without it, and
     // the still frame that follows is smoothed.
@@ -443,7 +466,7 @@ void SketchCanvas::drawScene(GLuint target)
         else
             mStillFrame.start();
     }
-    if (mFrameTiming) {
+    if (mFrameTiming == FrameTiming::Passes) {
         glFinish();
         mTimes.antialias = msSince(clock);
         clock = std::chrono::steady_clock::now();
@@ -451,7 +474,7 @@ void SketchCanvas::drawScene(GLuint target)
     mOverlay.draw(frame);
     if (msaa)
         mMsaa.resolveInto(target);
-    if (mFrameTiming) {
+    if (mFrameTiming != FrameTiming::Off) {
         glFinish();
         mTimes.overlay = msSince(clock);
         mTimes.total = msSince(start);

@@ -28,6 +28,9 @@ class Document;
 class SketchTool;
 
 /** Milliseconds of one canvas frame, whole and by pass (measured with glFinish between passes). */
+/** What a frame measures: nothing, its whole GL time, or each pass too (a glFinish between passes). */
+enum class FrameTiming { Off, Total, Passes };
+
 struct FrameTimes {
     double total = 0, scene = 0, backdrop = 0, antialias = 0, overlay = 0;
 };
@@ -45,6 +48,7 @@ class SketchCanvas : public QOpenGLWidget, protected QOpenGLExtraFunctions
 
 public:
     explicit SketchCanvas(Document *document, QWidget *parent = nullptr);
+    Document *document() const { return mDocument; }
     ~SketchCanvas() override;
 
     Camera camera() const { return mOrbit.camera(); }
@@ -76,7 +80,7 @@ public:
     bool antialiasesNextFrame() const;
 
     /** Reports GPU-complete paint times (adds glFinish calls a frame); for benchmarks. */
-    void setFrameTiming(bool on) { mFrameTiming = on; }
+    void setFrameTiming(FrameTiming timing) { mFrameTiming = timing; }
     double lastFrameMs() const { return mTimes.total; }
     const FrameTimes &lastFrameTimes() const { return mTimes; }
 
@@ -116,7 +120,8 @@ private:
     void uploadScene();
     void advanceTransition();
     void drawScene(GLuint target);
-    void drawCharacterPasses(const RenderFrame &frame);
+    void drawCharacterPasses(const RenderFrame &frame, bool multisampled);
+    void updateGrid(); ///< rebuilds the floor grid when the camera or the viewport changed
     QRect characterRectFb(const RenderFrame &frame) const;
     RenderFrame renderFrame() const;
     OrbitCamera framedCamera(const OrbitCamera &from) const;
@@ -145,6 +150,10 @@ private:
     QTimer mStillFrame;
     QTimer mTransitionTicks;
     BackdropRenderer mBackdrop;
+    Camera mGridCamera;
+    Viewport mGridViewport;
+    double mGridUnit = 0;
+    bool mGridValid = false;
     MeshRenderer mMesh;
     OverlayRenderer mOverlay;
     ImageRenderer mImage;
@@ -187,7 +196,7 @@ private:
     float mImageOpacity = 0;
     QSizeF mImageSize;
 
-    bool mFrameTiming = false;
+    FrameTiming mFrameTiming = FrameTiming::Off;
     FrameTimes mTimes;
 };
 

@@ -7,6 +7,7 @@
 #include "character/character.h"
 #include "document.h"
 #include "files/filecontroller.h"
+#include "files/projectfile.h"
 #include "framebench.h"
 #include "glformat.h"
 #include "sketchcanvas.h"
@@ -35,6 +36,10 @@ int runFrameBench(linea::Document &document, int frames)
                 r.sceneMs, r.backdropMs, r.antialiasing, r.antialiasMs, r.overlayMs);
     std::printf("  CPU time of a repaint, all threads: %.2f ms; still (antialiased) frame paint %.2f ms\n",
                 r.medianCpuMs, r.medianStillPaintMs);
+    std::printf("  scrubbing, camera still: median paint %.2f ms, median step (set frame to painted) %.2f ms\n",
+                r.medianScrubPaintMs, r.medianScrubFrameMs);
+    std::printf("    by pass (medians): character %.2f, backdrop %.2f, overlay %.2f ms\n", r.scrubSceneMs,
+                r.scrubBackdropMs, r.scrubOverlayMs);
     return 0;
 }
 
@@ -96,8 +101,18 @@ int main(int argc, char **argv)
 
     linea::Document document;
     document.setCharacter(linea::makeMannequin());
-    if (parser.isSet(bench))
+    if (parser.isSet(bench)) {
+        if (!parser.positionalArguments().isEmpty()) { // a project to scrub through
+            auto loaded = linea::readProjectFile(parser.positionalArguments().first());
+            if (!loaded) {
+                std::fprintf(stderr, "error: %s\n", loaded.error().message.c_str());
+                return 2;
+            }
+            document.resetProject(std::move(loaded->project), std::move(loaded->character),
+                                  parser.positionalArguments().first());
+        }
         return runFrameBench(document, std::max(parser.value(bench).toInt(), 1));
+    }
 
     linea::MainWindow window(&document);
     window.restoreLayout();

@@ -10,7 +10,7 @@ namespace {
 
 const Vec3f kWood{0.70f, 0.46f, 0.24f};      // light wood, linear RGB
 const Vec3f kJointWood{0.56f, 0.35f, 0.17f}; // balls a shade darker so the joints read
-constexpr int kRings = 14, kSegments = 20;
+constexpr int kRings = 10, kSegments = 16;
 
 /** Orthonormal frame whose second column is `axis`. */
 Mat3 frameAlong(const Vec3 &axis)

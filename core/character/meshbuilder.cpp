@@ -108,6 +108,7 @@ void MeshBuilder::orientAndShade(size_t firstVertex, size_t firstIndex)
 SkinnedMesh MeshBuilder::take(std::string name)
 {
     mMesh.name = std::move(name);
+    mMesh.closed = true; // addSurface() closes every surface at its poles and orients it outwards
     return std::exchange(mMesh, SkinnedMesh{});
 }
 

@@ -22,6 +22,9 @@ struct SkinnedMesh {
     std::vector<std::array<int, 4>> joints;     ///< up to 4 influencing joints a vertex
     std::vector<std::array<float, 4>> weights;  ///< their weights, summing to 1
     std::vector<std::uint32_t> indices;         ///< triangles
+    /// Every surface closed and wound counter-clockwise seen from outside: back faces can be
+    /// culled (halves what software GL rasterises). False for imported meshes, which may be open.
+    bool closed = false;
 
     size_t vertexCount() const { return positions.size(); }
 };

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 
 using namespace linea;
 
@@ -189,3 +190,32 @@ TEST_CASE("mannequin skin weights blend near joints and follow the bones when po
     CHECK(near > 0);
     CHECK(followed == near);
 }
+
+TEST_CASE("the mannequin mesh is closed and wound outwards, so the canvas may cull back faces")
+{
+    const Character c = makeMannequin();
+    REQUIRE(c.meshes.size() == 1);
+    const SkinnedMesh &m = c.meshes[0];
+    CHECK(m.closed);
+    // Closed and consistently wound: every directed edge appears once and its reverse once.
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+    for (size_t i = 0; i < m.indices.size(); i += 3)
+        for (int k = 0; k < 3; ++k)
+            ++edges[{m.indices[i + k], m.indices[i + (k + 1) % 3]}];
+    int unpaired = 0;
+    for (const auto &[edge, count] : edges)
+        if (count != 1 || edges.count({edge.second, edge.first}) != 1 || edges.at({edge.second, edge.first}) != 1)
+            ++unpaired;
+    CHECK(unpaired == 0);
+    // Counter-clockwise from outside: each face's winding normal agrees with its vertex normals.
+    int inward = 0;
+    for (size_t i = 0; i < m.indices.size(); i += 3) {
+        const Vec3f &a = m.positions[m.indices[i]], &b = m.positions[m.indices[i + 1]],
+                    &cc = m.positions[m.indices[i + 2]];
+        const Vec3f n = m.normals[m.indices[i]] + m.normals[m.indices[i + 1]] + m.normals[m.indices[i + 2]];
+        if ((b - a).cross(cc - a).dot(n) < 0)
+            ++inward;
+    }
+    CHECK(inward == 0);
+}
+

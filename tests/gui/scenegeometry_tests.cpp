@@ -62,3 +62,54 @@ TEST_CASE("a stroke polyline becomes two triangles a segment, as wide as asked")
         minY = std::min(minY, double(xy[i + 1])), maxY = std::max(maxY, double(xy[i + 1]));
     REQUIRE(maxY - minY == Approx(4.0));
 }
+
+namespace {
+// The shadow as first written: every bone over every texel. The fast version skips texels out of
+// each bone's reach and bones too high to matter; it must give the same image.
+ShadowImage bruteForceShadow(const std::vector<ShadowBone> &bones, const Vec4 &area, double unit, int size)
+{
+    ShadowImage image{area, size, std::vector<unsigned char>(size_t(size) * size, 0)};
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            const Vec2 s(2.0 * (i + 0.5) / size - 1.0, 2.0 * (j + 0.5) / size - 1.0);
+            const double e = s.squaredNorm();
+            if (e >= 1.0)
+                continue;
+            const Vec2 q(area.x() + area.z() * s.x(), area.y() + area.w() * s.y());
+            double light = 1.0;
+            for (const ShadowBone &bone : bones) {
+                const Vec2 a(bone.a.x(), bone.a.z()), ab = Vec2(bone.b.x(), bone.b.z()) - a;
+                const double t = std::clamp((q - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+                const double thickness = bone.a.w() + t * (bone.b.w() - bone.a.w());
+                const double h = std::max(bone.a.y() + t * (bone.b.y() - bone.a.y()) - thickness, 0.0);
+                const double r = thickness + 0.55 * h;
+                const double d2 = (q - (a + t * ab)).squaredNorm();
+                light *= 1.0 - 0.85 * std::exp(-h / (0.22 * unit)) * std::exp(-d2 / (r * r));
+            }
+            const double body = 0.28 * std::exp(-3.0 * e);
+            image.darkness[size_t(j) * size + i] =
+                static_cast<unsigned char>(std::lround(255 * (1.0 - light * (1.0 - body)) * (1.0 - e)));
+        }
+    return image;
+}
+} // namespace
+
+TEST_CASE("the contact shadow of a posed character matches the every-bone-every-texel reference")
+{
+    const Character figure = test::makeBoxFigure();
+    Pose pose = Pose::rest(figure.skeleton);
+    for (size_t j = 0; j < pose.rotations.size(); ++j) // a crouched, twisted pose: bones at all heights
+        pose.rotations[j] = Quat(Eigen::AngleAxisd(0.3 + 0.1 * double(j), Vec3(0.3, 1.0, 0.5).normalized()));
+    const std::vector<ShadowBone> bones = contactShadowBones(figure, pose, 32);
+    const Eigen::AlignedBox3d box = characterBounds(figure, pose);
+    const Vec4 area(box.center().x(), box.center().z(), box.sizes().x() / 2 + 0.45, box.sizes().z() / 2 + 0.45);
+    const ShadowImage fast = contactShadowImage(bones, area, 1.0, 128);
+    const ShadowImage reference = bruteForceShadow(bones, area, 1.0, 128);
+    int worst = 0, dark = 0;
+    for (size_t k = 0; k < fast.darkness.size(); ++k) {
+        worst = std::max(worst, std::abs(int(fast.darkness[k]) - int(reference.darkness[k])));
+        dark += reference.darkness[k] > 100;
+    }
+    CHECK(dark > 50); // the pose does cast a shadow
+    CHECK(worst <= 1);
+}

@@ -3,13 +3,68 @@
 #include "gl/glprogram.h"
 #include "gl/shaders.h"
 
+#include <algorithm>
+#include <cstdint>
+
 namespace linea {
+
+namespace {
+
+constexpr float kFadeStart = 1.2f, kFadeEnd = 6.5f; // units from the camera's target, as the grid's
+// Cells of the sky mesh: fine enough that the floor tint's fade, interpolated, looks smooth.
+constexpr int kSkyColumns = 48, kSkyRows = 30;
+
+struct SkyMesh {
+    std::vector<float> ndc;
+    std::vector<std::uint32_t> indices;
+};
+
+SkyMesh skyMesh()
+{
+    SkyMesh m;
+    for (int j = 0; j <= kSkyRows; ++j)
+        for (int i = 0; i <= kSkyColumns; ++i) {
+            m.ndc.push_back(-1.0f + 2.0f * float(i) / kSkyColumns);
+            m.ndc.push_back(-1.0f + 2.0f * float(j) / kSkyRows);
+        }
+    const auto at = [](int i, int j) { return static_cast<std::uint32_t>(j * (kSkyColumns + 1) + i); };
+    for (int j = 0; j < kSkyRows; ++j)
+        for (int i = 0; i < kSkyColumns; ++i)
+            m.indices.insert(m.indices.end(),
+                             {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    return m;
+}
+
+} // namespace
+
+void BackdropRenderer::createSkyMesh()
+{
+    const SkyMesh mesh = skyMesh();
+    mSkyIndexCount = static_cast<GLsizei>(mesh.indices.size());
+    mGl->glGenVertexArrays(1, &mSkyVao);
+    mGl->glGenBuffers(1, &mSkyBuffer);
+    mGl->glGenBuffers(1, &mSkyIndices);
+    mGl->glBindVertexArray(mSkyVao);
+    mGl->glBindBuffer(GL_ARRAY_BUFFER, mSkyBuffer);
+    mGl->glBufferData(GL_ARRAY_BUFFER, mesh.ndc.size() * sizeof(float), mesh.ndc.data(), GL_STATIC_DRAW);
+    mGl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mSkyIndices);
+    mGl->glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(std::uint32_t), mesh.indices.data(),
+                      GL_STATIC_DRAW);
+    mGl->glEnableVertexAttribArray(0);
+    mGl->glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+    mGl->glBindVertexArray(0);
+    mGl->glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
 
 bool BackdropRenderer::initialize(QOpenGLExtraFunctions *gl)
 {
     mGl = gl;
-    mProgram = buildProgram(shaders::kBackdropVertex, shaders::kBackdropFragment);
-    mGl->glGenVertexArrays(1, &mVao); // core profile draws need a bound VAO, even an empty one
+    mCache.initialize(gl);
+    mCacheValid = false;
+    mSky = buildProgram(shaders::kSkyVertex, shaders::kSkyFragment);
+    mShadowProgram = buildProgram(shaders::kShadowVertex, shaders::kShadowFragment);
+    mGl->glGenVertexArrays(1, &mEmptyVao); // core profile draws need a bound VAO, even an empty one
+    createSkyMesh();
     mGl->glGenTextures(1, &mShadowTexture);
     mGl->glBindTexture(GL_TEXTURE_2D, mShadowTexture);
     mGl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -18,17 +73,24 @@ bool BackdropRenderer::initialize(QOpenGLExtraFunctions *gl)
     mGl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     mGl->glBindTexture(GL_TEXTURE_2D, 0);
     mShadowDirty = true;
-    return mProgram != nullptr;
+    return mSky && mShadowProgram && mGrid.initialize(gl);
 }
 
 void BackdropRenderer::release()
 {
-    if (mVao) {
-        mGl->glDeleteVertexArrays(1, &mVao);
+    if (mEmptyVao) {
+        mGl->glDeleteVertexArrays(1, &mEmptyVao);
+        mGl->glDeleteVertexArrays(1, &mSkyVao);
+        mGl->glDeleteBuffers(1, &mSkyBuffer);
+        mGl->glDeleteBuffers(1, &mSkyIndices);
         mGl->glDeleteTextures(1, &mShadowTexture);
+        mCache.release();
+        mGrid.release();
     }
-    mVao = mShadowTexture = 0;
-    mProgram.reset();
+    mEmptyVao = mShadowTexture = mSkyVao = mSkyBuffer = mSkyIndices = 0;
+    mCacheValid = false;
+    mSky.reset();
+    mShadowProgram.reset();
 }
 
 void BackdropRenderer::setShadow(ShadowImage shadow)
@@ -37,52 +99,102 @@ void BackdropRenderer::setShadow(ShadowImage shadow)
     mShadowDirty = true;
 }
 
+void BackdropRenderer::setGrid(const std::vector<OverlayVertex> &vertices)
+{
+    mGrid.setVertices(vertices);
+    mCacheValid = false;
+}
+
 void BackdropRenderer::uploadShadow()
 {
-    const bool empty = mShadow.size == 0;
-    const unsigned char none = 0;
+    const int size = std::max(mShadow.size, 1);
+    std::vector<unsigned char> rgba(size_t(size) * size * 4, 0);
+    for (size_t i = 0; i < mShadow.darkness.size(); ++i) {
+        rgba[4 * i + 0] = 18; // (0.07, 0.06, 0.06): a warm near-black
+        rgba[4 * i + 1] = 15;
+        rgba[4 * i + 2] = 15;
+        rgba[4 * i + 3] = static_cast<unsigned char>(mShadow.darkness[i] * 0.72f + 0.5f);
+    }
     mGl->glBindTexture(GL_TEXTURE_2D, mShadowTexture);
-    mGl->glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    mGl->glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, empty ? 1 : mShadow.size, empty ? 1 : mShadow.size, 0, GL_RED,
-                      GL_UNSIGNED_BYTE, empty ? &none : mShadow.darkness.data());
+    mGl->glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    mGl->glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     mGl->glBindTexture(GL_TEXTURE_2D, 0);
     mShadowDirty = false;
 }
 
-void BackdropRenderer::draw(const RenderFrame &frame)
+void BackdropRenderer::drawSkyAndGrid(const RenderFrame &frame)
 {
-    if (!mProgram)
+    mGl->glDisable(GL_DEPTH_TEST);
+    mGl->glDisable(GL_BLEND);
+    mSky->bind();
+    mSky->setUniformValue("uRayBase", frame.rayBase.x(), frame.rayBase.y(), frame.rayBase.z());
+    mSky->setUniformValue("uRayX", frame.rayX.x(), frame.rayX.y(), frame.rayX.z());
+    mSky->setUniformValue("uRayY", frame.rayY.x(), frame.rayY.y(), frame.rayY.z());
+    mSky->setUniformValue("uTop", 0.50f, 0.53f, 0.58f);
+    mSky->setUniformValue("uBottom", 0.78f, 0.77f, 0.75f);
+    mSky->setUniformValue("uEye", frame.eye.x(), frame.eye.y(), frame.eye.z());
+    // Seen from below, the floor would hide the character: leave it out.
+    mSky->setUniformValue("uFloorVisible", frame.eye.y() > 0 ? 1.0f : 0.0f);
+    mSky->setUniformValue("uFadeCenter", frame.target.x(), frame.target.z());
+    mSky->setUniformValue("uFade", kFadeStart * frame.unit, kFadeEnd * frame.unit);
+    mGl->glBindVertexArray(mSkyVao);
+    mGl->glDrawElements(GL_TRIANGLES, mSkyIndexCount, GL_UNSIGNED_INT, nullptr);
+    mGl->glBindVertexArray(0);
+    mSky->release();
+    mGrid.draw(frame); // empty from below the floor
+}
+
+void BackdropRenderer::drawShadow(const RenderFrame &frame)
+{
+    if (mShadow.size == 0 || frame.eye.y() <= 0)
         return;
-    mGl->glEnable(GL_DEPTH_TEST);
-    mGl->glDepthFunc(GL_LEQUAL);
-    mGl->glDepthMask(GL_FALSE);
-    mProgram->bind();
-    mProgram->setUniformValue("uRayBase", frame.rayBase.x(), frame.rayBase.y(), frame.rayBase.z());
-    mProgram->setUniformValue("uRayX", frame.rayX.x(), frame.rayX.y(), frame.rayX.z());
-    mProgram->setUniformValue("uRayY", frame.rayY.x(), frame.rayY.y(), frame.rayY.z());
-    mProgram->setUniformValue("uTop", 0.50f, 0.53f, 0.58f);
-    mProgram->setUniformValue("uBottom", 0.78f, 0.77f, 0.75f);
-    mProgram->setUniformValue("uEye", frame.eye.x(), frame.eye.y(), frame.eye.z());
-    // Seen from below, the floor would hide the character (it is not depth tested): leave it out.
-    mProgram->setUniformValue("uFloorVisible", frame.eye.y() > 0 ? 1.0f : 0.0f);
-    mProgram->setUniformValue("uFadeCenter", frame.target.x(), frame.target.z());
-    mProgram->setUniformValue("uUnit", frame.unit);
-    mProgram->setUniformValue("uLineColor", 0.30f, 0.31f, 0.34f);
-    const Vec4 &area = mShadow.area;
-    mProgram->setUniformValue("uShadowArea", float(area.x()), float(area.y()), float(area.z()),
-                              float(area.w()));
-    mProgram->setUniformValue("uShadow", 0);
+    mGl->glDisable(GL_DEPTH_TEST);
+    mGl->glEnable(GL_BLEND);
+    mGl->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     if (mShadowDirty)
         uploadShadow();
+    const Vec4 &area = mShadow.area;
+    mShadowProgram->bind();
+    mGl->glUniformMatrix4fv(mShadowProgram->uniformLocation("uViewProjection"), 1, GL_FALSE,
+                            frame.viewProjection.data());
+    mShadowProgram->setUniformValue("uShadowArea", float(area.x()), float(area.y()), float(area.z()),
+                                    float(area.w()));
+    mShadowProgram->setUniformValue("uShadow", 0);
     mGl->glActiveTexture(GL_TEXTURE0);
     mGl->glBindTexture(GL_TEXTURE_2D, mShadowTexture);
-    mGl->glBindVertexArray(mVao);
-    mGl->glDrawArrays(GL_TRIANGLES, 0, 3);
+    mGl->glBindVertexArray(mEmptyVao);
+    mGl->glDrawArrays(GL_TRIANGLE_FAN, 0, shaders::kShadowSides + 2);
     mGl->glBindVertexArray(0);
     mGl->glBindTexture(GL_TEXTURE_2D, 0);
-    mProgram->release();
-    mGl->glDepthMask(GL_TRUE);
-    mGl->glDepthFunc(GL_LESS);
+    mShadowProgram->release();
+    mGl->glDisable(GL_BLEND);
+}
+
+bool BackdropRenderer::updateCache(const RenderFrame &frame)
+{
+    const GLuint before = mCache.framebuffer();
+    if (!mCache.ensure(frame.fbWidth, frame.fbHeight))
+        return false;
+    if (mCacheValid && mCache.framebuffer() == before)
+        return true;
+    GLint target = 0;
+    mGl->glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    mGl->glBindFramebuffer(GL_FRAMEBUFFER, mCache.framebuffer());
+    drawSkyAndGrid(frame);
+    mGl->glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+    mCacheValid = true;
+    return true;
+}
+
+void BackdropRenderer::draw(const RenderFrame &frame, bool multisampled)
+{
+    if (!mSky)
+        return;
+    if (multisampled || !updateCache(frame)) // a copy into a multisampled target is not allowed
+        drawSkyAndGrid(frame);
+    else
+        mCache.copyToBound();
+    drawShadow(frame);
 }
 
 } // namespace linea

@@ -119,6 +119,7 @@ void MeshRenderer::setCharacter(const Character &character, float unit)
         const std::vector<GpuVertex> vertices = gpuVertices(mesh, unit);
         GpuMesh m;
         m.indexCount = static_cast<GLsizei>(mesh.indices.size());
+        m.closed = mesh.closed;
         mGl->glGenVertexArrays(1, &m.vao);
         mGl->glGenBuffers(1, &m.vertices);
         mGl->glGenBuffers(1, &m.indices);
@@ -179,9 +180,14 @@ void MeshRenderer::draw(const RenderFrame &frame, const MeshLook &look)
     }
     mGl->glBindBufferBase(GL_UNIFORM_BUFFER, kJointBlockBinding, mJointBuffer);
     for (const GpuMesh &m : mMeshes) {
+        if (m.closed)
+            mGl->glEnable(GL_CULL_FACE);
+        else
+            mGl->glDisable(GL_CULL_FACE);
         mGl->glBindVertexArray(m.vao);
         mGl->glDrawElements(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_INT, nullptr);
     }
+    mGl->glDisable(GL_CULL_FACE);
     mGl->glBindVertexArray(0);
     mProgram->release();
     if (ghost) {

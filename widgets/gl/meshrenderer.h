@@ -35,6 +35,7 @@ private:
     struct GpuMesh {
         GLuint vao = 0, vertices = 0, indices = 0;
         GLsizei indexCount = 0;
+        bool closed = false; ///< back faces culled
     };
     void clearMeshes();
 

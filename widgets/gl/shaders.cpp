@@ -7,6 +7,11 @@ namespace linea::shaders {
 // interpolated (pow by multiplications, gamma by sqrt, the wood grain baked into vertex colours).
 
 // Linear blend skinning: four joints a vertex, joint matrices world_pose * world_rest^-1.
+// The lighting is computed per vertex too (warm wood: wrapped diffuse key + fill, hemisphere
+// ambient, soft Blinn specular, a faint rim) and interpolated: on llvmpipe the per-pixel version
+// cost ~2 ms more a frame, and the mannequin's smooth, finely tessellated surfaces look the same.
+// uTint mixes towards a colour and sets the opacity (onion-skin ghosts); (0, 0, 0, 1) for the
+// character itself.
 const char *const kMeshVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
@@ -16,40 +21,20 @@ layout(location = 4) in ivec4 aJoints;
 layout(std140) uniform JointBlock { mat4 uJoints[256]; };
 uniform mat4 uViewProjection;
 uniform float uUnit;
-out vec3 vWorld;
-out vec3 vNormal;
-out vec3 vColor;
-out float vContact;
-void main() {
-    mat4 skin = aWeights.x * uJoints[aJoints.x] + aWeights.y * uJoints[aJoints.y]
-              + aWeights.z * uJoints[aJoints.z] + aWeights.w * uJoints[aJoints.w];
-    vec4 world = skin * vec4(aPosition, 1.0);
-    vWorld = world.xyz;
-    vNormal = mat3(skin) * aNormal;
-    vColor = aColor;
-    vContact = mix(0.55, 1.0, smoothstep(0.0, 0.18 * uUnit, world.y)); // darker near the floor
-    gl_Position = uViewProjection * world;
-})";
-
-// Warm wood: wrapped diffuse key + fill, hemisphere ambient, soft Blinn specular, a faint rim.
-// uTint mixes towards a colour and sets the opacity (onion-skin ghosts); (0, 0, 0, 1) for the
-// character itself.
-const char *const kMeshFragment = R"(#version 330 core
-in vec3 vWorld;
-in vec3 vNormal;
-in vec3 vColor;
-in float vContact;
 uniform vec3 uEye;
 uniform vec3 uKeyDir;
 uniform vec3 uFillDir;
 uniform vec4 uTint;
 uniform float uTintAmount;
-out vec4 fragColor;
+out vec4 vColor;
 void main() {
-    vec3 n = normalize(vNormal);
-    if (!gl_FrontFacing) n = -n;
-    vec3 v = normalize(uEye - vWorld);
-    vec3 base = mix(vColor, uTint.rgb, uTintAmount);
+    mat4 skin = aWeights.x * uJoints[aJoints.x] + aWeights.y * uJoints[aJoints.y]
+              + aWeights.z * uJoints[aJoints.z] + aWeights.w * uJoints[aJoints.w];
+    vec4 world = skin * vec4(aPosition, 1.0);
+    vec3 n = normalize(mat3(skin) * aNormal);
+    float contact = mix(0.55, 1.0, smoothstep(0.0, 0.18 * uUnit, world.y)); // darker near the floor
+    vec3 v = normalize(uEye - world.xyz);
+    vec3 base = mix(aColor, uTint.rgb, uTintAmount);
 
     float key = max((dot(n, uKeyDir) + 0.25) * 0.8, 0.0);
     float fill = max((dot(n, uFillDir) + 0.4) * 0.714, 0.0);
@@ -57,83 +42,84 @@ void main() {
 
     vec3 h = normalize(uKeyDir + v);
     float f = 1.0 - max(dot(h, v), 0.0);
-    float f2 = f * f;
-    float fresnel = 0.04 + 0.96 * f2 * f2 * f;
-    float s = max(dot(n, h), 0.0);
-    float s4 = s * s; s4 *= s4;
-    float s8 = s4 * s4;
-    float spec = s8 * s8 * s8 * s4 * fresnel * 1.6; // s^28
-    float r = 1.0 - max(dot(n, v), 0.0);
-    float rim = r * r * r * 0.12;
+    float fresnel = 0.04 + 0.96 * pow(f, 5.0);
+    float spec = pow(max(dot(n, h), 0.0), 28.0) * fresnel * 1.6;
+    float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * 0.12;
 
-    vec3 c = base * (ambient * 0.42 * vContact + vec3(1.0, 0.95, 0.86) * key * 0.95
+    vec3 c = base * (ambient * 0.42 * contact + vec3(1.0, 0.95, 0.86) * key * 0.95
                      + vec3(0.55, 0.62, 0.75) * fill * 0.22)
-           + (vec3(1.0, 0.96, 0.9) * spec + vec3(0.85, 0.9, 1.0) * rim) * vContact;
+           + (vec3(1.0, 0.96, 0.9) * spec + vec3(0.85, 0.9, 1.0) * rim) * contact;
     c = c / (1.0 + 0.25 * c);
-    fragColor = vec4(sqrt(c), uTint.a);
+    vColor = vec4(sqrt(c), uTint.a);
+    gl_Position = uViewProjection * world;
 })";
 
-// One full-screen triangle at the far plane for the backdrop and the floor together: drawn after
-// the character with GL_LEQUAL, so llvmpipe's early depth test skips the pixels the body covers
-// and every other pixel is shaded once. The view ray is linear in NDC, so it is interpolated.
-const char *const kBackdropVertex = R"(#version 330 core
+const char *const kMeshFragment = R"(#version 330 core
+in vec4 vColor;
+out vec4 fragColor;
+void main() { fragColor = vColor; })";
+
+// The backdrop is drawn first, in layers: on llvmpipe a single full-screen shader with the grid
+// and the shadow cost ~18 ms a frame at 1600x1000; now the grid is geometry (floorgrid.h) and
+// the camera-only part is cached.
+
+// The sky and the floor's tint: a vertical gradient with a faint vignette, darkened where the
+// view ray meets the floor y = 0 near the camera's target. Computed per vertex of a fine screen
+// mesh and interpolated: llvmpipe shades a colour-only fragment shader on its fast linear path
+// (~3 ms for 1600x1000, against ~17 ms for the same maths per pixel).
+const char *const kSkyVertex = R"(#version 330 core
+layout(location = 0) in vec2 aNdc;
 uniform vec3 uRayBase;
 uniform vec3 uRayX;
 uniform vec3 uRayY;
-out vec2 vUv;
-out vec3 vRay;
-void main() {
-    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-    vec2 ndc = p * 2.0 - 1.0;
-    vUv = p;
-    vRay = uRayBase + ndc.x * uRayX + ndc.y * uRayY;
-    gl_Position = vec4(ndc, 1.0, 1.0);
-})";
-
-// The gradient with a faint vignette, then the floor y = 0 where the view ray meets it: an
-// antialiased grid fading with distance and the contact shadow (a texture of soft capsules).
-const char *const kBackdropFragment = R"(#version 330 core
-in vec2 vUv;
-in vec3 vRay;
 uniform vec3 uTop;
 uniform vec3 uBottom;
 uniform vec3 uEye;
 uniform float uFloorVisible;
 uniform vec2 uFadeCenter;
-uniform float uUnit;
-uniform vec3 uLineColor;
+uniform vec2 uFade; // start, end radius
+out vec4 vColor;
+void main() {
+    vec2 uv = aNdc * 0.5 + 0.5;
+    vec2 d = uv - 0.5;
+    vec3 c = mix(uBottom, uTop, uv.y) * (1.0 - 0.18 * dot(d, d));
+    vec3 ray = uRayBase + aNdc.x * uRayX + aNdc.y * uRayY;
+    float t = -uEye.y / min(ray.y, -1e-6);
+    float r = length(uEye.xz + t * ray.xz - uFadeCenter);
+    float fade = (1.0 - smoothstep(uFade.x, uFade.y, r)) * step(ray.y, 0.0) * uFloorVisible;
+    vColor = vec4(mix(c, vec3(0.40, 0.40, 0.43), 0.10 * fade), 1.0);
+    gl_Position = vec4(aNdc, 1.0, 1.0);
+})";
+
+const char *const kSkyFragment = R"(#version 330 core
+in vec4 vColor;
+out vec4 fragColor;
+void main() { fragColor = vColor; })";
+
+// The contact shadow on the floor y = 0: the image is dark only inside the ellipse inscribed in
+// uShadowArea (centre x, z, half extents), so it is drawn as a fan of 32 sides around that
+// ellipse (no vertex buffer: vertex 0 is the centre, the others the rim, from gl_VertexID) and
+// not as the whole rectangle. The texture holds the shadow's colour and opacity.
+const char *const kShadowVertex = R"(#version 330 core
+uniform mat4 uViewProjection;
 uniform vec4 uShadowArea;
+out vec2 vUv;
+void main() {
+    vec2 s = vec2(0.0);
+    if (gl_VertexID > 0) {
+        float a = float(gl_VertexID - 1) * (6.2831853 / 32.0);
+        s = vec2(cos(a), sin(a)) * 1.0049; // the polygon's edges just outside the ellipse
+    }
+    vUv = s * 0.5 + 0.5;
+    vec2 q = uShadowArea.xy + s * uShadowArea.zw;
+    gl_Position = uViewProjection * vec4(q.x, 0.0, q.y, 1.0);
+})";
+
+const char *const kShadowFragment = R"(#version 330 core
+in vec2 vUv;
 uniform sampler2D uShadow;
 out vec4 fragColor;
-
-float gridLine(vec2 coord) {
-    vec2 w = fwidth(coord);
-    vec2 g = abs(fract(coord - 0.5) - 0.5) / max(w, 1e-6);
-    float line = 1.0 - min(min(g.x, g.y), 1.0);
-    return line * (1.0 - smoothstep(0.2, 0.5, max(w.x, w.y)));
-}
-
-void main() {
-    vec3 c = mix(uBottom, uTop, vUv.y);
-    vec2 d = vUv - 0.5;
-    c *= 1.0 - 0.18 * dot(d, d);
-    float t = -uEye.y / min(vRay.y, -1e-6);
-    vec2 q = uEye.xz + t * vRay.xz;
-    float r = length(q - uFadeCenter);
-    // Most of the screen is sky or floor beyond the fade: skip the grid there (llvmpipe skips a
-    // branch for a whole block of pixels; fwidth still sees the block's neighbours).
-    if (vRay.y < 0.0 && uFloorVisible > 0.0 && r < 6.5 * uUnit) {
-        float fade = 1.0 - smoothstep(1.2 * uUnit, 6.5 * uUnit, r);
-        float minor = gridLine(q * (4.0 / uUnit));
-        float major = gridLine(q / uUnit);
-        c = mix(c, vec3(0.40, 0.40, 0.43), 0.10 * fade);
-        c = mix(c, uLineColor, max(minor * 0.2, major * 0.5) * fade);
-        vec2 uv = (q - uShadowArea.xy) / max(uShadowArea.zw, vec2(1e-6)) * 0.5 + 0.5;
-        if (all(greaterThan(uv, vec2(0.0))) && all(lessThan(uv, vec2(1.0))))
-            c = mix(c, vec3(0.07, 0.06, 0.06), textureLod(uShadow, uv, 0.0).r * 0.72);
-    }
-    fragColor = vec4(c, 1.0);
-})";
+void main() { fragColor = texture(uShadow, vUv); })";
 
 // A 2-D overlay in widget pixels (origin top-left, y down): strokes, curves, bones. aEdge is
 // (signed distance from the centre line, half width) in pixels: coverage is computed from it,

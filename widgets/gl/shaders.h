@@ -6,11 +6,14 @@ namespace linea::shaders {
 constexpr int kMaxJoints = 256;       ///< 256 mat4 = 16 KiB, GL 3.3's minimum uniform block size
 constexpr int kMaxShadowBones = 32;   ///< bones that cast the contact shadow
 constexpr int kShadowImageSize = 128; ///< texels a side of the contact shadow
+constexpr int kShadowSides = 32;      ///< the shadow is drawn as this polygon around its ellipse
 
 extern const char *const kMeshVertex;
 extern const char *const kMeshFragment;
-extern const char *const kBackdropVertex;
-extern const char *const kBackdropFragment;
+extern const char *const kSkyVertex;
+extern const char *const kSkyFragment;
+extern const char *const kShadowVertex;
+extern const char *const kShadowFragment;
 extern const char *const kOverlayVertex;
 extern const char *const kOverlayFragment;
 extern const char *const kImageVertex;

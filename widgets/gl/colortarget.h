@@ -1,0 +1,27 @@
+#pragma once
+
+#include <QOpenGLExtraFunctions>
+
+namespace linea {
+
+/** An RGBA8 texture with its framebuffer, for caching a rendered layer and copying it back. */
+class ColorTarget
+{
+public:
+    void initialize(QOpenGLExtraFunctions *gl) { mGl = gl; }
+    void release();
+    /** (Re)allocates for the size; false when the driver refuses the framebuffer. */
+    bool ensure(int width, int height);
+    GLuint framebuffer() const { return mFbo; }
+    /** Copies the whole target into the framebuffer bound for drawing (same size, no scaling). */
+    void copyToBound();
+    /** Copies the whole framebuffer `from` (same size) into this target. */
+    void copyFrom(GLuint from);
+
+private:
+    QOpenGLExtraFunctions *mGl = nullptr;
+    GLuint mFbo = 0, mTexture = 0;
+    int mWidth = 0, mHeight = 0;
+};
+
+} // namespace linea
