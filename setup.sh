@@ -79,11 +79,9 @@ run_sanitized_tests() {
   local xvfb=(xvfb-run -a -s "-screen 0 1600x1000x24 -ac -nolisten tcp")
   local ctest=(ctest --test-dir "$SAN_BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 1800)
   # Also left out, by name: a wall-clock budget (the 2,000-keyframe load/save, meaningless at
-  # ASan speed) and two solver tests whose drawing-direction choice flips with clang -O1 numerics
-  # for symmetric lines (hand to hand, foot to foot): a known solver fragility (docs/solver.md),
-  # not a memory error; the gcc suite above runs them.
-  local numeric="2,000 keyframes of 5 strokes|bent hand-to-hand line from the front|CMU 01_01: strokes through bent body lines"
-  "${xvfb[@]}" "${ctest[@]}" -E "Blender|^gui:|$numeric"
+  # ASan speed).
+  local timing="2,000 keyframes of 5 strokes"
+  "${xvfb[@]}" "${ctest[@]}" -E "Blender|^gui:|$timing"
   # GUI tests with Mesa's llvmpipe preloaded: libGL unloads the driver at exit, and its live state
   # would then be reported as leaked with no module to name (tests/sanitizers/lsan.supp).
   local dri

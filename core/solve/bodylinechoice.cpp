@@ -161,6 +161,47 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
     return {};
 }
 
+void StrokeSolver::score(Candidate &c)
+{
+    // §4 compares energy (1). The warp's E_kappa + E_C can be added (warpScoreWeight), but they are
+    // mostly the stroke's own curvature, a baseline shared by every line that hid the differences.
+    c.score = c.state.energy;
+    if (mOptions.warpScoreWeight > 0)
+        c.score += mOptions.warpScoreWeight * mSolver.warpRegularisation(c.setup, c.state);
+}
+
+int StrokeSolver::chooseDirection(int chosen, const IterationCallback &callback)
+{
+    // The two directions of a symmetric line (hand to hand, foot to foot) fit the stroke about
+    // equally well: the other one is reached by turning the line's lca by about pi, or by crossing
+    // the legs, and its energy (1) is within a few percent. Which direction the coarse iterations
+    // ranked first (and so converged, and compared) flipped with the compiler's rounding. So the
+    // direction is decided by the start pose, as §4 decides between similar lines: the direction
+    // whose joints, as posed now, lie nearer the stroke points at their body-line coordinates
+    // (viewDistance) wins. That comparison involves no iteration, only the start pose, the bones'
+    // lengths and the fitted curve, so it does not move with rounding. The other direction is
+    // converged here if it was not, and energy (1) still overrules the view when it is outside
+    // the choice margin: a stroke whose shape only the far direction can take. The end joints
+    // alone would not do: when the hands cross in front of the body the stroke's ends lie on the
+    // wrong sides, and only the joints in between show which way round it was drawn.
+    const Candidate &winner = mCandidates[chosen];
+    int sibling = -1;
+    for (int i = 0; i < static_cast<int>(mCandidates.size()); ++i)
+        if (i != chosen && mCandidates[i].line == winner.line)
+            sibling = i;
+    if (sibling < 0)
+        return chosen;
+    Candidate &other = mCandidates[sibling];
+    if (!(other.viewDistance < winner.viewDistance - 1e-9))
+        return chosen;
+    if (!other.refined) {
+        mSolver.iterate(other.setup, other.state, mOptions.solver.maxIterations, callback);
+        other.refined = true;
+        score(other);
+    }
+    return other.score <= winner.score * (1 + mOptions.choiceMargin) ? sibling : chosen;
+}
+
 Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, const Stroke &stroke, const Pose &start,
                                                  std::string_view primaryLine, Pose &out,
                                                  const IterationCallback &callback)
@@ -189,13 +230,6 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     const bool fixedLine = stroke.bodyLine != "auto";
     const int refine = std::min(count, fixedLine ? 1 : std::max(mOptions.refineCount, 1));
     const int coarse = count <= refine ? 0 : fixedLine ? mOptions.fixedCoarseIterations : mOptions.coarseIterations;
-    // §4 compares energy (1). The warp's E_kappa + E_C can be added (warpScoreWeight), but they are
-    // mostly the stroke's own curvature, a baseline shared by every line that hid the differences.
-    auto score = [&](Candidate &c) {
-        c.score = c.state.energy;
-        if (mOptions.warpScoreWeight > 0)
-            c.score += mOptions.warpScoreWeight * mSolver.warpRegularisation(c.setup, c.state);
-    };
     for (Candidate &c : mCandidates) {
         mSolver.start(c.setup, c.state);
         if (coarse > 0)
@@ -209,6 +243,7 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     for (int r = 0; r < refine; ++r) {
         Candidate &c = mCandidates[mOrder[r]];
         mSolver.iterate(c.setup, c.state, mOptions.solver.maxIterations, r == 0 ? callback : IterationCallback{});
+        c.refined = true;
         score(c);
     }
     // Lowest energy (1); among those within the margin, the line closest to the stroke in view.
@@ -223,6 +258,7 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
         if (c.score <= limit && c.viewDistance < mCandidates[chosen].viewDistance - 1e-9)
             chosen = mOrder[r];
     }
+    chosen = chooseDirection(chosen, callback);
     const Candidate &winner = mCandidates[chosen];
     mSolver.writePose(winner.setup, winner.state, start, out);
     summary.result = {character.bodyLines[winner.line].id, winner.reversed, winner.state.energy};

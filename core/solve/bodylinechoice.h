@@ -50,8 +50,11 @@ std::vector<unsigned char> principalBones(const Character &character);
  * Solves one stroke from a starting pose (§2-§5): prepares and fits the stroke, then solves
  * problem (1) on the requested body line, or chooses it (§4): every line in both directions
  * gets coarseIterations, the refineCount best are converged, the lowest energy wins, and among
- * lines within choiceMargin of it the one closest to the stroke in view space. Secondary strokes
- * lock the joints of `primaryLine` (the keyframe's last line of action) and never move the root.
+ * lines within choiceMargin of it the one closest to the stroke in view space. The chosen line's
+ * drawing direction is then the one closer in view too, unless its energy is outside the margin
+ * (chooseDirection: the coarse ranking of a symmetric line's two directions is a knife edge).
+ * Secondary strokes lock the joints of `primaryLine` (the keyframe's last line of action) and
+ * never move the root.
  * Workspaces are kept between calls: reuse one StrokeSolver.
  */
 class StrokeSolver
@@ -71,11 +74,14 @@ private:
         LineSetup setup;
         LineState state;
         double viewDistance = 0;
+        bool refined = false; ///< iterated to convergence
         double score = 0; ///< energy (1) + the warp's E_kappa + E_C: what the choice compares
     };
     Status buildCandidates(const Character &character, const Stroke &stroke, const Pose &start,
                            std::string_view primaryLine);
     double viewDistance(const LineSetup &setup) const;
+    void score(Candidate &c);
+    int chooseDirection(int chosen, const IterationCallback &callback);
 
     SolveOptions mOptions;
     PoseSolver mSolver;

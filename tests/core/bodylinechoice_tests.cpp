@@ -146,8 +146,9 @@ TEST_CASE("the automatic choice finds a bent hand-to-hand line from the front, e
 {
     const Character ch = makeMannequin();
     const Vec3 axis = viewingPlaneAxis(frontCamera());
-    // Arms raised 0.9 rad and forearms bent 0.4 further (docs/solver.md, known gap until fixed),
-    // and the same arms lowered.
+    // Arms raised 0.9 rad and forearms bent 0.4 further, and the same arms lowered (the hands then
+    // cross in front of the pelvis). Both directions fit about equally well: docs/solver.md,
+    // "Drawing direction".
     for (double k : {-1.0, 1.0}) {
         const Pose arms = viewPlanePose(ch.skeleton, axis,
                                         {{"LeftArm", 0.9 * k},
