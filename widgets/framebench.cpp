@@ -41,7 +41,7 @@ double median(std::vector<double> v)
 
 /** Samples of one kind of frame: whole frames first, then frames timed pass by pass. */
 struct PhaseSamples {
-    std::vector<double> paint, step, cpu, scene, backdrop, antialias, overlay;
+    std::vector<double> paint, step, change, cpu, scene, backdrop, antialias, overlay;
 };
 
 /**
@@ -57,6 +57,7 @@ PhaseSamples runPhase(SketchCanvas &canvas, int n, const std::function<void()> &
         const auto start = std::chrono::steady_clock::now();
         const double cpuStart = processCpuMs();
         change();
+        s.change.push_back(msSince(start));
         canvas.repaint();
         s.cpu.push_back(processCpuMs() - cpuStart);
         s.step.push_back(msSince(start));
@@ -115,6 +116,7 @@ FrameBenchResult benchFrames(SketchCanvas &canvas, int n)
         runPhase(canvas, n, [&] { document->setCurrentFrame((document->currentFrame() + 1) % length); });
     r.medianScrubPaintMs = median(scrub.paint);
     r.medianScrubFrameMs = median(scrub.step);
+    r.medianScrubChangeMs = median(scrub.change);
     r.scrubSceneMs = median(scrub.scene);
     r.scrubBackdropMs = median(scrub.backdrop);
     r.scrubOverlayMs = median(scrub.overlay);

@@ -19,6 +19,7 @@ struct FrameBenchResult {
     /// Scrubbing: the camera still, the document's frame advancing one a repaint (the pose, its
     /// shadow and the ghosts change): paint, and the whole step from setCurrentFrame to painted.
     double medianScrubPaintMs = 0, medianScrubFrameMs = 0;
+    double medianScrubChangeMs = 0; ///< setCurrentFrame alone: sampling the pose, skinning, the shadow
     double scrubSceneMs = 0, scrubBackdropMs = 0, scrubOverlayMs = 0; ///< its passes' medians
     /// Medians by pass (from separate frames with a glFinish after each pass): character and
     /// ghosts, backdrop (+ reference image), antialiasing, overlay.

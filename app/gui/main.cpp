@@ -38,8 +38,8 @@ int runFrameBench(linea::Document &document, int frames)
                 r.medianCpuMs, r.medianStillPaintMs);
     std::printf("  scrubbing, camera still: median paint %.2f ms, median step (set frame to painted) %.2f ms\n",
                 r.medianScrubPaintMs, r.medianScrubFrameMs);
-    std::printf("    by pass (medians): character %.2f, backdrop %.2f, overlay %.2f ms\n", r.scrubSceneMs,
-                r.scrubBackdropMs, r.scrubOverlayMs);
+    std::printf("    by pass (medians): character %.2f, backdrop %.2f, overlay %.2f ms; setCurrentFrame %.2f ms\n",
+                r.scrubSceneMs, r.scrubBackdropMs, r.scrubOverlayMs, r.medianScrubChangeMs);
     return 0;
 }
 

@@ -5,7 +5,7 @@ namespace linea::shaders {
 
 constexpr int kMaxJoints = 256;       ///< 256 mat4 = 16 KiB, GL 3.3's minimum uniform block size
 constexpr int kMaxShadowBones = 32;   ///< bones that cast the contact shadow
-constexpr int kShadowImageSize = 128; ///< texels a side of the contact shadow
+constexpr int kShadowImageSize = 64; ///< texels a side of the contact shadow (soft: 2-3 cm a texel is plenty)
 constexpr int kShadowSides = 32;      ///< the shadow is drawn as this polygon around its ellipse
 
 extern const char *const kMeshVertex;
