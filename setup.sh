@@ -14,6 +14,8 @@ BUILD_DIR=${BUILD_DIR:-build}
 JOBS=${JOBS:-$(nproc)}
 # ccache keys on paths: a base dir lets a fresh clone (CI) reuse the objects of an earlier build.
 export CCACHE_BASEDIR="$PWD"
+# ...and not the working directory, which ccache hashes by default when compiling with -g.
+export CCACHE_NOHASHDIR=1
 
 BUILD_PACKAGES=(build-essential cmake ninja-build ccache pkg-config
   qt6-base-dev libqt6opengl6-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-translations-l10n
