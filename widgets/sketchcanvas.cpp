@@ -171,11 +171,18 @@ void SketchCanvas::frameCharacter()
     setOrbitCamera(framedCamera(mTransition.isActive() ? mTransition.destination() : mOrbit), true);
 }
 
-OrbitCamera SketchCanvas::framedCamera(const OrbitCamera &from) const
+OrbitCamera SketchCanvas::framedCamera(const OrbitCamera &from, bool wholeSequence) const
 {
     OrbitCamera to = from;
-    if (const Character *character = mDocument->character())
-        to.frame(characterBounds(*character, mDocument->pose()), viewport());
+    const Character *character = mDocument->character();
+    if (!character)
+        return to;
+    Eigen::AlignedBox3d box = characterBounds(*character, mDocument->pose());
+    // An opened project plays in the view it opens with: a jump's apex must not leave it.
+    if (wholeSequence)
+        for (const Keyframe &key : mDocument->project().keyframes)
+            box.extend(characterBounds(*character, mDocument->poseAt(key.frame)));
+    to.frame(box, viewport());
     return to;
 }
 
@@ -331,7 +338,7 @@ void SketchCanvas::advanceTransition()
     if (mNeedsFraming && mDocument->character()) {
         mNeedsFraming = false;
         mTransition.stop();
-        mOrbit = framedCamera(mOrbit);
+        mOrbit = framedCamera(mOrbit, true);
         emit cameraChanged();
     }
     if (!mTransition.isActive()) {

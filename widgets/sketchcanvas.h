@@ -124,7 +124,8 @@ private:
     void updateGrid(); ///< rebuilds the floor grid when the camera or the viewport changed
     QRect characterRectFb(const RenderFrame &frame) const;
     RenderFrame renderFrame() const;
-    OrbitCamera framedCamera(const OrbitCamera &from) const;
+    /** The camera framing the current pose, or every keyframe's pose too (a project just opened). */
+    OrbitCamera framedCamera(const OrbitCamera &from, bool wholeSequence = false) const;
     void moveCamera(const OrbitCamera &orbit);
     void markOverlayDirty();
     void markMotion() { mMotionClock.start(); }

@@ -3,6 +3,7 @@
 #include "canvas_testutil.h"
 
 #include "commands/setreferenceimagecommand.h"
+#include "files/projectfile.h"
 #include "imageanalysis.h"
 #include "sketchtool.h"
 
@@ -150,4 +151,22 @@ TEST_CASE("frame time of the mannequin at 1600x1000", "[.bench][canvas_bench]")
               << " ms (character " << r.sceneMs << ", backdrop " << r.backdropMs << ", aa " << r.antialiasMs
               << ", overlay " << r.overlayMs << "), frame " << r.medianFrameMs << " ms\n";
     REQUIRE(r.medianPaintMs > 0);
+}
+
+TEST_CASE("a project opens framed so its whole sequence stays in view, the jump's apex included")
+{
+    auto loaded = readProjectFile(QStringLiteral(LINEA_SOURCE_DIR "/resources/examples/jump.linea"));
+    REQUIRE(loaded);
+    CanvasFixture f(makeMannequin(), 1100, 700);
+    f.document.resetProject(std::move(loaded->project), std::move(loaded->character), {});
+    f.canvas.repaint(); // the first frame after a character change frames the view
+    const Viewport vp = f.canvas.viewport();
+    const Character &character = *f.document.character();
+    int outside = 0;
+    for (int frame = 0; frame < f.document.project().length; ++frame)
+        for (const Vec3 &p : worldPositions(character.skeleton, f.document.poseAt(frame))) {
+            const Vec2 q = projectToPixels(f.canvas.camera(), vp, p);
+            outside += q.x() < 0 || q.y() < 0 || q.x() > vp.width || q.y() > vp.height;
+        }
+    CHECK(outside == 0);
 }
