@@ -103,6 +103,7 @@ void BackdropRenderer::setGrid(const std::vector<OverlayVertex> &vertices)
 {
     mGrid.setVertices(vertices);
     mCacheValid = false;
+    mCameraJustMoved = true;
 }
 
 void BackdropRenderer::uploadShadow()
@@ -190,10 +191,13 @@ void BackdropRenderer::draw(const RenderFrame &frame, bool multisampled)
 {
     if (!mSky)
         return;
-    if (multisampled || !updateCache(frame)) // a copy into a multisampled target is not allowed
+    // While the camera moves the cache would be redrawn every frame: draw directly then (a copy
+    // into a multisampled target is not allowed either), and fill the cache once it stops.
+    if (multisampled || mCameraJustMoved || !updateCache(frame))
         drawSkyAndGrid(frame);
     else
         mCache.copyToBound();
+    mCameraJustMoved = false;
     drawShadow(frame);
 }
 

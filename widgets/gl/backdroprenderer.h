@@ -40,6 +40,7 @@ private:
     GLsizei mSkyIndexCount = 0;
     ColorTarget mCache;
     bool mCacheValid = false;
+    bool mCameraJustMoved = true; ///< setGrid since the last draw: the camera moved
     ShadowImage mShadow;
     bool mShadowDirty = false;
 
