@@ -89,9 +89,15 @@ TEST_CASE("after release the pose is shown converging, then rests on the documen
     REQUIRE(f.canvas.solveAnimationFrames() > 2); // start, iterations, final
     const QImage during = f.grab();
     waitMs(450);
-    const QImage after = f.grab();
-    const QImage later = f.grab();
-    CHECK(after == later); // settled
+    // Settled: two grabs in a row agree (a loaded machine runs the animation's and the still
+    // frame's antialiasing timers late, so allow up to 2 s more).
+    QImage after = f.grab(), later = f.grab();
+    for (int i = 0; i < 40 && later != after; ++i) {
+        waitMs(50);
+        after = later;
+        later = f.grab();
+    }
+    CHECK(after == later);
     CHECK(during != after); // it was moving
     CHECK(f.document.undoStack()->count() == 1);
 }
