@@ -173,10 +173,10 @@ void BackdropRenderer::drawShadow(const RenderFrame &frame)
 
 bool BackdropRenderer::updateCache(const RenderFrame &frame)
 {
-    const GLuint before = mCache.framebuffer();
-    if (!mCache.ensure(frame.fbWidth, frame.fbHeight))
+    bool reallocated = false;
+    if (!mCache.ensure(frame.fbWidth, frame.fbHeight, &reallocated))
         return false;
-    if (mCacheValid && mCache.framebuffer() == before)
+    if (mCacheValid && !reallocated)
         return true;
     GLint target = 0;
     mGl->glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);

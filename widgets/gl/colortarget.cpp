@@ -12,9 +12,12 @@ void ColorTarget::release()
     mWidth = mHeight = 0;
 }
 
-bool ColorTarget::ensure(int width, int height)
+bool ColorTarget::ensure(int width, int height, bool *reallocated)
 {
-    if (mFbo && mWidth == width && mHeight == height)
+    const bool same = mFbo && mWidth == width && mHeight == height;
+    if (reallocated)
+        *reallocated = !same;
+    if (same)
         return true;
     release();
     GLint previous = 0;

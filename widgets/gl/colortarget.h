@@ -10,8 +10,11 @@ class ColorTarget
 public:
     void initialize(QOpenGLExtraFunctions *gl) { mGl = gl; }
     void release();
-    /** (Re)allocates for the size; false when the driver refuses the framebuffer. */
-    bool ensure(int width, int height);
+    /**
+     * (Re)allocates for the size; false when the driver refuses the framebuffer. *reallocated
+     * tells whether the contents were lost (a new size).
+     */
+    bool ensure(int width, int height, bool *reallocated = nullptr);
     GLuint framebuffer() const { return mFbo; }
     /** Copies the whole target into the framebuffer bound for drawing (same size, no scaling). */
     void copyToBound();
