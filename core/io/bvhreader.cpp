@@ -1,5 +1,6 @@
 #include "io/bvhreader.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -25,6 +26,9 @@ class Lexer
 {
 public:
     explicit Lexer(std::string_view text) : mText(text) {}
+
+    /** Bytes not read yet: a bound on how many numbers can still follow. */
+    size_t remaining() const { return mText.size() - mPos; }
 
     /** Next token, or empty at the end of the text. */
     std::string_view next()
@@ -231,7 +235,10 @@ Status Parser::readMotion()
         return error("Frame Time: needs a positive number of seconds");
     const int frameCount = static_cast<int>(frames);
     std::vector<double> values(mChannelCount);
-    mClip.frames.reserve(frameCount);
+    // Reserve no more frames than the text can hold (a number and a space each channel): a
+    // corrupt "Frames: 66366212" on a short file asked for 3 GB here (found by fuzz_bvh).
+    const size_t fit = mLex.remaining() / (2 * static_cast<size_t>(std::max(mChannelCount, 1))) + 1;
+    mClip.frames.reserve(std::min(static_cast<size_t>(frameCount), fit));
     for (int f = 0; f < frameCount; ++f) {
         for (int c = 0; c < mChannelCount; ++c) {
             const std::string_view token = mLex.next();

@@ -261,3 +261,14 @@ TEST_CASE("a stroke refused for non-finite points says so", "[badinput]")
     REQUIRE_FALSE(status.ok());
     CHECK(status.message().find("finite") != std::string::npos);
 }
+
+TEST_CASE("a BVH whose Frames: line promises far more frames than the file holds is refused", "[badinput]")
+{
+    // Found by fuzz_bvh: 66 million frames declared on a 143-byte file made the reader reserve
+    // 3 GB before reading a number. It must fail on the missing numbers, having allocated little
+    // (the fuzz run's 2.5 GB malloc limit replays this file from tests/fuzz/corpus/bvh).
+    const auto clip = parseBvh("HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n}\n"
+                               "MOTION\nFrames: 000000000066366212\nFrame Time: 5.1\n");
+    REQUIRE_FALSE(clip);
+    CHECK(clip.message().find("ends in frame 0 of 66366212") != std::string::npos);
+}
