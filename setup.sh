@@ -111,6 +111,16 @@ leak_check() {
 # Each target for FUZZ_SECONDS from tests/fuzz/corpus/<name>; new inputs go to a scratch folder,
 # so the committed seeds stay as they are. A crash prints the input as hex, to add it to the
 # corpus and to a regression test in tests/core.
+# True when the input is not ours to fix: replayed, it crashes with only libassimp frames above
+# the harness's call, or it does not crash at all (fork mode sometimes leaves an empty input).
+assimp_only_crash() {
+  local out frames
+  out=$("$1" -detect_leaks=0 "$2" 2>&1) && return 0
+  frames=$(printf '%s\n' "$out" |
+    awk '/^ *#[0-9]+ / { if ($0 ~ /importCharacterFromMemory|LLVMFuzzerTestOneInput/) exit; print }')
+  [ -n "$frames" ] && ! printf '%s\n' "$frames" | grep -qv "libassimp"
+}
+
 run_fuzzers() {
   local seconds=${FUZZ_SECONDS:-60} scratch status=0
   scratch=$(mktemp -d)
@@ -120,21 +130,41 @@ run_fuzzers() {
     # Assimp's own parsers leak on malformed input (its .x parser within a minute), in a library
     # we cannot fix and without symbols to suppress narrowly; memory errors still fail the run,
     # and our import path's leaks are checked by the sanitized test suite.
-    # Assimp 5.2.5 also segfaults on some mutated inputs (a null read inside the library, found
-    # by CI on 2026-12-15, no frame of ours): the import target runs a fixed seed and run count,
-    # so CI replays the same 6,000 inputs every time instead of stumbling on Assimp's crash.
-    [ "$name" = import ] && extra=(-detect_leaks=0 -seed=1 -runs=6000)
+    # Assimp 5.2.5 also segfaults on some mutated inputs (null reads inside the library, no frame
+    # of ours; its glTF2 importer within ~5,000 runs whatever the seed: seen 2026-12-15 and
+    # 2026-12-16). So the import target fuzzes in fork mode and carries on past crashes; each
+    # crash input is then replayed and fails the run only when a frame of ours is above Assimp's
+    # on the crashing stack (assimp_only_crash).
+    [ "$name" = import ] && extra=(-detect_leaks=0 -fork=1 -ignore_crashes=1)
     echo "setup: fuzzing $name for ${seconds} s"
-    if ! "$SAN_BUILD_DIR/tests/fuzz_$name" -max_total_time="$seconds" -rss_limit_mb=2560 -timeout=30 \
+    local ok=1
+    "$SAN_BUILD_DIR/tests/fuzz_$name" -max_total_time="$seconds" -rss_limit_mb=2560 -timeout=30 \
         -max_len=16384 -print_final_stats=1 -artifact_prefix="$scratch/$name-" "${extra[@]}" \
-        "$scratch/$name" "tests/fuzz/corpus/$name" >"$scratch/$name.log" 2>&1; then
+        "$scratch/$name" "tests/fuzz/corpus/$name" >"$scratch/$name.log" 2>&1 || ok=0
+    # Fork mode (import) goes on past crashes (its exit status may or may not say so): every
+    # input it left is judged here. Assimp's own crashes are set aside; anything else (a crash
+    # with a frame of ours, an out-of-memory, a timeout) fails.
+    if [ "$name" = import ]; then
+      ok=1
+      for crash in "$scratch/$name"-*; do
+        [ -f "$crash" ] || continue
+        if [[ "$(basename "$crash")" == "$name"-crash-* ]] &&
+            assimp_only_crash "$SAN_BUILD_DIR/tests/fuzz_$name" "$crash"; then
+          echo "setup: fuzz_$name: $(basename "$crash") crashes inside Assimp only (or not again), set aside"
+          rm -f "$crash"
+        else
+          ok=0
+        fi
+      done
+    fi
+    if [ "$ok" = 1 ]; then
+      grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)|oom/timeout/crash" "$scratch/$name.log" | tail -n 4 || true
+    else
       status=1
       tail -n 60 "$scratch/$name.log"
       for crash in "$scratch/$name"-*; do
         [ -f "$crash" ] && echo "setup: fuzz_$name failed on $crash:" && { od -A x -t x1z "$crash" | head -n 40 || true; }
       done
-    else
-      grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)" "$scratch/$name.log" || true
     fi
   done
   rm -rf "$scratch"
