@@ -178,10 +178,19 @@ OrbitCamera SketchCanvas::framedCamera(const OrbitCamera &from, bool wholeSequen
     if (!character)
         return to;
     Eigen::AlignedBox3d box = characterBounds(*character, mDocument->pose());
-    // An opened project plays in the view it opens with: a jump's apex must not leave it.
-    if (wholeSequence)
-        for (const Keyframe &key : mDocument->project().keyframes)
-            box.extend(characterBounds(*character, mDocument->poseAt(key.frame)));
+    // An opened project plays in the view it opens with: a jump's apex must not leave it. Every
+    // frame, not only the keys: smooth interpolation can overshoot a key (at most 240 samples).
+    if (wholeSequence && !mDocument->project().keyframes.empty()) {
+        const int length = std::max(mDocument->project().length, 1);
+        const int step = std::max(1, length / 240);
+        for (int frame = 0; frame < length; frame += step)
+            box.extend(characterBounds(*character, mDocument->poseAt(frame)));
+        // A little room: the framing fits the box's outline, and a moving figure near the top
+        // edge reads as cut off even when its mesh is just inside.
+        const Vec3 pad = 0.06 * box.sizes();
+        box.extend(box.min() - pad);
+        box.extend(box.max() + pad);
+    }
     to.frame(box, viewport());
     return to;
 }
@@ -189,7 +198,14 @@ OrbitCamera SketchCanvas::framedCamera(const OrbitCamera &from, bool wholeSequen
 void SketchCanvas::onCharacterChanged()
 {
     mMeshDirty = true;
+    // Framed now when the canvas has its size, else on its first paint (the viewport decides).
     mNeedsFraming = true;
+    if (isVisible() && width() > 0 && height() > 0 && mDocument->character()) {
+        mNeedsFraming = false;
+        mTransition.stop();
+        mOrbit = framedCamera(mOrbit, true);
+        emit cameraChanged();
+    }
     mAnimation.clear();
     mRestJoints.clear();
     if (const Character *character = mDocument->character())

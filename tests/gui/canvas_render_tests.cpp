@@ -166,7 +166,11 @@ TEST_CASE("a project opens framed so its whole sequence stays in view, the jump'
     for (int frame = 0; frame < f.document.project().length; ++frame)
         for (const Vec3 &p : worldPositions(character.skeleton, f.document.poseAt(frame))) {
             const Vec2 q = projectToPixels(f.canvas.camera(), vp, p);
-            outside += q.x() < 0 || q.y() < 0 || q.x() > vp.width || q.y() > vp.height;
+            const bool out = q.x() < 0 || q.y() < 0 || q.x() > vp.width || q.y() > vp.height;
+            if (out)
+                UNSCOPED_INFO("frame " << frame << " joint at (" << q.x() << ", " << q.y() << ") of " << vp.width
+                                       << "x" << vp.height);
+            outside += out;
         }
     CHECK(outside == 0);
 }
