@@ -200,12 +200,8 @@ void SketchCanvas::onCharacterChanged()
     mMeshDirty = true;
     // Framed now when the canvas has its size, else on its first paint (the viewport decides).
     mNeedsFraming = true;
-    if (isVisible() && width() > 0 && height() > 0 && mDocument->character()) {
-        mNeedsFraming = false;
-        mTransition.stop();
-        mOrbit = framedCamera(mOrbit, true);
-        emit cameraChanged();
-    }
+    if (isVisible() && width() > 0 && height() > 0)
+        frameIfNeeded();
     mAnimation.clear();
     mRestJoints.clear();
     if (const Character *character = mDocument->character())
@@ -349,14 +345,19 @@ void SketchCanvas::uploadScene()
     mMeshDirty = mPoseDirty = mOverlayDirty = false;
 }
 
+void SketchCanvas::frameIfNeeded()
+{
+    if (!mNeedsFraming || !mDocument->character())
+        return;
+    mNeedsFraming = false;
+    mTransition.stop();
+    mOrbit = framedCamera(mOrbit, true);
+    emit cameraChanged();
+}
+
 void SketchCanvas::advanceTransition()
 {
-    if (mNeedsFraming && mDocument->character()) {
-        mNeedsFraming = false;
-        mTransition.stop();
-        mOrbit = framedCamera(mOrbit, true);
-        emit cameraChanged();
-    }
+    frameIfNeeded();
     if (!mTransition.isActive()) {
         mTransitionTicks.stop();
         return;

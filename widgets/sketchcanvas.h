@@ -126,6 +126,7 @@ private:
     RenderFrame renderFrame() const;
     /** The camera framing the current pose, or every keyframe's pose too (a project just opened). */
     OrbitCamera framedCamera(const OrbitCamera &from, bool wholeSequence = false) const;
+    void frameIfNeeded(); ///< frames a newly set character's whole sequence, once
     void moveCamera(const OrbitCamera &orbit);
     void markOverlayDirty();
     void markMotion() { mMotionClock.start(); }

@@ -1,5 +1,6 @@
 #include "gl/backdroprenderer.h"
 
+#include "canvas/floorgrid.h"
 #include "gl/glprogram.h"
 #include "gl/shaders.h"
 
@@ -10,7 +11,6 @@ namespace linea {
 
 namespace {
 
-constexpr float kFadeStart = 1.2f, kFadeEnd = 6.5f; // units from the camera's target, as the grid's
 // Cells of the sky mesh: fine enough that the floor tint's fade, interpolated, looks smooth.
 constexpr int kSkyColumns = 48, kSkyRows = 30;
 
@@ -137,7 +137,8 @@ void BackdropRenderer::drawSkyAndGrid(const RenderFrame &frame)
     // Seen from below, the floor would hide the character: leave it out.
     mSky->setUniformValue("uFloorVisible", frame.eye.y() > 0 ? 1.0f : 0.0f);
     mSky->setUniformValue("uFadeCenter", frame.target.x(), frame.target.z());
-    mSky->setUniformValue("uFade", kFadeStart * frame.unit, kFadeEnd * frame.unit);
+    const FloorGridStyle fade; // the tint fades out where the grid does
+    mSky->setUniformValue("uFade", float(fade.fadeStart) * frame.unit, float(fade.fadeEnd) * frame.unit);
     mGl->glBindVertexArray(mSkyVao);
     mGl->glDrawElements(GL_TRIANGLES, mSkyIndexCount, GL_UNSIGNED_INT, nullptr);
     mGl->glBindVertexArray(0);
