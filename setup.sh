@@ -113,11 +113,13 @@ leak_check() {
 # corpus and to a regression test in tests/core.
 # True when the input is not ours to fix: replayed, it crashes with only libassimp frames above
 # the harness's call, or it does not crash at all (fork mode sometimes leaves an empty input).
+# The sanitizer's own interceptor frames (memcpy and the like, called by Assimp) are not ours.
 assimp_only_crash() {
   local out frames
   out=$("$1" -detect_leaks=0 "$2" 2>&1) && return 0
   frames=$(printf '%s\n' "$out" |
-    awk '/^ *#[0-9]+ / { if ($0 ~ /importCharacterFromMemory|LLVMFuzzerTestOneInput/) exit; print }')
+    awk '/^ *#[0-9]+ / { if ($0 ~ /importCharacterFromMemory|LLVMFuzzerTestOneInput/) exit;
+                         if ($0 !~ / in (__asan_|__interceptor_|__sanitizer_|__ubsan_)/) print }')
   [ -n "$frames" ] && ! printf '%s\n' "$frames" | grep -qv "libassimp"
 }
 
@@ -163,7 +165,11 @@ run_fuzzers() {
       status=1
       tail -n 60 "$scratch/$name.log"
       for crash in "$scratch/$name"-*; do
-        [ -f "$crash" ] && echo "setup: fuzz_$name failed on $crash:" && { od -A x -t x1z "$crash" | head -n 40 || true; }
+        [ -f "$crash" ] || continue
+        echo "setup: fuzz_$name failed on $crash (base64, whole):"
+        base64 -w 0 "$crash" || true
+        echo
+        "$SAN_BUILD_DIR/tests/fuzz_$name" -detect_leaks=0 "$crash" 2>&1 | grep -E "ERROR|^ *#[0-9]+ " | head -n 25 || true
       done
     fi
   done
