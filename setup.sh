@@ -48,11 +48,35 @@ build() {
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }
 
+# Runs "$@" with DISPLAY set to a private Xvfb, stopped afterwards. GUI tests need a real X
+# server: QOpenGLWidget crashes on the offscreen platform. Not `xvfb-run -a`: it picks a display
+# number by looking for lock files, so two runs started together (a CI run beside a developer's
+# tests) can pick the same number, and the first to finish kills the other's server mid-run
+# ("could not connect to display :100"). -displayfd lets the server itself claim a free number.
+# -noreset: an X server resets when its last client leaves, and a test process connecting during
+# that reset fails the same way; with ctest -j, moments with no client at all are common.
+# -ac: no X access control, so a burst of GUI test processes never trips over an auth cookie.
+with_xvfb() {
+  local fifo pid display rc=0
+  fifo=$(mktemp -u)
+  mkfifo "$fifo"
+  Xvfb -displayfd 3 -screen 0 1600x1000x24 -ac -noreset -nolisten tcp 3>"$fifo" >/dev/null 2>&1 &
+  pid=$!
+  display=$(timeout 30 head -n 1 "$fifo" || true)
+  rm -f "$fifo"
+  if [ -z "$display" ]; then
+    kill "$pid" 2>/dev/null || true
+    echo "setup: Xvfb did not start (no display number within 30 s)" >&2
+    return 1
+  fi
+  DISPLAY=":$display" "$@" || rc=$?
+  kill "$pid" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
+  return "$rc"
+}
+
 run_tests() {
-  # GUI tests need a real X server: QOpenGLWidget crashes on the offscreen platform.
-  # -ac: no X access control, so a burst of GUI test processes never trips over the auth cookie.
-  xvfb-run -a -s "-screen 0 1600x1000x24 -ac -nolisten tcp" \
-    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 900
+  with_xvfb ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 900
 }
 
 # Sanitizer runtime options for everything started below (tests, linea-cli, fuzzers, and the
@@ -78,7 +102,7 @@ run_sanitized_tests() {
   # Blender's tests are left out: Blender is a separate, uninstrumented process, and what of
   # ours they exercise (the BVH/FBX/GLB writers) runs under the sanitizers in the Assimp
   # read-back tests; Blender's start-up alone would add minutes.
-  local xvfb=(xvfb-run -a -s "-screen 0 1600x1000x24 -ac -nolisten tcp")
+  local xvfb=(with_xvfb)
   local ctest=(ctest --test-dir "$SAN_BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 1800)
   # Also left out, by name: a wall-clock budget (the 2,000-keyframe load/save, meaningless at
   # ASan speed).
@@ -185,7 +209,7 @@ run_app() {
     exec "$BUILD_DIR/app/linea" "${args[@]}"
   fi
   echo "setup: no display; starting a virtual one (Xvfb :99). Connect a VNC viewer or set DISPLAY to see it."
-  exec xvfb-run -n 99 -s "-screen 0 1600x1000x24" "$BUILD_DIR/app/linea" "${args[@]}"
+  exec xvfb-run -n 99 -s "-screen 0 1600x1000x24 -noreset" "$BUILD_DIR/app/linea" "${args[@]}"
 }
 
 case "${1:-run}" in
