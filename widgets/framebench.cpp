@@ -39,6 +39,22 @@ double median(std::vector<double> v)
     return v[v.size() / 2];
 }
 
+/**
+ * Repaints now, or as soon as Qt lets it: with a frame still being presented, Qt 6 defers a GL
+ * widget's repaint() to the window's next update request, and in some runs every repaint() of
+ * the bench was deferred so (it then timed nothing but stale figures). False if no frame came.
+ */
+bool paintNow(SketchCanvas &canvas)
+{
+    const long before = canvas.paintedFrames();
+    canvas.repaint();
+    QElapsedTimer wait;
+    wait.start();
+    while (canvas.paintedFrames() == before && wait.elapsed() < 1000)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+    return canvas.paintedFrames() != before;
+}
+
 /** Samples of one kind of frame: whole frames first, then frames timed pass by pass. */
 struct PhaseSamples {
     std::vector<double> paint, step, change, cpu, scene, backdrop, antialias, overlay;
@@ -58,7 +74,8 @@ PhaseSamples runPhase(SketchCanvas &canvas, int n, const std::function<void()> &
         const double cpuStart = processCpuMs();
         change();
         s.change.push_back(msSince(start));
-        canvas.repaint();
+        if (!paintNow(canvas))
+            continue;
         s.cpu.push_back(processCpuMs() - cpuStart);
         s.step.push_back(msSince(start));
         s.paint.push_back(canvas.lastFrameTimes().total);
@@ -67,7 +84,8 @@ PhaseSamples runPhase(SketchCanvas &canvas, int n, const std::function<void()> &
     canvas.setFrameTiming(FrameTiming::Passes);
     for (int i = 0; i < std::max(n / 2, 3); ++i) {
         change();
-        canvas.repaint();
+        if (!paintNow(canvas))
+            continue;
         const FrameTimes &t = canvas.lastFrameTimes();
         s.scene.push_back(t.scene);
         s.backdrop.push_back(t.backdrop);
@@ -96,12 +114,12 @@ bool waitForExposed(QWidget &widget, int timeoutMs)
 FrameBenchResult benchFrames(SketchCanvas &canvas, int n)
 {
     FrameBenchResult r;
-    r.frames = n;
     const PhaseSamples moving = runPhase(canvas, n, [&] {
         OrbitCamera orbit = canvas.orbitCamera();
         orbit.orbit(2.0, 0.0);
         canvas.setOrbitCamera(orbit);
     });
+    r.frames = static_cast<int>(moving.paint.size());
     r.medianPaintMs = median(moving.paint);
     r.medianFrameMs = median(moving.step);
     r.medianCpuMs = median(moving.cpu);
@@ -128,12 +146,17 @@ FrameBenchResult benchFrames(SketchCanvas &canvas, int n)
     idle.start();
     while (idle.elapsed() < 250)
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    for (int i = 0; i < std::max(n / 6, 3); ++i) {
-        canvas.repaint();
-        still.push_back(canvas.lastFrameMs());
-    }
+    for (int i = 0; i < std::max(n / 6, 3); ++i)
+        if (paintNow(canvas))
+            still.push_back(canvas.lastFrameMs());
+    std::vector<double> aa;
+    canvas.setFrameTiming(FrameTiming::Passes);
+    for (int i = 0; i < std::max(n / 6, 3); ++i)
+        if (paintNow(canvas))
+            aa.push_back(canvas.lastFrameTimes().antialias);
     canvas.setFrameTiming(FrameTiming::Off);
     r.medianStillPaintMs = median(still);
+    r.stillAntialiasMs = median(aa);
     r.antialiasing = aaModeId(canvas.antialiasing());
     return r;
 }

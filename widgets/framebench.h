@@ -11,10 +11,11 @@ class SketchCanvas;
 bool waitForExposed(QWidget &widget, int timeoutMs = 5000);
 
 struct FrameBenchResult {
-    int frames = 0;
+    int frames = 0; ///< camera-turning frames painted (of the n asked)
     double medianPaintMs = 0; ///< paintGL up to glFinish: the GL work of one frame (camera turning)
     double medianFrameMs = 0; ///< a whole synchronous repaint, including compositing the window
     double medianStillPaintMs = 0; ///< paint of a frame after the view stopped (antialiased)
+    double stillAntialiasMs = 0;   ///< its antialiasing pass (from separate frames, as below)
     double medianCpuMs = 0;   ///< CPU time of that repaint over all threads (load-independent)
     /// Scrubbing: the camera still, the document's frame advancing one a repaint (the pose, its
     /// shadow and the ghosts change): paint, and the whole step from setCurrentFrame to painted.

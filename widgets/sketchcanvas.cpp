@@ -3,6 +3,7 @@
 #include "canvas/canvasoverlay.h"
 #include "canvas/floorgrid.h"
 #include "canvas/referenceimage.h"
+#include "canvas/screentiles.h"
 #include "document.h"
 #include "gl/shaders.h"
 #include "scenegeometry.h"
@@ -379,7 +380,6 @@ RenderFrame SketchCanvas::renderFrame() const
     const Mat4 viewProjection = projectionMatrix(cam, vp, zNear, zFar) * viewMatrix(cam);
     const ViewFrame fr = viewFrame(cam);
     const Vec3 back(-fr.forward.x(), 0.0, -fr.forward.z());
-    const double tanHalf = std::tan(cam.fovDeg * M_PI / 360.0);
 
     RenderFrame frame;
     frame.viewProjection = viewProjection.cast<float>();
@@ -388,9 +388,6 @@ RenderFrame SketchCanvas::renderFrame() const
     // Lights ride with the camera so every view reads well: key from upper left, fill from right.
     frame.keyDir = (-0.55 * fr.right + 0.9 * Vec3::UnitY() + 0.6 * back).normalized().cast<float>();
     frame.fillDir = (0.8 * fr.right + 0.2 * Vec3::UnitY() + 0.3 * back).normalized().cast<float>();
-    frame.rayBase = fr.forward.cast<float>();
-    frame.rayX = (fr.right * tanHalf * vp.aspect()).cast<float>();
-    frame.rayY = (fr.up * tanHalf).cast<float>();
     frame.unit = static_cast<float>(unit);
     frame.width = static_cast<float>(vp.width);
     frame.height = static_cast<float>(vp.height);
@@ -399,22 +396,34 @@ RenderFrame SketchCanvas::renderFrame() const
     return frame;
 }
 
-QRect SketchCanvas::characterRectFb(const RenderFrame &frame) const
+std::vector<QRect> SketchCanvas::characterTilesFb(const RenderFrame &frame) const
 {
-    // The joints' screen box, padded by the body's thickness at its distance (a tight bound is
-    // not needed: FXAA leaves flat pixels as they are, the box only limits its cost).
+    // Each bone's screen box, padded by the body's thickness at its distance (a tight bound is
+    // not needed: FXAA leaves flat pixels as they are, the boxes only limit its cost), then the
+    // 16-pixel tiles they touch: spread limbs leave most of their bounding box out.
     const Viewport vp = viewport();
-    const double focal = vp.height / (2.0 * std::tan(camera().fovDeg * M_PI / 360.0));
-    QRectF box;
-    for (const Vec3 &p : shownJoints()) {
-        const double depth = std::max((p - camera().eye).dot(viewFrame(camera()).forward), 1e-6);
-        const double pad = 0.16 * frame.unit * focal / depth + 3.0;
-        const Vec2 q = projectToPixels(camera(), vp, p);
-        box |= QRectF(q.x() - pad, q.y() - pad, 2 * pad, 2 * pad);
-    }
+    const Camera cam = camera();
+    const Vec3 forward = viewFrame(cam).forward;
+    const double focal = vp.height / (2.0 * std::tan(cam.fovDeg * M_PI / 360.0));
     const double s = devicePixelRatioF();
-    return QRect(static_cast<int>(box.left() * s), static_cast<int>(frame.fbHeight - box.bottom() * s),
-                 static_cast<int>(box.width() * s) + 1, static_cast<int>(box.height() * s) + 1);
+    const std::vector<Vec3> joints = shownJoints();
+    const std::vector<int> &parents = mDocument->character()->skeleton.parents;
+    std::vector<Vec2> screen(joints.size());
+    std::vector<double> pads(joints.size());
+    for (size_t j = 0; j < joints.size(); ++j) {
+        const double depth = std::max((joints[j] - cam.eye).dot(forward), 1e-6);
+        pads[j] = 0.16 * frame.unit * focal / depth + 3.0;
+        screen[j] = projectToPixels(cam, vp, joints[j]);
+    }
+    std::vector<QRect> boxes;
+    for (size_t j = 0; j < joints.size(); ++j) {
+        const size_t p = j < parents.size() && parents[j] >= 0 ? size_t(parents[j]) : j;
+        const double pad = std::max(pads[j], pads[p]);
+        const Vec2 lo = screen[j].cwiseMin(screen[p]).array() - pad, hi = screen[j].cwiseMax(screen[p]).array() + pad;
+        boxes.push_back(QRect(QPoint(static_cast<int>(lo.x() * s), static_cast<int>(frame.fbHeight - hi.y() * s)),
+                              QPoint(static_cast<int>(hi.x() * s) + 1, static_cast<int>(frame.fbHeight - lo.y() * s) + 1)));
+    }
+    return tileRuns(boxes, QRect(0, 0, frame.fbWidth, frame.fbHeight), 16);
 }
 
 void SketchCanvas::drawCharacterPasses(const RenderFrame &frame, bool multisampled)
@@ -486,7 +495,7 @@ void SketchCanvas::drawScene(GLuint target)
     // the still frame that follows is smoothed.
     if (mAaMode == AaMode::Fxaa && !mRestJoints.empty()) {
         if (antialiasesNextFrame())
-            mFxaa.apply(characterRectFb(frame), frame.fbWidth, frame.fbHeight);
+            mFxaa.apply(characterTilesFb(frame), frame.fbWidth, frame.fbHeight);
         else
             mStillFrame.start();
     }
@@ -512,6 +521,7 @@ void SketchCanvas::paintGL()
     advanceTransition();
     uploadScene();
     drawScene(defaultFramebufferObject());
+    ++mPaintedFrames;
 }
 
 void SketchCanvas::mousePressEvent(QMouseEvent *event)

@@ -83,6 +83,8 @@ public:
     void setFrameTiming(FrameTiming timing) { mFrameTiming = timing; }
     double lastFrameMs() const { return mTimes.total; }
     const FrameTimes &lastFrameTimes() const { return mTimes; }
+    /** Frames drawn so far: a caller of repaint() can tell whether it painted. */
+    long paintedFrames() const { return mPaintedFrames; }
 
 public slots:
     void setViewPreset(linea::ViewPreset preset);
@@ -122,7 +124,7 @@ private:
     void drawScene(GLuint target);
     void drawCharacterPasses(const RenderFrame &frame, bool multisampled);
     void updateGrid(); ///< rebuilds the floor grid when the camera or the viewport changed
-    QRect characterRectFb(const RenderFrame &frame) const;
+    std::vector<QRect> characterTilesFb(const RenderFrame &frame) const; ///< where FXAA runs
     RenderFrame renderFrame() const;
     /** The camera framing the current pose, or every keyframe's pose too (a project just opened). */
     OrbitCamera framedCamera(const OrbitCamera &from, bool wholeSequence = false) const;
@@ -200,6 +202,7 @@ private:
 
     FrameTiming mFrameTiming = FrameTiming::Off;
     FrameTimes mTimes;
+    long mPaintedFrames = 0;
 };
 
 } // namespace linea

@@ -34,8 +34,9 @@ int runFrameBench(linea::Document &document, int frames)
                 r.frames, r.medianPaintMs, r.medianFrameMs);
     std::printf("  by pass (medians): character %.2f, backdrop %.2f, antialiasing (%s) %.2f, overlay %.2f ms\n",
                 r.sceneMs, r.backdropMs, r.antialiasing, r.antialiasMs, r.overlayMs);
-    std::printf("  CPU time of a repaint, all threads: %.2f ms; still (antialiased) frame paint %.2f ms\n",
-                r.medianCpuMs, r.medianStillPaintMs);
+    std::printf("  CPU time of a repaint, all threads: %.2f ms; still (antialiased) frame paint %.2f ms "
+                "(antialiasing %.2f)\n",
+                r.medianCpuMs, r.medianStillPaintMs, r.stillAntialiasMs);
     std::printf("  scrubbing, camera still: median paint %.2f ms, median step (set frame to painted) %.2f ms\n",
                 r.medianScrubPaintMs, r.medianScrubFrameMs);
     std::printf("    by pass (medians): character %.2f, backdrop %.2f, overlay %.2f ms; setCurrentFrame %.2f ms\n",

@@ -1,5 +1,5 @@
 // What the canvas shows: the solved body line in yellow, the hovered one, onion-skin ghosts, the
-// reference image (and its undoable command), and the frame time at 1600x1000.
+// reference image (and its undoable command), FXAA on still frames, and the frame time at 1600x1000.
 #include "canvas_testutil.h"
 
 #include "commands/setreferenceimagecommand.h"
@@ -173,4 +173,53 @@ TEST_CASE("a project opens framed so its whole sequence stays in view, the jump'
             outside += out;
         }
     CHECK(outside == 0);
+}
+
+TEST_CASE("a still frame is antialiased along the whole silhouette and nowhere far from it")
+{
+    CanvasFixture f(makeMannequin(), 1000, 700);
+    if (f.canvas.antialiasing() != AaMode::Fxaa) {
+        WARN("not software GL: the canvas multisamples instead of running FXAA");
+        return;
+    }
+    f.view(ViewPreset::Front);
+    const QImage moving = f.grab(); // the camera just moved: drawn without FXAA
+    waitMs(400);                    // still for longer than the canvas waits before smoothing
+    const QImage still = f.grab();
+    REQUIRE(moving.size() == still.size());
+    const Silhouette s = woodSilhouette(moving);
+    REQUIRE(s.count > 5000);
+    const auto differs = [&](int x, int y) {
+        const QRgb a = moving.pixel(x, y), b = still.pixel(x, y);
+        return std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b)) >= 6;
+    };
+    // The silhouette's edge pixels, by ninths of its box: FXAA must reach every part of the
+    // figure (hands and feet included), not only its middle.
+    int edge[3][3] = {}, smoothed[3][3] = {}, farChanges = 0;
+    const QRect near = s.bounds.adjusted(-24, -24, 24, 24);
+    for (int y = 1; y < moving.height() - 1; ++y)
+        for (int x = 1; x < moving.width() - 1; ++x) {
+            if (!near.contains(x, y)) {
+                farChanges += differs(x, y);
+                continue;
+            }
+            const bool wood = isWood(moving.pixel(x, y));
+            const bool boundary = wood && (!isWood(moving.pixel(x - 1, y)) || !isWood(moving.pixel(x + 1, y)) ||
+                                           !isWood(moving.pixel(x, y - 1)) || !isWood(moving.pixel(x, y + 1)));
+            if (!boundary)
+                continue;
+            const int cx = std::min(2, 3 * (x - s.bounds.left()) / std::max(1, s.bounds.width()));
+            const int cy = std::min(2, 3 * (y - s.bounds.top()) / std::max(1, s.bounds.height()));
+            ++edge[cy][cx];
+            smoothed[cy][cx] += differs(x, y) || differs(x - 1, y) || differs(x + 1, y) || differs(x, y - 1) ||
+                                differs(x, y + 1);
+        }
+    CHECK(farChanges == 0);
+    for (int cy = 0; cy < 3; ++cy)
+        for (int cx = 0; cx < 3; ++cx) {
+            INFO("ninth (" << cx << ", " << cy << "): " << smoothed[cy][cx] << " of " << edge[cy][cx]
+                           << " edge pixels smoothed");
+            if (edge[cy][cx] >= 20) // 30-85 % seen; flat-lit edges have too little contrast to change
+                CHECK(smoothed[cy][cx] * 5 >= edge[cy][cx]);
+        }
 }

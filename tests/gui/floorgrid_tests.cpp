@@ -76,8 +76,10 @@ TEST_CASE("a faded segment is one quad whose opacity runs from end to end")
     REQUIRE(out.size() == 6);
     for (const OverlayVertex &v : out) {
         CHECK(v.a == Approx(v.x < 5 ? 0.2f : 0.8f));
-        CHECK(std::abs(v.y) == Approx(2.0)); // half width 1 + 1 pixel of feather
-        CHECK(std::abs(v.edge) == Approx(2.0));
+        // Half width 1 + half a pixel: where the shader's coverage, clamp(1 - |edge| + 0.5),
+        // reaches zero, so the quad holds every pixel the line touches and no more.
+        CHECK(std::abs(v.y) == Approx(1.5));
+        CHECK(std::abs(v.edge) == Approx(1.5));
         CHECK(v.halfWidth == Approx(1.0));
     }
     appendFadedSegment(out, Vec2(3, 3), Vec2(3, 3), 1, 1, 1, Rgba{});

@@ -7,7 +7,10 @@ namespace linea {
 
 namespace {
 
-constexpr double kFeather = 1.0; // as overlaygeometry.cpp: the shader's coverage ramp
+// The shader's coverage, clamp(half - |d| + 0.5), is zero from half + 0.5 pixels out: a quad
+// that wide holds every pixel a line touches (overlaygeometry.cpp's extra half pixel, here over
+// thousands of grid segments, was ~0.8 ms of blending a frame on llvmpipe).
+constexpr double kFeather = 0.5;
 
 double smoothstep(double e0, double e1, double x)
 {

@@ -108,32 +108,40 @@ void FxaaPass::release()
     mProgram.reset();
 }
 
-void FxaaPass::apply(QRect region, int fbWidth, int fbHeight)
+void FxaaPass::apply(std::span<const QRect> regions, int fbWidth, int fbHeight)
 {
-    region = region.intersected(QRect(0, 0, fbWidth, fbHeight));
-    if (!mProgram || region.width() < 4 || region.height() < 4)
+    // One copy of the regions' bounding box, then the filter over each region only.
+    QRect copy;
+    for (const QRect &r : regions)
+        copy |= r;
+    copy = copy.intersected(QRect(0, 0, fbWidth, fbHeight));
+    if (!mProgram || copy.width() < 4 || copy.height() < 4)
         return;
     mGl->glBindTexture(GL_TEXTURE_2D, mTexture);
-    if (mTexWidth < region.width() || mTexHeight < region.height()) {
+    if (mTexWidth < copy.width() || mTexHeight < copy.height()) {
         mTexWidth = fbWidth;
         mTexHeight = fbHeight;
         mGl->glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, mTexWidth, mTexHeight, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
     }
-    mGl->glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, region.x(), region.y(), region.width(), region.height());
-    // The outer ring would sample texels outside the copy: filter one pixel inside it.
-    const QRect inner = region.adjusted(1, 1, -1, -1);
+    mGl->glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, copy.x(), copy.y(), copy.width(), copy.height());
+    // The copy's outer ring would sample texels outside it: filter one pixel inside.
+    const QRect inner = copy.adjusted(1, 1, -1, -1);
     mGl->glDisable(GL_DEPTH_TEST);
     mGl->glDisable(GL_BLEND);
     mProgram->bind();
-    mProgram->setUniformValue("uRect", float(inner.x()), float(inner.y()), float(inner.width()),
-                              float(inner.height()));
     mProgram->setUniformValue("uFramebuffer", float(fbWidth), float(fbHeight));
-    mProgram->setUniformValue("uOrigin", float(region.x()), float(region.y()));
+    mProgram->setUniformValue("uOrigin", float(copy.x()), float(copy.y()));
     mProgram->setUniformValue("uTexel", 1.0f / mTexWidth, 1.0f / mTexHeight);
     mProgram->setUniformValue("uScene", 0);
     mGl->glActiveTexture(GL_TEXTURE0);
     mGl->glBindVertexArray(mVao);
-    mGl->glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    for (const QRect &region : regions) {
+        const QRect r = region.intersected(inner);
+        if (r.isEmpty())
+            continue;
+        mProgram->setUniformValue("uRect", float(r.x()), float(r.y()), float(r.width()), float(r.height()));
+        mGl->glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
     mGl->glBindVertexArray(0);
     mGl->glBindTexture(GL_TEXTURE_2D, 0);
     mProgram->release();

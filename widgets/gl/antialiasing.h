@@ -7,6 +7,7 @@
 #include <QRect>
 
 #include <memory>
+#include <span>
 
 namespace linea {
 
@@ -33,14 +34,17 @@ private:
     int mWidth = 0, mHeight = 0;
 };
 
-/** FXAA over one rectangle of the bound framebuffer (it copies the rectangle to a texture). */
+/** FXAA over rectangles of the bound framebuffer (it copies their bounding box to a texture). */
 class FxaaPass
 {
 public:
     bool initialize(QOpenGLExtraFunctions *gl);
     void release();
-    /** region in framebuffer pixels, GL origin (bottom-left); fbWidth/Height the whole target. */
-    void apply(QRect region, int fbWidth, int fbHeight);
+    /**
+     * Smooths the pixels of `regions` (framebuffer pixels, GL origin bottom-left, not
+     * overlapping, e.g. tileRuns()); fbWidth/Height the whole target.
+     */
+    void apply(std::span<const QRect> regions, int fbWidth, int fbHeight);
 
 private:
     QOpenGLExtraFunctions *mGl = nullptr;

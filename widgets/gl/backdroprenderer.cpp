@@ -6,13 +6,15 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 
 namespace linea {
 
 namespace {
 
-// Cells of the sky mesh: fine enough that the floor tint's fade, interpolated, looks smooth.
-constexpr int kSkyColumns = 48, kSkyRows = 30;
+// Cells of the sky mesh: the vignette, interpolated over 16x10 cells, is within 0.1 % of the
+// per-pixel curve (the grid of a 24-bit framebuffer steps by 0.4 %).
+constexpr int kSkyColumns = 16, kSkyRows = 10;
 
 struct SkyMesh {
     std::vector<float> ndc;
@@ -60,7 +62,8 @@ bool BackdropRenderer::initialize(QOpenGLExtraFunctions *gl)
 {
     mGl = gl;
     mCache.initialize(gl);
-    mCacheValid = false;
+    mSkyCache.initialize(gl);
+    mCacheValid = mSkyCacheValid = false;
     mSky = buildProgram(shaders::kSkyVertex, shaders::kSkyFragment);
     mShadowProgram = buildProgram(shaders::kShadowVertex, shaders::kShadowFragment);
     mGl->glGenVertexArrays(1, &mEmptyVao); // core profile draws need a bound VAO, even an empty one
@@ -85,10 +88,11 @@ void BackdropRenderer::release()
         mGl->glDeleteBuffers(1, &mSkyIndices);
         mGl->glDeleteTextures(1, &mShadowTexture);
         mCache.release();
+        mSkyCache.release();
         mGrid.release();
     }
     mEmptyVao = mShadowTexture = mSkyVao = mSkyBuffer = mSkyIndices = 0;
-    mCacheValid = false;
+    mCacheValid = mSkyCacheValid = false;
     mSky.reset();
     mShadowProgram.reset();
 }
@@ -123,26 +127,31 @@ void BackdropRenderer::uploadShadow()
     mShadowDirty = false;
 }
 
-void BackdropRenderer::drawSkyAndGrid(const RenderFrame &frame)
+void BackdropRenderer::drawSkyMesh()
 {
     mGl->glDisable(GL_DEPTH_TEST);
     mGl->glDisable(GL_BLEND);
     mSky->bind();
-    mSky->setUniformValue("uRayBase", frame.rayBase.x(), frame.rayBase.y(), frame.rayBase.z());
-    mSky->setUniformValue("uRayX", frame.rayX.x(), frame.rayX.y(), frame.rayX.z());
-    mSky->setUniformValue("uRayY", frame.rayY.x(), frame.rayY.y(), frame.rayY.z());
     mSky->setUniformValue("uTop", 0.50f, 0.53f, 0.58f);
     mSky->setUniformValue("uBottom", 0.78f, 0.77f, 0.75f);
-    mSky->setUniformValue("uEye", frame.eye.x(), frame.eye.y(), frame.eye.z());
-    // Seen from below, the floor would hide the character: leave it out.
-    mSky->setUniformValue("uFloorVisible", frame.eye.y() > 0 ? 1.0f : 0.0f);
-    mSky->setUniformValue("uFadeCenter", frame.target.x(), frame.target.z());
-    const FloorGridStyle fade; // the tint fades out where the grid does
-    mSky->setUniformValue("uFade", float(fade.fadeStart) * frame.unit, float(fade.fadeEnd) * frame.unit);
     mGl->glBindVertexArray(mSkyVao);
     mGl->glDrawElements(GL_TRIANGLES, mSkyIndexCount, GL_UNSIGNED_INT, nullptr);
     mGl->glBindVertexArray(0);
     mSky->release();
+}
+
+void BackdropRenderer::drawSky(const RenderFrame &frame, bool multisampled)
+{
+    // A copy into a multisampled target is not allowed: draw the mesh there (on a GPU).
+    if (multisampled || !renderLayer(mSkyCache, mSkyCacheValid, frame, [this] { drawSkyMesh(); }))
+        drawSkyMesh();
+    else
+        mSkyCache.copyToBound();
+}
+
+void BackdropRenderer::drawFloor(const RenderFrame &frame, bool multisampled)
+{
+    drawSky(frame, multisampled);
     mGrid.draw(frame); // empty from below the floor
 }
 
@@ -172,19 +181,20 @@ void BackdropRenderer::drawShadow(const RenderFrame &frame)
     mGl->glDisable(GL_BLEND);
 }
 
-bool BackdropRenderer::updateCache(const RenderFrame &frame)
+bool BackdropRenderer::renderLayer(ColorTarget &layer, bool &valid, const RenderFrame &frame,
+                                   const std::function<void()> &render)
 {
     bool reallocated = false;
-    if (!mCache.ensure(frame.fbWidth, frame.fbHeight, &reallocated))
+    if (!layer.ensure(frame.fbWidth, frame.fbHeight, &reallocated))
         return false;
-    if (mCacheValid && !reallocated)
+    if (valid && !reallocated)
         return true;
     GLint target = 0;
     mGl->glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-    mGl->glBindFramebuffer(GL_FRAMEBUFFER, mCache.framebuffer());
-    drawSkyAndGrid(frame);
+    mGl->glBindFramebuffer(GL_FRAMEBUFFER, layer.framebuffer());
+    render();
     mGl->glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
-    mCacheValid = true;
+    valid = true;
     return true;
 }
 
@@ -194,8 +204,9 @@ void BackdropRenderer::draw(const RenderFrame &frame, bool multisampled)
         return;
     // While the camera moves the cache would be redrawn every frame: draw directly then (a copy
     // into a multisampled target is not allowed either), and fill the cache once it stops.
-    if (multisampled || mCameraJustMoved || !updateCache(frame))
-        drawSkyAndGrid(frame);
+    if (multisampled || mCameraJustMoved ||
+        !renderLayer(mCache, mCacheValid, frame, [&] { drawFloor(frame, false); }))
+        drawFloor(frame, multisampled);
     else
         mCache.copyToBound();
     mCameraJustMoved = false;

@@ -11,8 +11,6 @@ struct RenderFrame {
     Vec3f target = Vec3f::Zero();
     Vec3f keyDir = Vec3f::UnitY();  ///< towards the key light (follows the camera)
     Vec3f fillDir = Vec3f::UnitX(); ///< towards the fill light
-    /// The view ray through NDC (x, y) is rayBase + x rayX + y rayY (not normalised).
-    Vec3f rayBase = -Vec3f::UnitZ(), rayX = Vec3f::UnitX(), rayY = Vec3f::UnitY();
     float unit = 1.0f;              ///< sceneUnit(): 1 for a character in metres
     float width = 1, height = 1;    ///< viewport in widget pixels
     int fbWidth = 1, fbHeight = 1;  ///< framebuffer in device pixels

@@ -63,31 +63,19 @@ void main() { fragColor = vColor; })";
 // and the shadow cost ~18 ms a frame at 1600x1000; now the grid is geometry (floorgrid.h) and
 // the camera-only part is cached.
 
-// The sky and the floor's tint: a vertical gradient with a faint vignette, darkened where the
-// view ray meets the floor y = 0 near the camera's target. Computed per vertex of a fine screen
-// mesh and interpolated: llvmpipe shades a colour-only fragment shader on its fast linear path
-// (~3 ms for 1600x1000, against ~17 ms for the same maths per pixel).
+// The sky: a vertical gradient with a faint vignette, the same for every camera, so it is drawn
+// once for a size and copied (a copy is llvmpipe's cheapest way to fill a screen: ~0.5 ms at
+// 1600x1000, against ~2.5 ms for even a colour-only shader). Computed per vertex of a screen
+// mesh and interpolated: the vignette is the only curve in it.
 const char *const kSkyVertex = R"(#version 330 core
 layout(location = 0) in vec2 aNdc;
-uniform vec3 uRayBase;
-uniform vec3 uRayX;
-uniform vec3 uRayY;
 uniform vec3 uTop;
 uniform vec3 uBottom;
-uniform vec3 uEye;
-uniform float uFloorVisible;
-uniform vec2 uFadeCenter;
-uniform vec2 uFade; // start, end radius
 out vec4 vColor;
 void main() {
     vec2 uv = aNdc * 0.5 + 0.5;
     vec2 d = uv - 0.5;
-    vec3 c = mix(uBottom, uTop, uv.y) * (1.0 - 0.18 * dot(d, d));
-    vec3 ray = uRayBase + aNdc.x * uRayX + aNdc.y * uRayY;
-    float t = -uEye.y / min(ray.y, -1e-6);
-    float r = length(uEye.xz + t * ray.xz - uFadeCenter);
-    float fade = (1.0 - smoothstep(uFade.x, uFade.y, r)) * step(ray.y, 0.0) * uFloorVisible;
-    vColor = vec4(mix(c, vec3(0.40, 0.40, 0.43), 0.10 * fade), 1.0);
+    vColor = vec4(mix(uBottom, uTop, uv.y) * (1.0 - 0.18 * dot(d, d)), 1.0);
     gl_Position = vec4(aNdc, 1.0, 1.0);
 })";
 
@@ -186,23 +174,32 @@ uniform vec2 uOrigin;
 uniform vec2 uTexel;
 out vec4 fragColor;
 float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
+float lumaAt(ivec2 p) { return luma(texelFetch(uScene, p, 0).rgb); }
 void main() {
-    vec2 uv = (gl_FragCoord.xy - uOrigin) * uTexel;
-    vec3 m = textureLod(uScene, uv, 0.0).rgb;
-    float lNW = luma(textureLod(uScene, uv + vec2(-0.5, -0.5) * uTexel, 0.0).rgb);
-    float lNE = luma(textureLod(uScene, uv + vec2(0.5, -0.5) * uTexel, 0.0).rgb);
-    float lSW = luma(textureLod(uScene, uv + vec2(-0.5, 0.5) * uTexel, 0.0).rgb);
-    float lSE = luma(textureLod(uScene, uv + vec2(0.5, 0.5) * uTexel, 0.0).rgb);
+    // Texel fetches, not filtered samples, wherever the console variant's maths allows: on
+    // llvmpipe a bilinear sample costs several fetches. Flat pixels stop after five.
+    ivec2 p = ivec2(gl_FragCoord.xy - uOrigin);
+    vec3 m = texelFetch(uScene, p, 0).rgb;
     float lM = luma(m);
-    float lMin = min(lM, min(min(lNW, lNE), min(lSW, lSE)));
-    float lMax = max(lM, max(max(lNW, lNE), max(lSW, lSE)));
-    if (lMax - lMin < max(0.04, lMax * 0.125)) {
+    float lN = lumaAt(p + ivec2(0, 1)), lS = lumaAt(p + ivec2(0, -1));
+    float lE = lumaAt(p + ivec2(1, 0)), lW = lumaAt(p + ivec2(-1, 0));
+    float lMax = max(lM, max(max(lN, lS), max(lE, lW)));
+    if (lMax - min(lM, min(min(lN, lS), min(lE, lW))) < max(0.04, lMax * 0.125)) {
         fragColor = vec4(m, 1.0);
         return;
     }
-    vec2 dir = vec2(-((lNW + lNE) - (lSW + lSE)), (lNW + lSW) - (lNE + lSE));
-    float reduce = max((lNW + lNE + lSW + lSE) * 0.03125, 1.0 / 128.0);
+    // The console variant's samples half a texel off each corner are the means of 2x2 texels
+    // (luma is linear), so the diagonal neighbours give them exactly.
+    float cSW = 0.25 * (lM + lW + lS + lumaAt(p + ivec2(-1, -1)));
+    float cSE = 0.25 * (lM + lE + lS + lumaAt(p + ivec2(1, -1)));
+    float cNW = 0.25 * (lM + lW + lN + lumaAt(p + ivec2(-1, 1)));
+    float cNE = 0.25 * (lM + lE + lN + lumaAt(p + ivec2(1, 1)));
+    float lMin = min(lM, min(min(cSW, cSE), min(cNW, cNE)));
+    lMax = max(lM, max(max(cSW, cSE), max(cNW, cNE)));
+    vec2 dir = vec2(-((cSW + cSE) - (cNW + cNE)), (cSW + cNW) - (cSE + cNE));
+    float reduce = max((cSW + cSE + cNW + cNE) * 0.03125, 1.0 / 128.0);
     dir = clamp(dir / (min(abs(dir.x), abs(dir.y)) + reduce), -4.0, 4.0) * uTexel;
+    vec2 uv = (gl_FragCoord.xy - uOrigin) * uTexel;
     vec3 a = 0.5 * (textureLod(uScene, uv - dir * 0.1667, 0.0).rgb + textureLod(uScene, uv + dir * 0.1667, 0.0).rgb);
     vec3 b = 0.5 * a + 0.25 * (textureLod(uScene, uv - dir * 0.5, 0.0).rgb + textureLod(uScene, uv + dir * 0.5, 0.0).rgb);
     float lB = luma(b);
