@@ -39,22 +39,6 @@ double median(std::vector<double> v)
     return v[v.size() / 2];
 }
 
-/**
- * Repaints now, or as soon as Qt lets it: with a frame still being presented, Qt 6 defers a GL
- * widget's repaint() to the window's next update request, and in some runs every repaint() of
- * the bench was deferred so (it then timed nothing but stale figures). False if no frame came.
- */
-bool paintNow(SketchCanvas &canvas)
-{
-    const long before = canvas.paintedFrames();
-    canvas.repaint();
-    QElapsedTimer wait;
-    wait.start();
-    while (canvas.paintedFrames() == before && wait.elapsed() < 1000)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
-    return canvas.paintedFrames() != before;
-}
-
 /** Samples of one kind of frame: whole frames first, then frames timed pass by pass. */
 struct PhaseSamples {
     std::vector<double> paint, step, change, cpu, scene, backdrop, antialias, overlay;
@@ -109,6 +93,17 @@ bool waitForExposed(QWidget &widget, int timeoutMs)
         QThread::msleep(5);
     }
     return false;
+}
+
+bool paintNow(SketchCanvas &canvas, int timeoutMs)
+{
+    const long before = canvas.paintedFrames();
+    canvas.repaint();
+    QElapsedTimer wait;
+    wait.start();
+    while (canvas.paintedFrames() == before && wait.elapsed() < timeoutMs)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+    return canvas.paintedFrames() != before;
 }
 
 FrameBenchResult benchFrames(SketchCanvas &canvas, int n)

@@ -10,6 +10,13 @@ class SketchCanvas;
 /** Processes events until the widget's window is exposed (false after timeoutMs). */
 bool waitForExposed(QWidget &widget, int timeoutMs = 5000);
 
+/**
+ * Repaints the canvas now, or as soon as Qt lets it: while a frame is still being presented,
+ * Qt 6 defers a GL widget's repaint() to the window's next update request, and in some runs
+ * every repaint() of a tight loop paints nothing. False if no frame came within timeoutMs.
+ */
+bool paintNow(SketchCanvas &canvas, int timeoutMs = 1000);
+
 struct FrameBenchResult {
     int frames = 0; ///< camera-turning frames painted (of the n asked)
     double medianPaintMs = 0; ///< paintGL up to glFinish: the GL work of one frame (camera turning)

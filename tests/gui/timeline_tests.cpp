@@ -28,7 +28,6 @@
 
 #include <cmath>
 #include <iostream>
-#include <set>
 
 using namespace linea;
 
@@ -297,11 +296,13 @@ TEST_CASE("playing and scrubbing update the canvas as fast as it can draw", "[.b
 {
     ShownTimeline shown;
     // The canvas's own rate (same pose each time) and the document's sampling rate, for reference.
+    // Frames counted as painted: a bare repaint() loop once "drew" 478,031 a second, Qt having
+    // deferred every one of them (framebench.h, paintNow).
     QElapsedTimer raw;
     raw.start();
     int rawFrames = 0;
-    while (raw.elapsed() < 1000 && ++rawFrames)
-        shown.canvas->repaint();
+    while (raw.elapsed() < 1000)
+        rawFrames += paintNow(*shown.canvas);
     const double rawRate = rawFrames / (raw.nsecsElapsed() * 1e-9);
     Document alone; // no views: what the document's cached sampling costs by itself
     alone.setCharacter(makeMannequin());
@@ -318,8 +319,13 @@ TEST_CASE("playing and scrubbing update the canvas as fast as it can draw", "[.b
     CHECK(sampleRate >= 300); // sampling the cached sequence is never what limits the frame rate
     REQUIRE(shown.document.setFps(60).isEmpty());
     QSignalSpy swapped(shown.canvas, &QOpenGLWidget::frameSwapped);
-    std::set<int> poses;
-    QObject::connect(&shown.document, &Document::poseChanged, [&] { poses.insert(shown.document.currentFrame()); });
+    // Pose changes to another frame (a std::set of frames once stood here: it cannot exceed the
+    // sequence's 48 frames, so the check below failed wherever the canvas drew over 34 a second).
+    int posed = 0, lastFrame = -1;
+    QObject::connect(&shown.document, &Document::poseChanged, [&] {
+        posed += shown.document.currentFrame() != lastFrame;
+        lastFrame = shown.document.currentFrame();
+    });
     QElapsedTimer clock;
     clock.start();
     shown.panel->playback()->play();
@@ -332,14 +338,15 @@ TEST_CASE("playing and scrubbing update the canvas as fast as it can draw", "[.b
               << shown.panel->playback()->droppedFrames() << " frames dropped of "
               << shown.panel->playback()->shownFrames() + shown.panel->playback()->droppedFrames() << "\n";
     CHECK(updates >= 0.7 * std::min(rawRate, 60.0)); // >= 30 wherever the canvas draws >= 43 a second
-    CHECK(poses.size() >= 0.7 * std::min(rawRate, 60.0) * 2); // distinct frames posed, not one repainted
+    CHECK(posed >= 0.7 * std::min(rawRate, 60.0) * 2); // a new frame posed each update, not one repainted
 
     // Scrubbing as fast as the canvas repaints: sample and draw each frame synchronously.
     clock.restart();
     int frames = 0;
+    int step = 0;
     while (clock.elapsed() < 1000) {
-        shown.document.setCurrentFrame(frames++ % 48);
-        shown.canvas->repaint();
+        shown.document.setCurrentFrame(step++ % 48);
+        frames += paintNow(*shown.canvas);
     }
     const double scrub = frames / (clock.nsecsElapsed() * 1e-9);
     std::cout << "timeline: scrubbing the mannequin: " << scrub << " canvas updates/s\n";
