@@ -165,7 +165,13 @@ void StrokeSolver::score(Candidate &c)
 {
     // §4 compares energy (1). The warp's E_kappa + E_C can be added (warpScoreWeight), but they are
     // mostly the stroke's own curvature, a baseline shared by every line that hid the differences.
-    c.score = c.state.energy;
+    // Energy alone let lines with more joints win by bending far from the pose the animator drew
+    // over: a gentle S from the resting head to a foot went to a hand line, the arm folded over
+    // the head, at half the head line's energy. Weighing it by how far the line lies from the
+    // stroke as posed now (viewDistance, ~0.03 for the head line there, ~0.18 for the arm) keeps
+    // the line drawn over; on the bench's 200 generated strokes Auto found the generating line
+    // 80 % of the time with it, 73 % without (viewPrior 3-5 all gave 80-81 %).
+    c.score = c.state.energy * std::exp(mOptions.viewPrior * c.viewDistance);
     if (mOptions.warpScoreWeight > 0)
         c.score += mOptions.warpScoreWeight * mSolver.warpRegularisation(c.setup, c.state);
 }

@@ -23,6 +23,10 @@ struct SolveOptions {
     int fixedCoarseIterations = 2; ///< a given line: iterations on each drawing direction first
     int refineCount = 2;          ///< then the best few are converged
     double choiceMargin = 0.50;   ///< energies (1) within (1 + margin) x best count as similar (§4)
+    /// The choice's score is energy (1) x exp(viewPrior x the start pose's view distance): a line
+    /// lying far from the stroke as posed now needs a large change of pose to take it (0: §4 as
+    /// written; docs/solver.md, "Body-line choice").
+    double viewPrior = 4.0;
     /// Weight of the warp's E_kappa + E_C in the choice's score; 0: energy (1) alone, as in §4
     /// (docs/solver.md, "Body-line choice": the regularisers' common baseline hid the differences).
     double warpScoreWeight = 0.0;

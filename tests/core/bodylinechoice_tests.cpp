@@ -185,3 +185,35 @@ TEST_CASE("the automatic choice reports the drawing direction of a wide-stance f
         }
     }
 }
+
+TEST_CASE("the automatic choice takes an S drawn from the resting head to a foot as the head line, not a folded arm",
+          "[solver]")
+{
+    // Seen in the GUI: from the front, a gentle S from the top of the head to the left foot went
+    // to a hand line (the arm folded up over the head) once its amplitude passed ~30 px, energy
+    // (1) alone preferring the arm's extra joints.
+    const Character ch = makeMannequin();
+    const Camera cam = frontCamera();
+    const Viewport vp = testViewport();
+    const BodyLine *line = ch.findBodyLine("head-left_foot");
+    REQUIRE(line);
+    const auto rest = projectJoints(ch.skeleton, Pose::rest(ch.skeleton), line->joints, cam, vp);
+    const Vec2 head = rest.front(), foot = rest.back();
+    const Vec2 along = foot - head, across = Vec2(-along.y(), along.x()).normalized();
+    for (double amplitude : {20.0, 40.0, 60.0})
+        for (double overshoot : {0.0, 0.1}) { // the stroke as long as the line, or a little longer
+            std::vector<Vec2> points;
+            for (int i = 0; i <= 60; ++i) {
+                const double t = -overshoot + (1 + 2 * overshoot) * i / 60.0;
+                points.push_back(head + t * along + amplitude * std::sin(2 * M_PI * t) * across);
+            }
+            StrokeSolver solver;
+            Pose out;
+            auto r = solver.solve(ch, makeStroke(points, cam, vp, "auto"), Pose::rest(ch.skeleton), "", out);
+            REQUIRE(r.ok());
+            INFO("amplitude " << amplitude << " px, overshoot " << overshoot << ": chose " << r->result.bodyLine
+                              << (r->result.reversed ? " reversed" : ""));
+            CHECK(r->result.bodyLine == "head-left_foot");
+            CHECK_FALSE(r->result.reversed);
+        }
+}
