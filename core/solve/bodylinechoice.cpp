@@ -186,7 +186,7 @@ int StrokeSolver::chooseDirection(int chosen, const IterationCallback &callback)
     // whose joints, as posed now, lie nearer the stroke points at their body-line coordinates
     // (viewDistance) wins. That comparison involves no iteration, only the start pose, the bones'
     // lengths and the fitted curve, so it does not move with rounding. The other direction is
-    // converged here if it was not, and energy (1) still overrules the view when it is outside
+    // converged here if it was not, and its score still overrules the view when it is outside
     // the choice margin: a stroke whose shape only the far direction can take. The end joints
     // alone would not do: when the hands cross in front of the body the stroke's ends lie on the
     // wrong sides, and only the joints in between show which way round it was drawn.
@@ -252,7 +252,7 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
         c.refined = true;
         score(c);
     }
-    // Lowest energy (1); among those within the margin, the line closest to the stroke in view.
+    // Lowest score; among those within the margin, the line closest to the stroke in view.
     int best = mOrder[0];
     for (int r = 1; r < refine; ++r)
         if (mCandidates[mOrder[r]].score < mCandidates[best].score)

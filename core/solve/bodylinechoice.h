@@ -22,7 +22,7 @@ struct SolveOptions {
     int coarseIterations = 3;     ///< §4 choice: iterations run on every candidate first
     int fixedCoarseIterations = 2; ///< a given line: iterations on each drawing direction first
     int refineCount = 2;          ///< then the best few are converged
-    double choiceMargin = 0.50;   ///< energies (1) within (1 + margin) x best count as similar (§4)
+    double choiceMargin = 0.50;   ///< scores within (1 + margin) x best count as similar (§4)
     /// The choice's score is energy (1) x exp(viewPrior x the start pose's view distance): a line
     /// lying far from the stroke as posed now needs a large change of pose to take it (0: §4 as
     /// written; docs/solver.md, "Body-line choice").
@@ -53,9 +53,9 @@ std::vector<unsigned char> principalBones(const Character &character);
 /**
  * Solves one stroke from a starting pose (§2-§5): prepares and fits the stroke, then solves
  * problem (1) on the requested body line, or chooses it (§4): every line in both directions
- * gets coarseIterations, the refineCount best are converged, the lowest energy wins, and among
+ * gets coarseIterations, the refineCount best are converged, the lowest score wins, and among
  * lines within choiceMargin of it the one closest to the stroke in view space. The chosen line's
- * drawing direction is then the one closer in view too, unless its energy is outside the margin
+ * drawing direction is then the one closer in view too, unless its score is outside the margin
  * (chooseDirection: the coarse ranking of a symmetric line's two directions is a knife edge).
  * Secondary strokes lock the joints of `primaryLine` (the keyframe's last line of action) and
  * never move the root.
@@ -79,7 +79,7 @@ private:
         LineState state;
         double viewDistance = 0;
         bool refined = false; ///< iterated to convergence
-        double score = 0; ///< energy (1) + the warp's E_kappa + E_C: what the choice compares
+        double score = 0; ///< energy (1), weighed by viewPrior (+ warp terms): what the choice compares
     };
     Status buildCandidates(const Character &character, const Stroke &stroke, const Pose &start,
                            std::string_view primaryLine);
