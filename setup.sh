@@ -135,16 +135,18 @@ leak_check() {
 # Each target for FUZZ_SECONDS from tests/fuzz/corpus/<name>; new inputs go to a scratch folder,
 # so the committed seeds stay as they are. A crash prints the input as hex, to add it to the
 # corpus and to a regression test in tests/core.
-# True when the input is not ours to fix: replayed, it crashes with only libassimp frames above
-# the harness's call, or it does not crash at all (fork mode sometimes leaves an empty input).
-# The sanitizer's own interceptor frames (memcpy and the like, called by Assimp) are not ours.
+# True when the input is not ours to fix: replayed, it crashes with a libassimp frame and no frame
+# of ours above the harness's call, or it does not crash at all (fork mode sometimes leaves an
+# empty input). A frame is ours when it names linea:: or a source line in our tree; the
+# sanitizer's interceptors (strncmp, memcpy: frames in the fuzz binary with no source line, called
+# by Assimp, as in CI on 2026-12-16) are not.
 assimp_only_crash() {
   local out frames
   out=$("$1" -detect_leaks=0 "$2" 2>&1) && return 0
   frames=$(printf '%s\n' "$out" |
-    awk '/^ *#[0-9]+ / { if ($0 ~ /importCharacterFromMemory|LLVMFuzzerTestOneInput/) exit;
-                         if ($0 !~ / in (__asan_|__interceptor_|__sanitizer_|__ubsan_)/) print }')
-  [ -n "$frames" ] && ! printf '%s\n' "$frames" | grep -qv "libassimp"
+    awk '/^ *#[0-9]+ / { if ($0 ~ /importCharacterFromMemory|LLVMFuzzerTestOneInput/) exit; print }')
+  printf '%s\n' "$frames" | grep -q "libassimp" &&
+    ! printf '%s\n' "$frames" | grep -qE " in linea::|/(core|widgets|app|tests)/[^ ]*\.(cpp|h):[0-9]+"
 }
 
 run_fuzzers() {
