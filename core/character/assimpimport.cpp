@@ -1,10 +1,13 @@
 // Rig files through Assimp: BVH, FBX, glTF/GLB, Collada, DirectX .x. Units and axes stay the file's.
 #include "character/assimpscene.h"
 #include "character/character.h"
+#include "character/characterwire.h"
+#include "util/childprocess.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
+#include <assimp/version.h>
 
 #include <exception>
 #include <fstream>
@@ -38,8 +41,9 @@ std::string oneLine(std::string text)
     return text.empty() ? "unknown Assimp error" : text;
 }
 
+/** The rig as the file has it; `finish` derives the humanoid map, body lines and height too. */
 Expected<Character> characterFromScene(const aiScene *scene, const std::string &name,
-                                       const std::string &error)
+                                       const std::string &error, bool finish)
 {
     if (!scene || !scene->mRootNode)
         return makeError("cannot import '" + name + "': " + oneLine(error));
@@ -50,8 +54,9 @@ Expected<Character> characterFromScene(const aiScene *scene, const std::string &
     character.spec = name;
     character.meshes = sceneMeshes(*scene, *skeleton);
     character.skeleton = std::move(skeleton->skeleton);
-    if (Status finished = finishCharacter(character); !finished)
-        return finished.error();
+    if (finish)
+        if (Status finished = finishCharacter(character); !finished)
+            return finished.error();
     return character;
 }
 
@@ -69,20 +74,41 @@ Status checkReadable(const std::filesystem::path &path)
     return {};
 }
 
-} // namespace
-
-Expected<Character> importCharacter(const std::filesystem::path &path)
+/** The child's half: the rig unfinished, as the parent derives the rest (doing it twice costs 35 ms on CMU 01_01). */
+Expected<Character> importUnfinished(const std::filesystem::path &path)
 {
-    if (Status readable = checkReadable(path); !readable)
-        return readable.error();
     try {
         Assimp::Importer importer;
         configure(importer);
         const aiScene *scene = importer.ReadFile(path.string(), kPostProcess);
-        return characterFromScene(scene, path.string(), importer.GetErrorString());
+        return characterFromScene(scene, path.string(), importer.GetErrorString(), false);
     } catch (const std::exception &e) { // Assimp should not throw out of ReadFile; never let it cross core
         return makeError("cannot import '" + path.string() + "': " + oneLine(e.what()));
     }
+}
+
+} // namespace
+
+// Assimp 5.2.5 reads out of bounds and dereferences null on some damaged files (docs/robustness.md);
+// in the app that would take the user's unsaved work with it. So the import runs in a child
+// process and only its result crosses back: a crash there is an error here.
+Expected<Character> importCharacter(const std::filesystem::path &path)
+{
+    if (Status readable = checkReadable(path); !readable)
+        return readable.error();
+    Expected<std::string> bytes =
+        runInChildProcess([&path] { return encodeImportResult(importUnfinished(path)); });
+    if (!bytes)
+        return makeError("cannot import '" + path.string() + "': Assimp " + bytes.message() +
+                         " reading it; the file is damaged or uses something Assimp " +
+                         std::to_string(aiGetVersionMajor()) + "." + std::to_string(aiGetVersionMinor()) +
+                         " cannot read. Nothing else was changed");
+    Expected<Character> character = decodeImportResult(*bytes);
+    if (!character)
+        return makeError("cannot import '" + path.string() + "': " + character.message());
+    if (Status finished = finishCharacter(*character); !finished)
+        return finished.error();
+    return character;
 }
 
 Expected<Character> importCharacterFromMemory(const void *data, size_t size, const std::string &hint)
@@ -94,7 +120,7 @@ Expected<Character> importCharacterFromMemory(const void *data, size_t size, con
         Assimp::Importer importer;
         configure(importer);
         const aiScene *scene = importer.ReadFileFromMemory(data, size, kPostProcess, hint.c_str());
-        return characterFromScene(scene, name, importer.GetErrorString());
+        return characterFromScene(scene, name, importer.GetErrorString(), true);
     } catch (const std::exception &e) {
         return makeError("cannot import '" + name + "': " + oneLine(e.what()));
     }

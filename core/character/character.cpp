@@ -53,9 +53,12 @@ Status finishCharacter(Character &character, const std::map<std::string, std::st
         character.humanoid ? humanoidBodyLines(skeleton, *character.humanoid) : leafBodyLines(skeleton);
     if (character.bodyLines.empty())
         return makeError(character.spec + ": the skeleton has no bones to pose (a single joint)");
+    std::erase_if(character.meshes, [](const SkinnedMesh &mesh) { return mesh.standIn; });
     character.height = restHeight(character);
-    if (character.meshes.empty()) // a BVH rig: give it a visible, exportable surface
+    if (character.meshes.empty()) { // a BVH rig: give it a visible, exportable surface
         character.meshes.push_back(boneDisplayMesh(skeleton, character.height));
+        character.meshes.back().standIn = true;
+    }
     return {};
 }
 

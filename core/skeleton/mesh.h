@@ -25,6 +25,9 @@ struct SkinnedMesh {
     /// Every surface closed and wound counter-clockwise seen from outside: back faces can be
     /// culled (halves what software GL rasterises). False for imported meshes, which may be open.
     bool closed = false;
+    /// Made by Linea for a rig that came without a surface (boneDisplayMesh); finishCharacter
+    /// rebuilds it, so a character finished twice (import, then a humanoid override) is the same.
+    bool standIn = false;
 
     size_t vertexCount() const { return positions.size(); }
 };

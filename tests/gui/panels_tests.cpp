@@ -269,6 +269,20 @@ TEST_CASE("a corrupt rig file is explained and the dialog cannot be accepted", "
     CHECK(document.undoStack()->count() == 0);
 }
 
+TEST_CASE("a rig file that crashes Assimp is explained in the dialog, and the app and document carry on",
+          "[panels]")
+{
+    Document document;
+    document.setCharacter(makeMannequin());
+    ImportCharacterDialog dialog(QStringLiteral(LINEA_TEST_DATA_DIR "/rigs/assimp-segfault-embedded-image.gltf"));
+    CHECK(dialog.errorText().contains(QStringLiteral("assimp-segfault-embedded-image.gltf")));
+    CHECK(dialog.errorText().contains(QStringLiteral("Assimp crashed")));
+    CHECK_FALSE(dialog.findChild<QDialogButtonBox *>()->button(QDialogButtonBox::Ok)->isEnabled());
+    CHECK(document.project().character == kMannequinSpec);
+    ImportCharacterDialog next(kCmu); // the next import works
+    CHECK(next.errorText().isEmpty());
+}
+
 TEST_CASE("a line chosen in the panel is the body line of the next stroke drawn on the canvas", "[panels]")
 {
     ShownPanel shown;

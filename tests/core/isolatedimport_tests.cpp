@@ -1,0 +1,150 @@
+// The import runs in a child process (core/util/childprocess.h): its answer must cross back
+// unchanged, and its death must come back as an error while this process carries on.
+#include "character/character.h"
+#include "character/characterwire.h"
+#include "util/childprocess.h"
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+using namespace linea;
+
+namespace {
+
+const std::string kModels = LINEA_ASSIMP_MODELS;
+
+std::string slurp(const std::string &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void requireSameRig(const Character &a, const Character &b)
+{
+    CHECK(a.spec == b.spec);
+    REQUIRE(a.skeleton.size() == b.skeleton.size());
+    CHECK(a.skeleton.names == b.skeleton.names);
+    CHECK(a.skeleton.parents == b.skeleton.parents);
+    for (int j = 0; j < a.skeleton.size(); ++j) {
+        CHECK(a.skeleton.restTranslations[j] == b.skeleton.restTranslations[j]);
+        CHECK(a.skeleton.restRotations[j].coeffs() == b.skeleton.restRotations[j].coeffs());
+    }
+    REQUIRE(a.meshes.size() == b.meshes.size());
+    for (size_t m = 0; m < a.meshes.size(); ++m) {
+        CHECK(a.meshes[m].name == b.meshes[m].name);
+        CHECK(a.meshes[m].closed == b.meshes[m].closed);
+        CHECK(a.meshes[m].standIn == b.meshes[m].standIn);
+        CHECK(a.meshes[m].positions == b.meshes[m].positions);
+        CHECK(a.meshes[m].normals == b.meshes[m].normals);
+        CHECK(a.meshes[m].colors == b.meshes[m].colors);
+        CHECK(a.meshes[m].joints == b.meshes[m].joints);
+        CHECK(a.meshes[m].weights == b.meshes[m].weights);
+        CHECK(a.meshes[m].indices == b.meshes[m].indices);
+    }
+}
+
+Expected<Character> fromMemory(const std::string &path, const std::string &hint)
+{
+    const std::string bytes = slurp(path);
+    return importCharacterFromMemory(bytes.data(), bytes.size(), hint);
+}
+
+} // namespace
+
+TEST_CASE("an imported rig crosses the process boundary bit for bit", "[import]")
+{
+    for (const auto &[file, hint] : {std::pair{"/FBX/animation_with_skeleton.fbx", "fbx"},
+                                    std::pair{"/BVH/01_01.bvh", "bvh"},
+                                    std::pair{"/glTF2/simple_skin/simple_skin.gltf", "gltf"}}) {
+        INFO(file);
+        const auto inProcess = fromMemory(kModels + file, hint);
+        REQUIRE(inProcess.ok());
+        const auto decoded = decodeImportResult(encodeImportResult(inProcess));
+        REQUIRE(decoded.ok());
+        requireSameRig(*inProcess, *decoded);
+        // The whole path, child process included, gives what an in-process import gives.
+        auto isolated = importCharacter(kModels + file);
+        REQUIRE(isolated.ok());
+        isolated->spec = inProcess->spec;
+        requireSameRig(*inProcess, *isolated);
+        CHECK(isolated->humanoid.has_value() == inProcess->humanoid.has_value());
+        CHECK(isolated->bodyLines.size() == inProcess->bodyLines.size());
+        CHECK(isolated->height == inProcess->height);
+    }
+    const auto error = decodeImportResult(encodeImportResult(makeError("cannot import 'x': no skeleton")));
+    REQUIRE_FALSE(error.ok());
+    CHECK(error.message() == "cannot import 'x': no skeleton");
+}
+
+TEST_CASE("an answer cut short or altered is an error, never a crash or a huge allocation", "[import]")
+{
+    const auto rig = fromMemory(kModels + "/FBX/animation_with_skeleton.fbx", "fbx");
+    REQUIRE(rig.ok());
+    const std::string bytes = encodeImportResult(rig);
+    for (size_t length = 0; length < bytes.size(); length += length < 400 ? 1 : 997) {
+        INFO(length);
+        CHECK_FALSE(decodeImportResult(std::string_view(bytes).substr(0, length)).ok());
+    }
+    CHECK_FALSE(decodeImportResult(bytes + "x").ok());
+    // Every count field set to 2^62: refused before anything that size is allocated.
+    std::string altered = bytes;
+    for (size_t at = 9; at + 8 <= 400; ++at) {
+        std::string copy = altered;
+        const std::uint64_t huge = std::uint64_t(1) << 62;
+        copy.replace(at, 8, reinterpret_cast<const char *>(&huge), 8);
+        const auto decoded = decodeImportResult(copy);
+        if (decoded.ok()) // a byte of a name or a coordinate: still a rig of the same shape
+            CHECK(decoded->skeleton.size() == rig->skeleton.size());
+    }
+}
+
+TEST_CASE("a child that crashes, hangs or throws is an error here, and this process carries on", "[import]")
+{
+    const auto fine = runInChildProcess([] { return std::string(10'000'000, 'a'); }); // > any pipe buffer
+    REQUIRE(fine.ok());
+    CHECK(fine->size() == 10'000'000);
+
+    const auto crashed = runInChildProcess([]() -> std::string { std::abort(); });
+    REQUIRE_FALSE(crashed.ok());
+    CHECK(crashed.message().find("crashed (signal 6") == 0);
+
+    const auto threw = runInChildProcess([]() -> std::string { throw std::runtime_error("no"); });
+    REQUIRE_FALSE(threw.ok());
+    CHECK(threw.message().find("unexpected exception") != std::string::npos);
+
+    const auto start = std::chrono::steady_clock::now();
+    const auto hung = runInChildProcess(
+        [] {
+            std::this_thread::sleep_for(std::chrono::seconds(30));
+            return std::string();
+        },
+        {.timeoutSeconds = 0.5});
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    REQUIRE_FALSE(hung.ok());
+    CHECK(hung.message().find("took longer than 0.5 s") == 0);
+    CHECK(seconds < 5);
+}
+
+// Made here after Assimp issue #6608: an embedded image whose mimeType has no '/' makes Assimp
+// 5.2.5's glTF2 importer dereference strchr(...) + 1 (`assimp info` on it: signal 11).
+TEST_CASE("a rig file that crashes Assimp is refused with an error, and this process carries on", "[import]")
+{
+    const std::string file = std::string(LINEA_TEST_DATA_DIR) + "/rigs/assimp-segfault-embedded-image.gltf";
+    const auto c = importCharacter(file);
+    REQUIRE_FALSE(c.ok());
+    CHECK(c.message().find("cannot import '" + file + "': Assimp crashed (signal 11") == 0);
+    CHECK(c.message().find('\n') == std::string::npos);
+    const auto viaSpec = loadCharacter("rigs/assimp-segfault-embedded-image.gltf", LINEA_TEST_DATA_DIR);
+    REQUIRE_FALSE(viaSpec.ok());
+    CHECK(viaSpec.message().find("crashed") != std::string::npos);
+    // And the next import in this process works.
+    CHECK(importCharacter(kModels + "/BVH/01_01.bvh").ok());
+}
