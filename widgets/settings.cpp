@@ -1,6 +1,7 @@
 #include "settings.h"
 
 #include <QDir>
+#include <QFileInfo>
 #include <QSettings>
 #include <QStandardPaths>
 
@@ -89,10 +90,16 @@ void Settings::removeRecentFile(const QString &path)
 
 void Settings::clearRecentFiles() { mSettings->remove("files/recent"); }
 
+// A folder that does not exist (deleted since, or no ~/Documents on this system) would make the
+// file dialog open elsewhere with the folder's name typed in as the file name.
 QString Settings::lastFolder(const QString &kind) const
 {
-    const QString fallback = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
-    return mSettings->value("folders/" + kind, fallback).toString();
+    const QString remembered = mSettings->value("folders/" + kind).toString();
+    for (const QString &folder :
+         {remembered, QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation), QDir::homePath()})
+        if (!folder.isEmpty() && QFileInfo(folder).isDir())
+            return folder;
+    return QDir::rootPath();
 }
 
 void Settings::setLastFolder(const QString &kind, const QString &folder)

@@ -276,6 +276,20 @@ TEST_CASE("settings keep typed values and their defaults", "[files]")
     REQUIRE(again.recentFiles().count(dir.filePath("p3.linea")) == 1);
 }
 
+TEST_CASE("a file dialog starts in a folder that exists, even when the remembered one is gone", "[files]")
+{
+    QTemporaryDir dir;
+    Settings settings(dir.filePath("settings.ini"));
+    CHECK(QFileInfo(settings.lastFolder("character")).isDir()); // no ~/Documents on this machine
+    QDir(dir.path()).mkdir("rigs");
+    settings.setLastFolder("character", dir.filePath("rigs"));
+    CHECK(settings.lastFolder("character") == dir.filePath("rigs"));
+    QDir(dir.path()).rmdir("rigs");
+    const QString fallback = settings.lastFolder("character");
+    CHECK(fallback != dir.filePath("rigs"));
+    CHECK(QFileInfo(fallback).isDir());
+}
+
 TEST_CASE("the example project opens with keyframes posed by their strokes", "[files]")
 {
     QTemporaryDir dir;
