@@ -53,6 +53,21 @@ TEST_CASE("character bounds cover the skinned mesh and follow the root")
     REQUIRE(sceneUnit(&figure) == 1.0);
 }
 
+TEST_CASE("the scene unit follows a rig's largest side, so a rig lying on the floor keeps its grid")
+{
+    Character lying;
+    int parent = lying.skeleton.addJoint("root", -1, Vec3(0, 0.02, 0));
+    for (int j = 1; j < 8; ++j)
+        parent = lying.skeleton.addJoint("bone" + std::to_string(j), parent, Vec3(25, 0, 0)); // 1.75 m in cm
+    lying.height = 0.04;
+    CHECK(sceneUnit(&lying) == 100.0);
+    lying.height = 0;
+    CHECK(sceneUnit(&lying) == 100.0);
+    CHECK(sceneUnit(nullptr) == 1.0);
+    const Character empty;
+    CHECK(sceneUnit(&empty) == 1.0);
+}
+
 TEST_CASE("a stroke polyline becomes two triangles a segment, as wide as asked")
 {
     const auto xy = polylineTriangles({Vec2(0, 0), Vec2(10, 0), Vec2(10, 0), Vec2(10, 10)}, 4.0);
