@@ -113,30 +113,22 @@
     </message>
 </context>
 <context>
-    <name>FileController</name>
+    <name>ImportProgress</name>
     <message>
-        <source>an untitled project</source>
-        <translation>un projet sans titre</translation>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
     </message>
     <message>
-        <source>Recover Unsaved Work</source>
-        <translation>Récupérer le travail non enregistré</translation>
+        <source>Import Character</source>
+        <translation>Importer un personnage</translation>
     </message>
     <message>
-        <source>Linea did not close normally. Changes to %1 were autosaved on %2.</source>
-        <translation>Linea ne s’est pas fermé normalement. Les modifications de %1 ont été enregistrées automatiquement le %2.</translation>
+        <source>Cancelling…</source>
+        <translation>Annulation…</translation>
     </message>
     <message>
-        <source>Recover them? If you discard them they are lost.</source>
-        <translation>Les récupérer ? Si vous les abandonnez, elles seront perdues.</translation>
-    </message>
-    <message>
-        <source>&amp;Recover</source>
-        <translation>&amp;Récupérer</translation>
-    </message>
-    <message>
-        <source>&amp;Discard</source>
-        <translation>&amp;Abandonner</translation>
+        <source>Importing %1…</source>
+        <translation>Importation de %1…</translation>
     </message>
 </context>
 <context>
@@ -194,68 +186,6 @@
             <numerusform>Régler la durée à %n image</numerusform>
             <numerusform>Régler la durée à %n images</numerusform>
         </translation>
-    </message>
-</context>
-<context>
-    <name>TimelinePanel</name>
-    <message>
-        <source> frames</source>
-        <translation> images</translation>
-    </message>
-    <message>
-        <source> fps</source>
-        <translation> i/s</translation>
-    </message>
-    <message>
-        <source>Length:</source>
-        <translation>Durée :</translation>
-    </message>
-    <message>
-        <source>Rate:</source>
-        <translation>Cadence :</translation>
-    </message>
-    <message>
-        <source>Frame %1 of %2</source>
-        <translation>Image %1 sur %2</translation>
-    </message>
-</context>
-<context>
-    <name>TimelineView</name>
-    <message>
-        <source>Click or drag in the ruler to scrub; drag keys to retime them. Segments: solid blue smooth, green linear, dashed orange step.</source>
-        <translation>Cliquez ou glissez dans la règle pour parcourir ; glissez les clés pour les recaler. Segments : bleu plein lisse, vert linéaire, orange pointillé palier.</translation>
-    </message>
-    <message>
-        <source>There is no keyframe here to delete.</source>
-        <translation>Il n’y a pas de clé à supprimer ici.</translation>
-    </message>
-    <message>
-        <source>There is no keyframe here to duplicate.</source>
-        <translation>Il n’y a pas de clé à dupliquer ici.</translation>
-    </message>
-    <message>
-        <source>Select a single keyframe to duplicate.</source>
-        <translation>Sélectionnez une seule clé à dupliquer.</translation>
-    </message>
-    <message>
-        <source>Select the keyframes whose segments should change.</source>
-        <translation>Sélectionnez les clés dont les segments doivent changer.</translation>
-    </message>
-    <message>
-        <source>&amp;Insert Keyframe at Frame %1</source>
-        <translation>&amp;Insérer une clé à l’image %1</translation>
-    </message>
-    <message>
-        <source>&amp;Delete Keyframes</source>
-        <translation>&amp;Supprimer les clés</translation>
-    </message>
-    <message>
-        <source>D&amp;uplicate Keyframe</source>
-        <translation>D&amp;upliquer la clé</translation>
-    </message>
-    <message>
-        <source>Inte&amp;rpolation</source>
-        <translation>Inte&amp;rpolation</translation>
     </message>
 </context>
 <context>
@@ -512,6 +442,30 @@
         <source>Open Project</source>
         <translation>Ouvrir un projet</translation>
     </message>
+    <message>
+        <source>an untitled project</source>
+        <translation>un projet sans titre</translation>
+    </message>
+    <message>
+        <source>Recover Unsaved Work</source>
+        <translation>Récupérer le travail non enregistré</translation>
+    </message>
+    <message>
+        <source>Linea did not close normally. Changes to %1 were autosaved on %2.</source>
+        <translation>Linea ne s’est pas fermé normalement. Les modifications de %1 ont été enregistrées automatiquement le %2.</translation>
+    </message>
+    <message>
+        <source>Recover them? If you discard them they are lost.</source>
+        <translation>Les récupérer ? Si vous les abandonnez, elles seront perdues.</translation>
+    </message>
+    <message>
+        <source>&amp;Recover</source>
+        <translation>&amp;Récupérer</translation>
+    </message>
+    <message>
+        <source>&amp;Discard</source>
+        <translation>&amp;Abandonner</translation>
+    </message>
 </context>
 <context>
     <name>linea::ImportCharacterDialog</name>
@@ -693,6 +647,68 @@
     <message>
         <source>&amp;Show onion skins</source>
         <translation>A&amp;fficher les pelures d’oignon</translation>
+    </message>
+</context>
+<context>
+    <name>linea::TimelinePanel</name>
+    <message>
+        <source> frames</source>
+        <translation> images</translation>
+    </message>
+    <message>
+        <source> fps</source>
+        <translation> i/s</translation>
+    </message>
+    <message>
+        <source>Length:</source>
+        <translation>Durée :</translation>
+    </message>
+    <message>
+        <source>Rate:</source>
+        <translation>Cadence :</translation>
+    </message>
+    <message>
+        <source>Frame %1 of %2</source>
+        <translation>Image %1 sur %2</translation>
+    </message>
+</context>
+<context>
+    <name>linea::TimelineView</name>
+    <message>
+        <source>There is no keyframe here to delete.</source>
+        <translation>Il n’y a pas de clé à supprimer ici.</translation>
+    </message>
+    <message>
+        <source>There is no keyframe here to duplicate.</source>
+        <translation>Il n’y a pas de clé à dupliquer ici.</translation>
+    </message>
+    <message>
+        <source>Select a single keyframe to duplicate.</source>
+        <translation>Sélectionnez une seule clé à dupliquer.</translation>
+    </message>
+    <message>
+        <source>Select the keyframes whose segments should change.</source>
+        <translation>Sélectionnez les clés dont les segments doivent changer.</translation>
+    </message>
+    <message>
+        <source>&amp;Insert Keyframe at Frame %1</source>
+        <translation>&amp;Insérer une clé à l’image %1</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Keyframes</source>
+        <translation>&amp;Supprimer les clés</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate Keyframe</source>
+        <translation>D&amp;upliquer la clé</translation>
+    </message>
+    <message>
+        <source>Inte&amp;rpolation</source>
+        <translation>Inte&amp;rpolation</translation>
+    </message>
+    <message>
+        <source>Click or drag in the ruler to scrub; drag keys to retime them. Segments: solid blue smooth, green linear, dashed orange step.</source>
+        <translation>Cliquez ou glissez dans la règle pour parcourir ; glissez les clés pour les recaler. Segments : bleu plein lisse, vert linéaire, orange pointillé palier.</translation>
     </message>
 </context>
 <context>

@@ -5,6 +5,7 @@
 #include "actions.h"
 #include "commands/changecharactercommand.h"
 #include "dialogs/importcharacterdialog.h"
+#include "dialogs/importprogress.h"
 #include "document.h"
 #include "panels/bodylinepanel.h"
 #include "settings.h"
@@ -55,7 +56,10 @@ void MainWindow::chooseCharacterFile()
 
 void MainWindow::importCharacterFile(const QString &path)
 {
-    ImportCharacterDialog dialog(path, this); // a file that does not load is explained there
+    std::optional<Expected<Character>> imported = importCharacterWithProgress(this, path);
+    if (!imported)
+        return; // cancelled: the user asked for nothing
+    ImportCharacterDialog dialog(path, std::move(*imported), this); // a file that does not load is explained there
     if (dialog.exec() != QDialog::Accepted)
         return;
     QString error;

@@ -92,12 +92,14 @@ Expected<Character> importUnfinished(const std::filesystem::path &path)
 // Assimp 5.2.5 reads out of bounds and dereferences null on some damaged files (docs/robustness.md);
 // in the app that would take the user's unsaved work with it. So the import runs in a child
 // process and only its result crosses back: a crash there is an error here.
-Expected<Character> importCharacter(const std::filesystem::path &path)
+Expected<Character> importCharacter(const std::filesystem::path &path, const ImportOptions &options)
 {
     if (Status readable = checkReadable(path); !readable)
         return readable.error();
-    Expected<std::string> bytes =
-        runInChildProcess([&path] { return encodeImportResult(importUnfinished(path)); });
+    Expected<std::string> bytes = runInChildProcess([&path] { return encodeImportResult(importUnfinished(path)); },
+                                                    {.timeoutSeconds = options.timeoutSeconds, .cancel = options.cancel});
+    if (!bytes && options.cancel && options.cancel->load())
+        return makeError("cannot import '" + path.string() + "': cancelled");
     if (!bytes)
         return makeError("cannot import '" + path.string() + "': Assimp " + bytes.message() +
                          " reading it; the file is damaged or uses something Assimp " +

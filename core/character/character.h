@@ -4,6 +4,7 @@
 #include "skeleton/bodylines.h"
 #include "skeleton/mesh.h"
 
+#include <atomic>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -29,8 +30,15 @@ constexpr const char *kMannequinSpec = "builtin:mannequin";
 /** The built-in wooden mannequin (docs/mannequin.md): 1.75 m, Y up, facing +Z, left on +X. */
 Character makeMannequin();
 
-/** Imports a rig file through Assimp (BVH, FBX, glTF/GLB, Collada, .x). */
-Expected<Character> importCharacter(const std::filesystem::path &path);
+struct ImportOptions {
+    /// Assimp runs in a child process (docs/robustness.md); past this it is stopped.
+    double timeoutSeconds = 120.0;
+    /// Polled while Assimp runs; set, the import stops and returns "cannot import 'FILE': cancelled".
+    const std::atomic<bool> *cancel = nullptr;
+};
+
+/** Imports a rig file through Assimp (BVH, FBX, glTF/GLB, Collada, .x), in a child process. */
+Expected<Character> importCharacter(const std::filesystem::path &path, const ImportOptions &options = {});
 /** Imports a rig from memory; `hint` is the file extension ("fbx", "bvh", ...). */
 Expected<Character> importCharacterFromMemory(const void *data, size_t size, const std::string &hint);
 

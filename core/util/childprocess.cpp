@@ -46,26 +46,31 @@ void writeAll(int fd, const std::string &bytes)
     ::_exit(0);
 }
 
-/** Reads until end of file or the deadline; false when the deadline passed first. */
-bool readUntilClosed(int fd, std::chrono::steady_clock::time_point deadline, std::string &out)
+enum class Reading { Closed, TimedOut, Cancelled };
+
+/** Reads until end of file, the deadline or the cancel flag, whichever comes first. */
+Reading readUntilClosed(int fd, std::chrono::steady_clock::time_point deadline,
+                        const std::atomic<bool> *cancel, std::string &out)
 {
     char buffer[1 << 16];
     for (;;) {
+        if (cancel && cancel->load())
+            return Reading::Cancelled;
         const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
             deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0)
-            return false;
+            return Reading::TimedOut;
         pollfd p{fd, POLLIN, 0};
-        const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+        const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 50)));
         if (ready < 0 && errno != EINTR)
-            return true; // cannot wait on the pipe: let waitpid tell what happened
+            return Reading::Closed; // cannot wait on the pipe: let waitpid tell what happened
         if (ready <= 0)
             continue;
         const ssize_t n = ::read(fd, buffer, sizeof buffer);
         if (n < 0 && errno == EINTR)
             continue;
         if (n <= 0)
-            return true;
+            return Reading::Closed;
         out.append(buffer, static_cast<size_t>(n));
     }
 }
@@ -113,12 +118,14 @@ Expected<std::string> runInChildProcess(const std::function<std::string()> &job,
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::milliseconds(static_cast<long long>(options.timeoutSeconds * 1000));
     std::string bytes;
-    const bool finished = readUntilClosed(fds[0], deadline, bytes);
+    const Reading reading = readUntilClosed(fds[0], deadline, options.cancel, bytes);
     ::close(fds[0]);
-    if (!finished)
+    if (reading != Reading::Closed)
         ::kill(pid, SIGKILL);
     const int status = waitFor(pid);
-    if (!finished) {
+    if (reading == Reading::Cancelled)
+        return makeError("was cancelled");
+    if (reading == Reading::TimedOut) {
         char seconds[32];
         std::snprintf(seconds, sizeof seconds, "%g", options.timeoutSeconds);
         return makeError(std::string("took longer than ") + seconds + " s and was stopped");

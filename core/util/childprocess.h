@@ -3,6 +3,7 @@
 
 #include "util/expected.h"
 
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -11,6 +12,8 @@ namespace linea {
 struct ChildJobOptions {
     /// Wall-clock limit; past it the child is killed and the call returns an error.
     double timeoutSeconds = 120.0;
+    /// Polled about every 50 ms while the child runs; set, the child is killed ("was cancelled").
+    const std::atomic<bool> *cancel = nullptr;
 };
 
 /**

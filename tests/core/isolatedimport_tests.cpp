@@ -148,3 +148,30 @@ TEST_CASE("a rig file that crashes Assimp is refused with an error, and this pro
     // And the next import in this process works.
     CHECK(importCharacter(kModels + "/BVH/01_01.bvh").ok());
 }
+
+TEST_CASE("a cancelled import stops at once and says so", "[import]")
+{
+    std::atomic<bool> cancel{false};
+    std::thread canceller([&cancel] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        cancel = true;
+    });
+    const auto start = std::chrono::steady_clock::now();
+    const auto stopped = runInChildProcess(
+        [] {
+            std::this_thread::sleep_for(std::chrono::seconds(30));
+            return std::string();
+        },
+        {.cancel = &cancel});
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    canceller.join();
+    REQUIRE_FALSE(stopped.ok());
+    CHECK(stopped.message() == "was cancelled");
+    CHECK(seconds < 2);
+
+    // Already cancelled: importCharacter names the file and says cancelled, not crashed.
+    const std::string file = kModels + "/BVH/01_01.bvh";
+    const auto c = importCharacter(file, {.cancel = &cancel});
+    REQUIRE_FALSE(c.ok());
+    CHECK(c.message() == "cannot import '" + file + "': cancelled");
+}

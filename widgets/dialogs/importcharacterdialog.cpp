@@ -13,6 +13,11 @@
 namespace linea {
 
 ImportCharacterDialog::ImportCharacterDialog(const QString &path, QWidget *parent)
+    : ImportCharacterDialog(path, importCharacter(QFileInfo(path).absoluteFilePath().toStdString()), parent)
+{
+}
+
+ImportCharacterDialog::ImportCharacterDialog(const QString &path, Expected<Character> imported, QWidget *parent)
     : QDialog(parent), mPath(QFileInfo(path).absoluteFilePath()), mSummary(new QLabel(this)),
       mError(new QLabel(this)), mButtons(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this))
 {
@@ -31,7 +36,6 @@ ImportCharacterDialog::ImportCharacterDialog(const QString &path, QWidget *paren
     connect(mButtons, &QDialogButtonBox::accepted, this, &ImportCharacterDialog::accept);
     connect(mButtons, &QDialogButtonBox::rejected, this, &ImportCharacterDialog::reject);
 
-    Expected<Character> imported = importCharacter(mPath.toStdString());
     if (!imported) {
         form->hide();
         showError(tr("This file cannot be used as a character:\n%1").arg(QString::fromStdString(imported.message())));

@@ -29,7 +29,10 @@ class ImportCharacterDialog : public QDialog
 public:
     using HumanoidOverride = std::map<std::string, std::string>;
 
+    /** Imports `path` here, on the GUI thread (tests; the app imports with progress first). */
     explicit ImportCharacterDialog(const QString &path, QWidget *parent = nullptr);
+    /** Shows what an import of `path` gave: the rig to check, or why it failed. */
+    ImportCharacterDialog(const QString &path, Expected<Character> imported, QWidget *parent = nullptr);
 
     /** The problem shown to the user (a file that does not load, a bad choice), or empty. */
     QString errorText() const;

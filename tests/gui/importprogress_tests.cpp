@@ -1,0 +1,83 @@
+// Importing off the GUI thread: a quick import shows no dialog, a slow one shows a busy dialog
+// whose Cancel stops it; the GUI keeps processing events meanwhile.
+#include "dialogs/importprogress.h"
+
+#include <catch2/catch.hpp>
+
+#include <QApplication>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QTimer>
+#include <QWidget>
+
+#include <chrono>
+#include <thread>
+
+using namespace linea;
+
+namespace {
+
+const std::string kModels = LINEA_ASSIMP_MODELS;
+
+QProgressDialog *progressOf(QWidget &window)
+{
+    return window.findChild<QProgressDialog *>();
+}
+
+} // namespace
+
+TEST_CASE("a quick import returns its rig and shows no progress dialog", "[importprogress]")
+{
+    QWidget window;
+    window.show();
+    bool dialogSeen = false;
+    QTimer probe;
+    QObject::connect(&probe, &QTimer::timeout, [&] {
+        if (QProgressDialog *p = progressOf(window); p && p->isVisible())
+            dialogSeen = true;
+    });
+    probe.start(5);
+    const auto imported =
+        importCharacterWithProgress(&window, QString::fromStdString(kModels + "/BVH/Boxing_Toes.bvh"));
+    REQUIRE(imported.has_value());
+    REQUIRE(imported->ok());
+    CHECK((*imported)->humanoid.has_value());
+    CHECK_FALSE(dialogSeen);
+}
+
+TEST_CASE("a slow import shows a busy dialog whose Cancel stops it, and the GUI stays live", "[importprogress]")
+{
+    QWidget window;
+    window.show();
+    int ticks = 0; // events processed on the GUI thread while the job runs
+    QTimer ticker;
+    QObject::connect(&ticker, &QTimer::timeout, [&] { ++ticks; });
+    ticker.start(10);
+    bool wasVisible = false;
+    QTimer::singleShot(600, [&] {
+        QProgressDialog *p = progressOf(window);
+        if (!p)
+            return; // no dialog: the checks below fail (nothing may throw through Qt's event loop)
+        wasVisible = p->isVisible();
+        CHECK(p->labelText() == QStringLiteral("Rigging…"));
+        p->findChild<QPushButton *>()->click();
+    });
+    const auto start = std::chrono::steady_clock::now();
+    bool sawCancel = false;
+    const auto result = runImportWithProgress(
+        &window, QStringLiteral("Rigging…"),
+        [&sawCancel](const std::atomic<bool> &cancel) -> Expected<Character> {
+            const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+            while (!cancel && std::chrono::steady_clock::now() < giveUp)
+                std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            sawCancel = cancel;
+            return makeError("stopped");
+        },
+        200);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    CHECK_FALSE(result.has_value());
+    CHECK(sawCancel);
+    CHECK(wasVisible);
+    CHECK(seconds < 3);
+    CHECK(ticks > 20);
+}
