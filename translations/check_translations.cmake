@@ -10,7 +10,11 @@ set(copy ${WORK_DIR}/linea_fr.ts)
 file(COPY_FILE ${SOURCE_DIR}/translations/linea_fr.ts ${copy})
 string(REPLACE ";" "\n" list "${sources}")
 file(WRITE ${WORK_DIR}/sources.lst "${list}\n")
-execute_process(COMMAND ${LUPDATE} -no-obsolete -locations none @${WORK_DIR}/sources.lst -ts ${copy}
+# The include paths of the update_translations target (app/CMakeLists.txt): without them lupdate
+# cannot see that a class is in namespace linea, and files its strings under "TimelinePanel"
+# where tr() at run time looks them up under "linea::TimelinePanel" (French timeline was English).
+execute_process(COMMAND ${LUPDATE} -no-obsolete -locations none -I ${SOURCE_DIR}/widgets -I ${SOURCE_DIR}/app/gui
+          @${WORK_DIR}/sources.lst -ts ${copy}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "lupdate failed (${rc}):\n${out}${err}")

@@ -2,13 +2,19 @@
 #include <catch2/catch.hpp>
 
 #include "document.h"
+#include "dialogs/importcharacterdialog.h"
 #include "files/autosave.h"
+#include "files/filecontroller.h"
 #include "language.h"
 #include "mainwindow.h"
+#include "timeline/timelinepanel.h"
+#include "timeline/timelineview.h"
 
 #include <QAction>
 #include <QCoreApplication>
+#include <QLabel>
 #include <QMenuBar>
+#include <QSpinBox>
 #include <QStandardPaths>
 
 using namespace linea;
@@ -52,6 +58,23 @@ TEST_CASE("the French UI translates the menus", "[i18n]")
         REQUIRE(file.contains(QString::fromUtf8("Nouveau")));
         REQUIRE(file.contains(QString::fromUtf8("Enregistrer")));
         REQUIRE(window.windowTitle().startsWith(QString::fromUtf8("Sans titre[*]")));
+        // Classes in namespace linea look their strings up under "linea::Class": the timeline and
+        // the recovery prompt were English while their entries sat under "TimelinePanel" and
+        // "FileController" (lupdate run without the include paths that show the namespace).
+        QStringList timeline;
+        for (const QLabel *label : window.timeline()->findChildren<QLabel *>())
+            timeline << label->text();
+        for (const QSpinBox *box : window.timeline()->findChildren<QSpinBox *>())
+            timeline << box->suffix();
+        CAPTURE(timeline);
+        CHECK(timeline.contains(QString::fromUtf8("Durée :")));
+        CHECK(timeline.contains(QString::fromUtf8("Cadence :")));
+        CHECK(timeline.contains(QString::fromUtf8(" images")));
+        CHECK(timeline.filter(QStringLiteral("Image 0 sur")).size() == 1);
+        CHECK(FileController::tr("Recover Unsaved Work") == QString::fromUtf8("Récupérer le travail non enregistré"));
+        CHECK(TimelineView::tr("There is no keyframe here to delete.") ==
+              QString::fromUtf8("Il n’y a pas de clé à supprimer ici."));
+        CHECK(ImportCharacterDialog::tr("Import Character") == QString::fromUtf8("Importer un personnage"));
         window.autosave()->finish();
     }
     translations.remove();
