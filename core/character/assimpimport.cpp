@@ -87,6 +87,28 @@ Expected<Character> importUnfinished(const std::filesystem::path &path)
     }
 }
 
+/** What the user reads when the import's child process did not finish. */
+Error importFailure(const std::filesystem::path &path, const ChildJobResult &child)
+{
+    const std::string file = "cannot import '" + path.string() + "': ";
+    const std::string assimp =
+        "Assimp " + std::to_string(aiGetVersionMajor()) + "." + std::to_string(aiGetVersionMinor());
+    switch (child.outcome) {
+    case ChildOutcome::NotStarted:
+        return makeError(file + "cannot start the import process (" + child.detail + ")");
+    case ChildOutcome::TimedOut:
+        return makeError(file + "Assimp was still reading it after " + child.detail +
+                         " and was stopped; the file is damaged or too large for " + assimp);
+    case ChildOutcome::Cancelled:
+        return makeError(file + "cancelled");
+    case ChildOutcome::Crashed:
+    case ChildOutcome::Finished:
+        break;
+    }
+    return makeError(file + "Assimp crashed reading it (" + child.detail + "); the file is damaged or uses " +
+                     "something " + assimp + " cannot read. Nothing else was changed");
+}
+
 } // namespace
 
 // Assimp 5.2.5 reads out of bounds and dereferences null on some damaged files (docs/robustness.md);
@@ -96,16 +118,12 @@ Expected<Character> importCharacter(const std::filesystem::path &path, const Imp
 {
     if (Status readable = checkReadable(path); !readable)
         return readable.error();
-    Expected<std::string> bytes = runInChildProcess([&path] { return encodeImportResult(importUnfinished(path)); },
-                                                    {.timeoutSeconds = options.timeoutSeconds, .cancel = options.cancel});
-    if (!bytes && options.cancel && options.cancel->load())
-        return makeError("cannot import '" + path.string() + "': cancelled");
-    if (!bytes)
-        return makeError("cannot import '" + path.string() + "': Assimp " + bytes.message() +
-                         " reading it; the file is damaged or uses something Assimp " +
-                         std::to_string(aiGetVersionMajor()) + "." + std::to_string(aiGetVersionMinor()) +
-                         " cannot read. Nothing else was changed");
-    Expected<Character> character = decodeImportResult(*bytes);
+    const ChildJobResult child =
+        runInChildProcess([&path] { return encodeImportResult(importUnfinished(path)); },
+                          {.timeoutSeconds = options.timeoutSeconds, .cancel = options.cancel});
+    if (child.outcome != ChildOutcome::Finished)
+        return importFailure(path, child);
+    Expected<Character> character = decodeImportResult(child.bytes);
     if (!character)
         return makeError("cannot import '" + path.string() + "': " + character.message());
     if (Status finished = finishCharacter(*character); !finished)

@@ -88,27 +88,27 @@ std::string describeDeath(int status)
     if (WIFSIGNALED(status)) {
         const int sig = WTERMSIG(status);
         const char *name = sigdescr_np(sig);
-        return "crashed (signal " + std::to_string(sig) + (name ? std::string(", ") + name : "") + ")";
+        return "signal " + std::to_string(sig) + (name ? std::string(", ") + name : "");
     }
     if (WIFEXITED(status) && WEXITSTATUS(status) == 3)
-        return "failed with an unexpected exception";
-    return "stopped with exit code " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-           " (a memory error caught by a sanitizer, or out of memory)";
+        return "an unexpected exception";
+    return "exit code " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+           ": a memory error caught by a sanitizer, or out of memory";
 }
 
 } // namespace
 
-Expected<std::string> runInChildProcess(const std::function<std::string()> &job, const ChildJobOptions &options)
+ChildJobResult runInChildProcess(const std::function<std::string()> &job, const ChildJobOptions &options)
 {
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0)
-        return makeError(std::string("cannot start the import process: ") + std::strerror(errno));
+        return {ChildOutcome::NotStarted, {}, std::strerror(errno)};
     const pid_t pid = ::fork();
     if (pid < 0) {
         const int error = errno;
         ::close(fds[0]);
         ::close(fds[1]);
-        return makeError(std::string("cannot start the import process: ") + std::strerror(error));
+        return {ChildOutcome::NotStarted, {}, std::strerror(error)};
     }
     if (pid == 0) {
         ::close(fds[0]);
@@ -124,15 +124,15 @@ Expected<std::string> runInChildProcess(const std::function<std::string()> &job,
         ::kill(pid, SIGKILL);
     const int status = waitFor(pid);
     if (reading == Reading::Cancelled)
-        return makeError("was cancelled");
+        return {ChildOutcome::Cancelled, {}, "cancelled"};
     if (reading == Reading::TimedOut) {
         char seconds[32];
-        std::snprintf(seconds, sizeof seconds, "%g", options.timeoutSeconds);
-        return makeError(std::string("took longer than ") + seconds + " s and was stopped");
+        std::snprintf(seconds, sizeof seconds, "%g s", options.timeoutSeconds);
+        return {ChildOutcome::TimedOut, {}, seconds};
     }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        return makeError(describeDeath(status));
-    return bytes;
+        return {ChildOutcome::Crashed, {}, describeDeath(status)};
+    return {ChildOutcome::Finished, std::move(bytes), {}};
 }
 
 } // namespace linea

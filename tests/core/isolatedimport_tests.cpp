@@ -109,16 +109,16 @@ TEST_CASE("an answer cut short or altered is an error, never a crash or a huge a
 TEST_CASE("a child that crashes, hangs or throws is an error here, and this process carries on", "[import]")
 {
     const auto fine = runInChildProcess([] { return std::string(10'000'000, 'a'); }); // > any pipe buffer
-    REQUIRE(fine.ok());
-    CHECK(fine->size() == 10'000'000);
+    REQUIRE(fine.outcome == ChildOutcome::Finished);
+    CHECK(fine.bytes.size() == 10'000'000);
 
     const auto crashed = runInChildProcess([]() -> std::string { std::abort(); });
-    REQUIRE_FALSE(crashed.ok());
-    CHECK(crashed.message().find("crashed (signal 6") == 0);
+    CHECK(crashed.outcome == ChildOutcome::Crashed);
+    CHECK(crashed.detail.find("signal 6") == 0);
 
     const auto threw = runInChildProcess([]() -> std::string { throw std::runtime_error("no"); });
-    REQUIRE_FALSE(threw.ok());
-    CHECK(threw.message().find("unexpected exception") != std::string::npos);
+    CHECK(threw.outcome == ChildOutcome::Crashed);
+    CHECK(threw.detail == "an unexpected exception");
 
     const auto start = std::chrono::steady_clock::now();
     const auto hung = runInChildProcess(
@@ -128,8 +128,8 @@ TEST_CASE("a child that crashes, hangs or throws is an error here, and this proc
         },
         {.timeoutSeconds = 0.5});
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    REQUIRE_FALSE(hung.ok());
-    CHECK(hung.message().find("took longer than 0.5 s") == 0);
+    CHECK(hung.outcome == ChildOutcome::TimedOut);
+    CHECK(hung.detail == "0.5 s");
     CHECK(seconds < 5);
 }
 
@@ -140,7 +140,7 @@ TEST_CASE("a rig file that crashes Assimp is refused with an error, and this pro
     const std::string file = std::string(LINEA_TEST_DATA_DIR) + "/rigs/assimp-segfault-embedded-image.gltf";
     const auto c = importCharacter(file);
     REQUIRE_FALSE(c.ok());
-    CHECK(c.message().find("cannot import '" + file + "': Assimp crashed (signal 11") == 0);
+    CHECK(c.message().find("cannot import '" + file + "': Assimp crashed reading it (signal 11, Segmentation fault)") == 0);
     CHECK(c.message().find('\n') == std::string::npos);
     const auto viaSpec = loadCharacter("rigs/assimp-segfault-embedded-image.gltf", LINEA_TEST_DATA_DIR);
     REQUIRE_FALSE(viaSpec.ok());
@@ -165,8 +165,7 @@ TEST_CASE("a cancelled import stops at once and says so", "[import]")
         {.cancel = &cancel});
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     canceller.join();
-    REQUIRE_FALSE(stopped.ok());
-    CHECK(stopped.message() == "was cancelled");
+    CHECK(stopped.outcome == ChildOutcome::Cancelled);
     CHECK(seconds < 2);
 
     // Already cancelled: importCharacter names the file and says cancelled, not crashed.
