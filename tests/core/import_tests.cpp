@@ -1,5 +1,7 @@
 #include "character/character.h"
 
+#include "testfiles.h"
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -12,18 +14,10 @@ namespace {
 
 const std::string kModels = LINEA_ASSIMP_MODELS;
 
-std::string slurp(const std::string &path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 /** World rest positions by joint name, straight from a BVH file's OFFSET lines (our own reader). */
 std::map<std::string, Vec3> bvhOffsetSums(const std::string &path)
 {
-    std::istringstream in(slurp(path));
+    std::istringstream in(test::slurp(path));
     std::map<std::string, Vec3> result;
     std::vector<std::pair<std::string, Vec3>> stack; // open blocks: name, world position
     std::string word, pending;
@@ -200,7 +194,7 @@ TEST_CASE("simple_skin.gltf imports a skinned mesh with normalised weights")
 
 TEST_CASE("importing from memory gives the same rig as from the file")
 {
-    const std::string bytes = slurp(kModels + "/BVH/Boxing_Toes.bvh");
+    const std::string bytes = test::slurp(kModels + "/BVH/Boxing_Toes.bvh");
     const auto fromMemory = importCharacterFromMemory(bytes.data(), bytes.size(), "bvh");
     const auto fromFile = importCharacter(kModels + "/BVH/Boxing_Toes.bvh");
     REQUIRE(fromMemory.ok());
@@ -227,7 +221,7 @@ TEST_CASE("a missing file is an error naming the file")
 
 TEST_CASE("a truncated BVH is an error naming the file and the problem")
 {
-    const std::string full = slurp(kModels + "/BVH/01_01.bvh");
+    const std::string full = test::slurp(kModels + "/BVH/01_01.bvh");
     const std::string path = tempFile("linea_truncated_01_01.bvh", full.substr(0, 3000));
     const auto c = importCharacter(path);
     std::filesystem::remove(path);
@@ -239,7 +233,7 @@ TEST_CASE("a truncated BVH is an error naming the file and the problem")
 
 TEST_CASE("a corrupt FBX and an empty file are errors, not crashes")
 {
-    const std::string fbx = slurp(kModels + "/FBX/animation_with_skeleton.fbx");
+    const std::string fbx = test::slurp(kModels + "/FBX/animation_with_skeleton.fbx");
     const std::string corrupt = tempFile("linea_corrupt.fbx", fbx.substr(0, 5000));
     const std::string empty = tempFile("linea_empty.gltf", "");
     const auto a = importCharacter(corrupt);

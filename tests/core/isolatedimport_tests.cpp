@@ -4,6 +4,8 @@
 #include "character/characterwire.h"
 #include "util/childprocess.h"
 
+#include "testfiles.h"
+
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -18,14 +20,6 @@ using namespace linea;
 namespace {
 
 const std::string kModels = LINEA_ASSIMP_MODELS;
-
-std::string slurp(const std::string &path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 
 void requireSameRig(const Character &a, const Character &b)
 {
@@ -53,7 +47,7 @@ void requireSameRig(const Character &a, const Character &b)
 
 Expected<Character> fromMemory(const std::string &path, const std::string &hint)
 {
-    const std::string bytes = slurp(path);
+    const std::string bytes = test::slurp(path);
     return importCharacterFromMemory(bytes.data(), bytes.size(), hint);
 }
 

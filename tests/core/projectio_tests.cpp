@@ -3,6 +3,8 @@
 #include "io/atomicfile.h"
 #include "projectdiff.h"
 
+#include "testfiles.h"
+
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -23,14 +25,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path kData = LINEA_TEST_DATA_DIR;
-
-std::string readText(const fs::path &p)
-{
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 
 Quat turn(double angle, const Vec3 &axis)
 {
@@ -219,7 +213,7 @@ TEST_CASE("the example files load, and full.linea is in canonical form")
     const auto full = loadProject(fullPath);
     REQUIRE(full.ok());
     CHECK(full->character == "rigs/personnage_été.bvh");
-    CHECK(serializeProject(*full) == readText(fullPath));
+    CHECK(serializeProject(*full) == test::slurp(fullPath));
 }
 
 TEST_CASE("every bad example file is refused with a message naming the field")
@@ -384,7 +378,7 @@ TEST_CASE("saveProject writes a file that loads back, and refuses an invalid pro
     const Status st = saveProject(broken, path);
     REQUIRE_FALSE(st);
     CHECK(st.message().find("keyframes[1].strokes[0].camera.fov_deg") != std::string::npos);
-    CHECK(readText(path) == serializeProject(p));
+    CHECK(test::slurp(path) == serializeProject(p));
     fs::remove_all(dir);
 }
 
