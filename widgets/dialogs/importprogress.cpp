@@ -6,6 +6,7 @@
 #include <QProgressDialog>
 #include <QTimer>
 
+#include <exception>
 #include <optional>
 #include <thread>
 
@@ -17,7 +18,11 @@ std::optional<Expected<Character>> runImportWithProgress(QWidget *parent, const 
     std::atomic<bool> cancel{false}, done{false};
     std::optional<Expected<Character>> result;
     std::thread worker([&] {
-        result.emplace(job(cancel));
+        try {
+            result.emplace(job(cancel));
+        } catch (const std::exception &e) { // an exception escaping a std::thread ends the app
+            result.emplace(makeError(e.what()));
+        }
         done = true;
     });
 
