@@ -74,7 +74,7 @@ Status checkReadable(const std::filesystem::path &path)
     return {};
 }
 
-/** The child's half: the rig unfinished, as the parent derives the rest (doing it twice costs 35 ms on CMU 01_01). */
+/** The child's half: the rig unfinished; the parent derives the rest (twice cost 35 ms on CMU 01_01). */
 Expected<Character> importUnfinished(const std::filesystem::path &path)
 {
     try {

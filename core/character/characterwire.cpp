@@ -10,17 +10,14 @@ namespace {
 
 constexpr char kMagic[8] = {'L', 'N', 'C', 'H', 'A', 'R', '0', '1'};
 
-template <typename T>
-constexpr bool kRawBytes = std::is_trivially_copyable_v<T>;
-template <>
-constexpr bool kRawBytes<Vec3f> = true; // Eigen's fixed vectors are plain arrays of scalars
+template <typename T> constexpr bool kRawBytes = std::is_trivially_copyable_v<T>;
+template <> constexpr bool kRawBytes<Vec3f> = true; // Eigen's fixed vectors are plain arrays of scalars
 static_assert(sizeof(Vec3f) == 3 * sizeof(float));
 
 class Writer
 {
 public:
-    template <typename T>
-    void pod(const T &value)
+    template <typename T> void pod(const T &value)
     {
         static_assert(std::is_trivially_copyable_v<T>);
         mOut.append(reinterpret_cast<const char *>(&value), sizeof value);
@@ -30,8 +27,7 @@ public:
         pod<std::uint64_t>(s.size());
         mOut.append(s);
     }
-    template <typename T>
-    void array(const std::vector<T> &values)
+    template <typename T> void array(const std::vector<T> &values)
     {
         static_assert(kRawBytes<T>);
         pod<std::uint64_t>(values.size());
@@ -51,8 +47,7 @@ public:
     bool ok() const { return mOk; }
     bool atEnd() const { return mAt == mBytes.size(); }
 
-    template <typename T>
-    T pod()
+    template <typename T> T pod()
     {
         T value{};
         if (take(sizeof value))
@@ -64,14 +59,14 @@ public:
         const auto size = count(1);
         return take(size) ? std::string(mBytes.substr(mAt - size, size)) : std::string();
     }
-    template <typename T>
-    std::vector<T> array()
+    template <typename T> std::vector<T> array()
     {
         static_assert(kRawBytes<T>);
         const auto size = count(sizeof(T));
         std::vector<T> values(mOk ? size : 0);
         if (take(size * sizeof(T)) && size > 0)
-            std::memcpy(static_cast<void *>(values.data()), mBytes.data() + mAt - size * sizeof(T), size * sizeof(T));
+            std::memcpy(static_cast<void *>(values.data()), mBytes.data() + mAt - size * sizeof(T),
+                        size * sizeof(T));
         return values;
     }
     /** An element count that the remaining bytes can hold (so garbage never allocates much). */
@@ -127,7 +122,8 @@ Skeleton readSkeleton(Reader &r)
         const auto joint = r.pod<Joint>();
         s.parents.push_back(joint.parent);
         s.restTranslations.emplace_back(joint.translation[0], joint.translation[1], joint.translation[2]);
-        s.restRotations.emplace_back(joint.rotation[0], joint.rotation[1], joint.rotation[2], joint.rotation[3]);
+        s.restRotations.emplace_back(joint.rotation[0], joint.rotation[1], joint.rotation[2],
+                                     joint.rotation[3]);
     }
     return s;
 }

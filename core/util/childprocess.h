@@ -35,6 +35,7 @@ struct ChildJobResult {
  * its result to a pipe and leaves with _exit, so no atexit handler or stdio buffer of the parent
  * runs twice. POSIX only (fork, pipe, poll).
  */
-ChildJobResult runInChildProcess(const std::function<std::string()> &job, const ChildJobOptions &options = {});
+ChildJobResult runInChildProcess(const std::function<std::string()> &job,
+                                 const ChildJobOptions &options = {});
 
 } // namespace linea

@@ -55,9 +55,9 @@ Expected<Character> fromMemory(const std::string &path, const std::string &hint)
 
 TEST_CASE("an imported rig crosses the process boundary bit for bit", "[import]")
 {
-    for (const auto &[file, hint] : {std::pair{"/FBX/animation_with_skeleton.fbx", "fbx"},
-                                    std::pair{"/BVH/01_01.bvh", "bvh"},
-                                    std::pair{"/glTF2/simple_skin/simple_skin.gltf", "gltf"}}) {
+    for (const auto &[file, hint] :
+         {std::pair{"/FBX/animation_with_skeleton.fbx", "fbx"}, std::pair{"/BVH/01_01.bvh", "bvh"},
+          std::pair{"/glTF2/simple_skin/simple_skin.gltf", "gltf"}}) {
         INFO(file);
         const auto inProcess = fromMemory(kModels + file, hint);
         REQUIRE(inProcess.ok());
@@ -134,7 +134,8 @@ TEST_CASE("a rig file that crashes Assimp is refused with an error, and this pro
     const std::string file = std::string(LINEA_TEST_DATA_DIR) + "/rigs/assimp-segfault-embedded-image.gltf";
     const auto c = importCharacter(file);
     REQUIRE_FALSE(c.ok());
-    CHECK(c.message().find("cannot import '" + file + "': Assimp crashed reading it (signal 11, Segmentation fault)") == 0);
+    CHECK(c.message().find("cannot import '" + file +
+                           "': Assimp crashed reading it (signal 11, Segmentation fault)") == 0);
     CHECK(c.message().find('\n') == std::string::npos);
     const auto viaSpec = loadCharacter("rigs/assimp-segfault-embedded-image.gltf", LINEA_TEST_DATA_DIR);
     REQUIRE_FALSE(viaSpec.ok());

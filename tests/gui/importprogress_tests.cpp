@@ -45,7 +45,8 @@ TEST_CASE("a quick import returns its rig and shows no progress dialog", "[impor
     CHECK_FALSE(dialogSeen);
 }
 
-TEST_CASE("a slow import shows a busy dialog whose Cancel stops it, and the GUI stays live", "[importprogress]")
+TEST_CASE("a slow import shows a busy dialog whose Cancel stops it, and the GUI stays live",
+          "[importprogress]")
 {
     QWidget window;
     window.show();

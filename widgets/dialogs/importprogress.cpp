@@ -12,8 +12,8 @@
 
 namespace linea {
 
-std::optional<Expected<Character>> runImportWithProgress(QWidget *parent, const QString &label, const CancellableImport &job,
-                                          int showAfterMs)
+std::optional<Expected<Character>> runImportWithProgress(QWidget *parent, const QString &label,
+                                                         const CancellableImport &job, int showAfterMs)
 {
     std::atomic<bool> cancel{false}, done{false};
     std::optional<Expected<Character>> result;

@@ -22,8 +22,8 @@ using CancellableImport = std::function<Expected<Character>(const std::atomic<bo
  * flag, waits for the job to return (with importCharacter within 50 ms: the child process is
  * killed) and gives nullopt, whatever the job returned.
  */
-std::optional<Expected<Character>> runImportWithProgress(QWidget *parent, const QString &label, const CancellableImport &job,
-                                          int showAfterMs = 400);
+std::optional<Expected<Character>> runImportWithProgress(QWidget *parent, const QString &label,
+                                                         const CancellableImport &job, int showAfterMs = 400);
 
 /** importCharacter(absolute path) through runImportWithProgress; nullopt when cancelled. */
 std::optional<Expected<Character>> importCharacterWithProgress(QWidget *parent, const QString &path);
