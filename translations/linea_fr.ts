@@ -119,16 +119,16 @@
         <translation>Annuler</translation>
     </message>
     <message>
-        <source>Import Character</source>
-        <translation>Importer un personnage</translation>
-    </message>
-    <message>
         <source>Cancelling…</source>
         <translation>Annulation…</translation>
     </message>
     <message>
         <source>Importing %1…</source>
         <translation>Importation de %1…</translation>
+    </message>
+    <message>
+        <source>Linea</source>
+        <translation>Linea</translation>
     </message>
 </context>
 <context>
@@ -465,6 +465,10 @@
     <message>
         <source>&amp;Discard</source>
         <translation>&amp;Abandonner</translation>
+    </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>Ouverture de %1…</translation>
     </message>
 </context>
 <context>

@@ -63,7 +63,8 @@ Status finishCharacter(Character &character, const std::map<std::string, std::st
 }
 
 Expected<Character> loadCharacter(const std::string &spec, const std::filesystem::path &baseDir,
-                                  const std::map<std::string, std::string> &humanoidOverride)
+                                  const std::map<std::string, std::string> &humanoidOverride,
+                                  const ImportOptions &importOptions)
 {
     Character character;
     if (spec == kMannequinSpec) {
@@ -75,7 +76,7 @@ Expected<Character> loadCharacter(const std::string &spec, const std::filesystem
         return makeError("the character spec is empty; give builtin:mannequin or a rig file");
     } else {
         const std::filesystem::path path(spec);
-        Expected<Character> imported = importCharacter(path.is_absolute() ? path : baseDir / path);
+        Expected<Character> imported = importCharacter(path.is_absolute() ? path : baseDir / path, importOptions);
         if (!imported)
             return imported.error();
         character = std::move(imported.value());

@@ -47,7 +47,8 @@ Expected<Character> importCharacterFromMemory(const void *data, size_t size, con
  * absolute or relative to baseDir; then applies the humanoid override and builds body lines.
  */
 Expected<Character> loadCharacter(const std::string &spec, const std::filesystem::path &baseDir,
-                                  const std::map<std::string, std::string> &humanoidOverride = {});
+                                  const std::map<std::string, std::string> &humanoidOverride = {},
+                                  const ImportOptions &importOptions = {});
 
 /** Fills humanoid, bodyLines and height from the skeleton (and meshes, for height). */
 Status finishCharacter(Character &character, const std::map<std::string, std::string> &humanoidOverride = {});

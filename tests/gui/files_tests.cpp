@@ -12,12 +12,18 @@
 #include "settings.h"
 #include "solve/strokehistory.h"
 
+#include <QApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QUndoStack>
+
+#include <chrono>
 
 using namespace linea;
 
@@ -142,6 +148,57 @@ TEST_CASE("opening a broken file reports core's message and keeps the open proje
     REQUIRE(h.prompts == 0); // a file that cannot be read never asks to discard the open one
     REQUIRE(serializeProject(h.document.project()) == before);
     REQUIRE_FALSE(h.document.undoStack()->isClean());
+}
+
+TEST_CASE("opening a project whose rig is slow to import shows progress, and Cancel keeps the open project",
+          "[files]")
+{
+    // CMU 01_01 with its motion repeated 30 times (~62 MB): Assimp reads it for more than a second.
+    QTemporaryDir dir;
+    const QByteArray source = readAll(QStringLiteral(LINEA_ASSIMP_MODELS "/BVH/01_01.bvh"));
+    const qsizetype motion = source.indexOf("MOTION");
+    REQUIRE(motion > 0);
+    const QList<QByteArray> lines = source.mid(motion).split('\n');
+    QByteArray frames;
+    int count = 0;
+    for (int repeat = 0; repeat < 30; ++repeat)
+        for (qsizetype i = 3; i < lines.size(); ++i)
+            if (!lines[i].trimmed().isEmpty()) {
+                frames += lines[i] + '\n';
+                ++count;
+            }
+    QFile rig(dir.filePath("slow.bvh"));
+    REQUIRE(rig.open(QIODevice::WriteOnly));
+    rig.write(source.left(motion) + "MOTION\nFrames: " + QByteArray::number(count) + "\nFrame Time: 0.008333\n" +
+              frames);
+    rig.close();
+    QByteArray project = readAll(kTwoKeyframes);
+    project.replace("\"builtin:mannequin\"", "\"slow.bvh\"");
+    QFile file(dir.filePath("slow.linea"));
+    REQUIRE(file.open(QIODevice::WriteOnly));
+    file.write(project);
+    file.close();
+
+    Harness h(dir.filePath("settings.ini"));
+    REQUIRE(h.files.openFile(kTwoKeyframes));
+    const std::string before = serializeProject(h.document.project());
+    bool shown = false;
+    QTimer::singleShot(900, [&shown] {
+        for (QWidget *w : QApplication::topLevelWidgets())
+            if (auto *progress = qobject_cast<QProgressDialog *>(w); progress && progress->isVisible()) {
+                shown = progress->labelText().contains(QStringLiteral("slow.linea"));
+                if (auto *cancel = progress->findChild<QPushButton *>())
+                    cancel->click(); // what the user does (QProgressDialog::cancel() emits nothing)
+            }
+    });
+    const auto start = std::chrono::steady_clock::now();
+    CHECK_FALSE(h.files.openFile(dir.filePath("slow.linea")));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    CHECK(shown);
+    CHECK(seconds < 1.5);
+    CHECK(h.errors.isEmpty()); // cancelled: nothing to report
+    CHECK(serializeProject(h.document.project()) == before);
+    CHECK(h.document.filePath() == kTwoKeyframes);
 }
 
 TEST_CASE("New asks about unsaved changes and Cancel keeps them", "[files]")

@@ -65,7 +65,7 @@ TEST_CASE("a slow import shows a busy dialog whose Cancel stops it, and the GUI 
     });
     const auto start = std::chrono::steady_clock::now();
     bool sawCancel = false;
-    const auto result = runImportWithProgress(
+    const auto result = runWithProgress<Character>(
         &window, QStringLiteral("Rigging…"),
         [&sawCancel](const std::atomic<bool> &cancel) -> Expected<Character> {
             const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(20);

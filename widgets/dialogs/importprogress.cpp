@@ -6,28 +6,21 @@
 #include <QProgressDialog>
 #include <QTimer>
 
-#include <exception>
-#include <optional>
 #include <thread>
 
 namespace linea {
 
-std::optional<Expected<Character>> runImportWithProgress(QWidget *parent, const QString &label,
-                                                         const CancellableImport &job, int showAfterMs)
+bool runJobWithProgress(QWidget *parent, const QString &label,
+                        const std::function<void(const std::atomic<bool> &cancel)> &job, int showAfterMs)
 {
     std::atomic<bool> cancel{false}, done{false};
-    std::optional<Expected<Character>> result;
     std::thread worker([&] {
-        try {
-            result.emplace(job(cancel));
-        } catch (const std::exception &e) { // an exception escaping a std::thread ends the app
-            result.emplace(makeError(e.what()));
-        }
+        job(cancel);
         done = true;
     });
 
     QProgressDialog progress(label, QCoreApplication::translate("ImportProgress", "Cancel"), 0, 0, parent);
-    progress.setWindowTitle(QCoreApplication::translate("ImportProgress", "Import Character"));
+    progress.setWindowTitle(QCoreApplication::translate("ImportProgress", "Linea"));
     progress.setWindowModality(Qt::WindowModal);
     progress.setMinimumDuration(showAfterMs);
     // setMinimumDuration does not restart Qt's own show timer (4 s) before the first setValue.
@@ -51,9 +44,7 @@ std::optional<Expected<Character>> runImportWithProgress(QWidget *parent, const 
     if (!done)
         loop.exec();
     worker.join();
-    if (cancel)
-        return std::nullopt;
-    return std::move(*result);
+    return !cancel;
 }
 
 std::optional<Expected<Character>> importCharacterWithProgress(QWidget *parent, const QString &path)
@@ -61,7 +52,7 @@ std::optional<Expected<Character>> importCharacterWithProgress(QWidget *parent, 
     const QFileInfo info(path);
     const QString label = QCoreApplication::translate("ImportProgress", "Importing %1…").arg(info.fileName());
     const std::filesystem::path file = info.absoluteFilePath().toStdString();
-    return runImportWithProgress(parent, label, [file](const std::atomic<bool> &cancel) {
+    return runWithProgress<Character>(parent, label, [file](const std::atomic<bool> &cancel) {
         return importCharacter(file, {.cancel = &cancel});
     });
 }

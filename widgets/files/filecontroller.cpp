@@ -1,5 +1,6 @@
 #include "filecontroller.h"
 
+#include "dialogs/importprogress.h"
 #include "document.h"
 #include "settings.h"
 
@@ -60,7 +61,15 @@ bool FileController::open()
 
 bool FileController::openFile(const QString &path)
 {
-    auto loaded = readProjectFile(path); // read first: a bad file never costs the current document
+    // Read first: a bad file never costs the current document. A rig that takes time to import
+    // shows progress and can be cancelled (then nothing happens).
+    const QString label = tr("Opening %1…").arg(QFileInfo(path).fileName());
+    auto read = runWithProgress<LoadedProject>(mWindow, label, [&path](const std::atomic<bool> &cancel) {
+        return readProjectFile(path, {}, &cancel);
+    });
+    if (!read)
+        return false;
+    Expected<LoadedProject> &loaded = *read;
     if (!loaded) {
         reportError(QString::fromStdString(loaded.message()));
         return false;

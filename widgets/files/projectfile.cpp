@@ -26,13 +26,14 @@ QString projectFolder(const QString &filePath)
     return filePath.isEmpty() ? QString() : QFileInfo(filePath).absolutePath();
 }
 
-Expected<LoadedProject> readProjectFile(const QString &path, const QString &characterBaseDir)
+Expected<LoadedProject> readProjectFile(const QString &path, const QString &characterBaseDir,
+                                        const std::atomic<bool> *cancel)
 {
     auto project = loadProject(toPath(path));
     if (!project)
         return project.error();
     const QString baseDir = characterBaseDir.isEmpty() ? projectFolder(path) : characterBaseDir;
-    auto character = loadCharacter(project->character, toPath(baseDir), project->humanoid);
+    auto character = loadCharacter(project->character, toPath(baseDir), project->humanoid, {.cancel = cancel});
     if (!character)
         return makeError(path.toStdString() + ": " + character.message());
     return LoadedProject{std::move(*project), std::move(*character)};

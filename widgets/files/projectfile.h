@@ -18,9 +18,10 @@ struct LoadedProject {
 /**
  * Reads a .linea file (core's loadProject) and loads its character; a relative character path
  * is taken relative to characterBaseDir, or to the file's folder when that is empty.
- * Errors are core's messages.
+ * Errors are core's messages. `cancel`, when given, stops the character's import.
  */
-Expected<LoadedProject> readProjectFile(const QString &path, const QString &characterBaseDir = {});
+Expected<LoadedProject> readProjectFile(const QString &path, const QString &characterBaseDir = {},
+                                        const std::atomic<bool> *cancel = nullptr);
 
 /**
  * Saves atomically (core's saveProject). A relative character path, which is relative to
