@@ -4,6 +4,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 
@@ -11,6 +12,12 @@
 #include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
+#define LINEA_SANITIZED_BUILD 1
+#endif
+#endif
 
 namespace linea {
 
@@ -130,6 +137,15 @@ ChildJobResult runInChildProcess(const std::function<std::string()> &job, const 
         std::snprintf(seconds, sizeof seconds, "%g s", options.timeoutSeconds);
         return {ChildOutcome::TimedOut, {}, seconds};
     }
+#ifdef LINEA_SANITIZED_BUILD
+    // A sanitizer's report in the child (its exit code 1) is a bug of ours or Assimp's that the
+    // same code run in-process would have failed on: fail here too, or a sanitized test expecting
+    // an error value would pass over it. Crash signals are the child's own (defaulted), not this.
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 1) {
+        std::fprintf(stderr, "linea: a sanitizer reported an error in the child process (above)\n");
+        std::abort();
+    }
+#endif
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         return {ChildOutcome::Crashed, {}, describeDeath(status)};
     return {ChildOutcome::Finished, std::move(bytes), {}};
