@@ -22,17 +22,14 @@ Eigen::AlignedBox3d characterBounds(const Character &character, const Pose &pose
     return box;
 }
 
-// The largest side of the rest skeleton's box, not the height alone: a rig lying on the floor (the
-// 16-joint rod of Assimp's animation_with_skeleton.fbx) is tall by its thickness only, and its grid
-// shrank to a few pixels under it.
+// The rest pose's largest side, not the height alone: a rig lying on the floor (the 16-joint rod
+// of Assimp's animation_with_skeleton.fbx) is tall by its thickness only, and its grid shrank to
+// a few pixels under it. Both come from finishCharacter: this runs several times a frame.
 double sceneUnit(const Character *character)
 {
     if (!character)
         return 1.0;
-    Eigen::AlignedBox3d box;
-    for (const Vec3 &p : worldPositions(character->skeleton, Pose::rest(character->skeleton)))
-        box.extend(p);
-    const double size = std::max(character->height, box.isEmpty() ? 0.0 : box.sizes().maxCoeff());
+    const double size = std::max(character->height, character->restExtent);
     if (!(size > 0) || !std::isfinite(size))
         return 1.0;
     return std::pow(10.0, std::round(std::log10(size / 1.75)));

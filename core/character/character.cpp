@@ -4,7 +4,6 @@
 #include "character/bonemesh.h"
 
 #include <algorithm>
-#include <limits>
 
 namespace linea {
 
@@ -18,21 +17,16 @@ const BodyLine *Character::findBodyLine(std::string_view id) const
 
 namespace {
 
-/** Vertical extent of the rest pose: joints and bind-pose vertices alike. */
-double restHeight(const Character &character)
+/** The rest pose's bounding box: joints and bind-pose vertices alike. */
+Eigen::AlignedBox3d restBox(const Character &character)
 {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const Vec3 &p : worldPositions(character.skeleton, Pose::rest(character.skeleton))) {
-        lo = std::min(lo, p.y());
-        hi = std::max(hi, p.y());
-    }
-    for (const SkinnedMesh &mesh : character.meshes) {
-        for (const Vec3f &p : mesh.positions) {
-            lo = std::min(lo, double(p.y()));
-            hi = std::max(hi, double(p.y()));
-        }
-    }
-    return hi > lo ? hi - lo : 0.0;
+    Eigen::AlignedBox3d box;
+    for (const Vec3 &p : worldPositions(character.skeleton, Pose::rest(character.skeleton)))
+        box.extend(p);
+    for (const SkinnedMesh &mesh : character.meshes)
+        for (const Vec3f &p : mesh.positions)
+            box.extend(p.cast<double>());
+    return box;
 }
 
 } // namespace
@@ -54,7 +48,9 @@ Status finishCharacter(Character &character, const std::map<std::string, std::st
     if (character.bodyLines.empty())
         return makeError(character.spec + ": the skeleton has no bones to pose (a single joint)");
     std::erase_if(character.meshes, [](const SkinnedMesh &mesh) { return mesh.standIn; });
-    character.height = restHeight(character);
+    const Eigen::AlignedBox3d box = restBox(character);
+    character.height = box.isEmpty() ? 0.0 : box.sizes().y();
+    character.restExtent = box.isEmpty() ? 0.0 : box.sizes().maxCoeff();
     if (character.meshes.empty()) { // a BVH rig: give it a visible, exportable surface
         character.meshes.push_back(boneDisplayMesh(skeleton, character.height));
         character.meshes.back().standIn = true;

@@ -21,6 +21,7 @@ struct Character {
     std::optional<HumanoidMap> humanoid; ///< nullopt for non-humanoid rigs
     std::vector<BodyLine> bodyLines;     ///< ten for a humanoid, leaf-to-leaf chains otherwise
     double height = 0;                   ///< rest-pose height in the character's units
+    double restExtent = 0;               ///< the rest pose's largest side (a rig lying down: its length)
 
     const BodyLine *findBodyLine(std::string_view id) const;
 };

@@ -59,6 +59,7 @@ TEST_CASE("the scene unit follows a rig's largest side, so a rig lying on the fl
     int parent = lying.skeleton.addJoint("root", -1, Vec3(0, 0.02, 0));
     for (int j = 1; j < 8; ++j)
         parent = lying.skeleton.addJoint("bone" + std::to_string(j), parent, Vec3(25, 0, 0)); // 1.75 m in cm
+    REQUIRE(finishCharacter(lying).ok());
     lying.height = 0.04;
     CHECK(sceneUnit(&lying) == 100.0);
     lying.height = 0;
