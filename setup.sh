@@ -112,7 +112,13 @@ run_sanitized_tests() {
   # would then be reported as leaked with no module to name (tests/sanitizers/lsan.supp).
   local dri
   dri=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -n 1 || true)
-  "${xvfb[@]}" env LD_PRELOAD="$dri" "${ctest[@]}" -R "^gui:" -E "Blender"
+  # Also left out here: GUI tests that import a rig file. The import forks a child, and in a
+  # multi-threaded process (Qt's X11 reader thread, Mesa's) clang 14's ASan allocator is not
+  # fork-safe: the child can deadlock on a lock another thread held (seen once in CI of 61042b0,
+  # a quick BVH import hit the 120 s limit). glibc's malloc is fork-safe, so the normal suite runs
+  # them; the core import tests (single-threaded) fork under ASan here. docs/robustness.md.
+  local forks="import|CMU|humanoid|extremity| rig[ :,]|changing the character|character the strokes"
+  "${xvfb[@]}" env LD_PRELOAD="$dri" "${ctest[@]}" -R "^gui:" -E "Blender|$forks"
 }
 
 # LeakSanitizer over the CLI on an example project: solve it, then export it in every format.
