@@ -5,6 +5,21 @@
 namespace linea {
 
 namespace {
+bool isCurved(Interpolation mode)
+{
+    return mode != Interpolation::Linear && mode != Interpolation::Step;
+}
+
+bool slowAtStart(Interpolation mode)
+{
+    return mode == Interpolation::EaseIn || mode == Interpolation::EaseInOut;
+}
+
+bool slowAtEnd(Interpolation mode)
+{
+    return mode == Interpolation::EaseOut || mode == Interpolation::EaseInOut;
+}
+
 Mat3 skew(const Vec3 &v)
 {
     Mat3 m;
@@ -55,6 +70,40 @@ CubicSegment hermiteSegment(const Vec3 &delta, const Vec3 &startVelocity, const 
     const Vec3 m0 = startVelocity * duration;
     const Vec3 m1 = endVelocity * duration;
     return {m0, 3.0 * delta - 2.0 * m0 - m1, m0 + m1 - 2.0 * delta};
+}
+
+KeyTangent keyTangent(const std::optional<KeySide> &before, const std::optional<KeySide> &after)
+{
+    if ((before && slowAtEnd(before->mode)) || (after && slowAtStart(after->mode)))
+        return {};
+    if (before && after && isCurved(before->mode) && isCurved(after->mode))
+        return {(before->delta + after->delta) / (before->frames + after->frames), false};
+    if (before && before->mode == Interpolation::Linear)
+        return {before->delta / before->frames, false};
+    if (after && after->mode == Interpolation::Linear)
+        return {after->delta / after->frames, false};
+    return {Vec3::Zero(), true};
+}
+
+CubicSegment segmentFor(Interpolation mode, const Vec3 &delta, const KeyTangent &start, const KeyTangent &end,
+                        double frames)
+{
+    const Vec3 natural = 2.0 * delta / frames;
+    switch (mode) {
+    case Interpolation::Step:
+        return {};
+    case Interpolation::Linear:
+        return linearSegment(delta);
+    case Interpolation::Smooth:
+        return hermiteSegment(delta, start.velocity, end.velocity, frames);
+    case Interpolation::EaseIn:
+        return hermiteSegment(delta, Vec3::Zero(), end.free ? natural : end.velocity, frames);
+    case Interpolation::EaseOut:
+        return hermiteSegment(delta, start.free ? natural : start.velocity, Vec3::Zero(), frames);
+    case Interpolation::EaseInOut:
+        break;
+    }
+    return hermiteSegment(delta, Vec3::Zero(), Vec3::Zero(), frames);
 }
 
 } // namespace linea

@@ -2,6 +2,9 @@
 // anim/: keyframes, sampling a pose at any time, and converting the poses a project stores.
 
 #include "math/types.h"
+#include "project/project.h"
+
+#include <optional>
 
 namespace linea {
 
@@ -46,5 +49,42 @@ inline CubicSegment linearSegment(const Vec3 &delta)
 {
     return {delta, Vec3::Zero(), Vec3::Zero()};
 }
+
+/**
+ * The velocity that the curved segments on both sides of a key share there (units per frame).
+ * `free` when no neighbour sets it (an end key, or next to a step): a smooth segment then stops
+ * at the key, while an ease segment's fast end keeps its own natural speed (see segmentFor).
+ */
+struct KeyTangent {
+    Vec3 velocity = Vec3::Zero();
+    bool free = false;
+};
+
+/** One side of a key: the segment's mode, its displacement and its length in frames. */
+struct KeySide {
+    Interpolation mode = Interpolation::Smooth;
+    Vec3 delta = Vec3::Zero();
+    double frames = 1;
+};
+
+/**
+ * The tangent at a key between the segments `before` and `after` (either absent at an end).
+ * Two curved sides (smooth or ease) take the Catmull-Rom velocity (delta sum / frame sum); a
+ * linear side imposes its constant speed; an ease side that is slow at this key (the end of an
+ * EaseOut or EaseInOut before it, the start of an EaseIn or EaseInOut after it) imposes rest,
+ * so the curve on the other side leaves or arrives at rest too and stays C1.
+ */
+KeyTangent keyTangent(const std::optional<KeySide> &before, const std::optional<KeySide> &after);
+
+/**
+ * The segment 0 -> delta over `frames` for mode, between the tangents at its two keys (the end
+ * tangent already in the segment's parameter space; for rotations through the inverse right
+ * Jacobian). Step holds (all zero), Linear is linearSegment, Smooth is Hermite between the two
+ * tangents; the ease modes are Hermite with zero velocity at their slow ends and, at a fast end
+ * whose tangent is free, the natural speed 2·delta/frames (zero second derivative there: an
+ * EaseIn alone is u², an EaseOut 2u − u², an EaseInOut the smoothstep 3u² − 2u³).
+ */
+CubicSegment segmentFor(Interpolation mode, const Vec3 &delta, const KeyTangent &start, const KeyTangent &end,
+                        double frames);
 
 } // namespace linea

@@ -33,34 +33,14 @@ Status AnimationTrack::validate(const Skeleton &skeleton) const
 
 namespace {
 
-/** Velocity at key k for the smooth segments that touch it (see BakedSequence). */
-template <typename Delta> Vec3 keyVelocity(const std::vector<SequenceKey> &keys, size_t k, Delta delta)
+/** The tangent at key k (keyTangent) for segment displacements delta(s). */
+template <typename Delta>
+KeyTangent tangentAt(const std::vector<SequenceKey> &keys, size_t k, Delta delta)
 {
-    const bool hasPrev = k > 0, hasNext = k + 1 < keys.size();
-    const Interpolation prev = hasPrev ? keys[k - 1].interpolation : Interpolation::Step;
-    const Interpolation next = hasNext ? keys[k].interpolation : Interpolation::Step;
-    const double hPrev = hasPrev ? keys[k].frame - keys[k - 1].frame : 0;
-    const double hNext = hasNext ? keys[k + 1].frame - keys[k].frame : 0;
-    if (prev == Interpolation::Smooth && next == Interpolation::Smooth)
-        return (delta(k - 1) + delta(k)) / (hPrev + hNext);
-    if (prev == Interpolation::Linear)
-        return delta(k - 1) / hPrev;
-    if (next == Interpolation::Linear)
-        return delta(k) / hNext;
-    return Vec3::Zero();
-}
-
-CubicSegment makeSegment(Interpolation mode, const Vec3 &delta, const Vec3 &v0, const Vec3 &v1, double h)
-{
-    switch (mode) {
-    case Interpolation::Step:
-        return {};
-    case Interpolation::Linear:
-        return linearSegment(delta);
-    case Interpolation::Smooth:
-        break;
-    }
-    return hermiteSegment(delta, v0, v1, h);
+    auto side = [&](size_t s) {
+        return std::optional<KeySide>(KeySide{keys[s].interpolation, delta(s), keys[s + 1].frame - keys[s].frame});
+    };
+    return keyTangent(k > 0 ? side(k - 1) : std::nullopt, k + 1 < keys.size() ? side(k) : std::nullopt);
 }
 
 } // namespace
@@ -94,28 +74,29 @@ Expected<BakedSequence> BakedSequence::bake(const Skeleton &skeleton, const Anim
     const size_t segments = keyCount - 1;
     // Root: displacements between keys, velocities, then one cubic per segment.
     auto rootDelta = [&](size_t s) { return Vec3(baked.mRoots[s + 1] - baked.mRoots[s]); };
-    std::vector<Vec3> rootVelocity(keyCount);
+    std::vector<KeyTangent> rootTangent(keyCount);
     for (size_t k = 0; k < keyCount; ++k)
-        rootVelocity[k] = keyVelocity(keys, k, rootDelta);
+        rootTangent[k] = tangentAt(keys, k, rootDelta);
     for (size_t s = 0; s < segments; ++s)
-        baked.mRootSegments.push_back(makeSegment(keys[s].interpolation, rootDelta(s), rootVelocity[s],
-                                                  rootVelocity[s + 1], keys[s + 1].frame - keys[s].frame));
+        baked.mRootSegments.push_back(segmentFor(keys[s].interpolation, rootDelta(s), rootTangent[s],
+                                                 rootTangent[s + 1], keys[s + 1].frame - keys[s].frame));
 
     // Rotations, joint by joint: the rotation vector from key s to s + 1 is the same in both keys'
     // body frames, so Catmull-Rom velocities can add neighbouring ones.
     baked.mRotationSegments.resize(segments * n);
-    std::vector<Vec3> deltas(segments), velocity(keyCount);
+    std::vector<Vec3> deltas(segments);
+    std::vector<KeyTangent> tangent(keyCount);
     for (int j = 0; j < n; ++j) {
         auto rot = [&](size_t k) -> const Quat & { return baked.mRotations[k * n + j]; };
         for (size_t s = 0; s < segments; ++s)
             deltas[s] = rotationLog(rot(s).conjugate() * rot(s + 1));
         auto delta = [&](size_t s) { return deltas[s]; };
         for (size_t k = 0; k < keyCount; ++k)
-            velocity[k] = keyVelocity(keys, k, delta);
+            tangent[k] = tangentAt(keys, k, delta);
         for (size_t s = 0; s < segments; ++s) {
-            const Vec3 endVelocity = inverseRightJacobian(deltas[s]) * velocity[s + 1];
-            baked.mRotationSegments[s * n + j] = makeSegment(keys[s].interpolation, deltas[s], velocity[s],
-                                                             endVelocity, keys[s + 1].frame - keys[s].frame);
+            const KeyTangent end{inverseRightJacobian(deltas[s]) * tangent[s + 1].velocity, tangent[s + 1].free};
+            baked.mRotationSegments[s * n + j] = segmentFor(keys[s].interpolation, deltas[s], tangent[s], end,
+                                                            keys[s + 1].frame - keys[s].frame);
         }
     }
     return baked;

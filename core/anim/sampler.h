@@ -37,6 +37,8 @@ struct AnimationTrack {
  *   velocity for rotations, through SO(3)'s right Jacobian), so root position and angular
  *   velocity are C1 across keys. At a key next to a linear segment the smooth side takes the
  *   linear speed; next to a step, at the first and at the last key the speed is zero.
+ * - `EaseIn`, `EaseOut`, `EaseInOut` are smooth segments at rest at their start, end or both,
+ *   and so is the neighbouring curve at that key (keyTangent, segmentFor in interpolation.h).
  * - Quaternions of neighbouring keys are put in one hemisphere, so q and -q do not spin and no
  *   segment turns the long way round.
  * - Before the first key and after the last, the sequence holds; with no key it is the rest pose.

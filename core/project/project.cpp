@@ -11,13 +11,19 @@ const char *interpolationId(Interpolation i)
         return "linear";
     case Interpolation::Step:
         return "step";
+    case Interpolation::EaseIn:
+        return "ease_in";
+    case Interpolation::EaseOut:
+        return "ease_out";
+    case Interpolation::EaseInOut:
+        return "ease_in_out";
     }
     return "smooth";
 }
 
 std::optional<Interpolation> interpolationFromId(std::string_view id)
 {
-    for (Interpolation i : {Interpolation::Smooth, Interpolation::Linear, Interpolation::Step})
+    for (Interpolation i : kInterpolations)
         if (id == interpolationId(i))
             return i;
     return std::nullopt;

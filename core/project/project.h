@@ -11,7 +11,17 @@
 
 namespace linea {
 
-enum class Interpolation { Smooth, Linear, Step };
+/**
+ * How the segment from a key to the next moves (anim/interpolation.h has the curves). The ease
+ * modes are smooth segments that start (EaseIn), end (EaseOut) or start and end (EaseInOut) at
+ * rest: Blender's names, "in" being the slow start of the segment.
+ */
+enum class Interpolation { Smooth, Linear, Step, EaseIn, EaseOut, EaseInOut };
+/** Every mode, in menu order. */
+inline constexpr Interpolation kInterpolations[] = {Interpolation::Smooth, Interpolation::EaseIn,
+                                                    Interpolation::EaseOut, Interpolation::EaseInOut,
+                                                    Interpolation::Linear, Interpolation::Step};
+/** The file's id: "smooth", "linear", "step", "ease_in", "ease_out", "ease_in_out". */
 const char *interpolationId(Interpolation i);
 std::optional<Interpolation> interpolationFromId(std::string_view id);
 

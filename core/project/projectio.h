@@ -11,7 +11,7 @@ namespace linea {
 
 /**
  * Reads a .linea document (docs/project-format.md). Every problem is reported with the JSON path
- * of the field, e.g. "keyframes[0].interpolation: expected one of smooth, linear, step".
+ * of the field, e.g. "keyframes[0].interpolation: expected one of smooth, linear, step, ease_in, …".
  * Unknown fields are ignored, so files from a newer minor revision still open; a newer `version`
  * is refused. Keyframes come back sorted by frame and quaternions normalised.
  */

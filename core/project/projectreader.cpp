@@ -185,7 +185,7 @@ Interpolation readInterpolation(const json &v, const Path &p)
 {
     const auto i = v.is_string() ? interpolationFromId(v.get<std::string>()) : std::nullopt;
     if (!i)
-        fail(p.str(), "expected one of smooth, linear, step" + got(v));
+        fail(p.str(), "expected one of smooth, linear, step, ease_in, ease_out, ease_in_out" + got(v));
     return *i;
 }
 

@@ -30,7 +30,7 @@ struct TempDir {
     ~TempDir() { fs::remove_all(path); }
 };
 
-/** A mannequin project with posed keyframes at 0, 12 (linear), 30 and 47. */
+/** A mannequin project with posed keyframes at 0 (ease out), 12 (linear), 30 (ease in-out) and 47. */
 Project posedProject()
 {
     const Character m = makeMannequin();
@@ -46,7 +46,10 @@ Project posedProject()
             q = Quat(Eigen::AngleAxisd(1.2 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()));
         Keyframe k;
         k.frame = frame;
-        k.interpolation = frame == 12 ? Interpolation::Linear : Interpolation::Smooth;
+        k.interpolation = frame == 0    ? Interpolation::EaseOut
+                          : frame == 12 ? Interpolation::Linear
+                          : frame == 30 ? Interpolation::EaseInOut
+                                        : Interpolation::Smooth;
         k.pose = toPoseData(m.skeleton, pose);
         p.keyframes.push_back(k);
     }

@@ -82,6 +82,8 @@ fs::path solvedProject(const TempDir &dir, const std::string &characterSpec, con
     for (auto [frame, bend] : keys) {
         Keyframe k;
         k.frame = frame;
+        // Eased segments, so the readers see the same ease curves as playback (frames 5 and 19).
+        k.interpolation = frame == 0 ? Interpolation::EaseIn : Interpolation::EaseOut;
         k.strokes.push_back(strokeFor(c, "head-left_foot", bend, cam));
         if (frame == 12)
             k.strokes.push_back(strokeFor(c, "left_hand-right_hand", -bend, cam));

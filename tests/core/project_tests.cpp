@@ -7,11 +7,15 @@ using namespace linea;
 
 TEST_CASE("interpolation ids read back to the same interpolation")
 {
-    for (Interpolation i : {Interpolation::Smooth, Interpolation::Linear, Interpolation::Step})
+    for (Interpolation i : kInterpolations)
         CHECK(interpolationFromId(interpolationId(i)) == i);
+    CHECK(std::size(kInterpolations) == 6);
     CHECK(std::string(interpolationId(Interpolation::Smooth)) == "smooth");
     CHECK(std::string(interpolationId(Interpolation::Linear)) == "linear");
     CHECK(std::string(interpolationId(Interpolation::Step)) == "step");
+    CHECK(std::string(interpolationId(Interpolation::EaseIn)) == "ease_in");
+    CHECK(std::string(interpolationId(Interpolation::EaseOut)) == "ease_out");
+    CHECK(std::string(interpolationId(Interpolation::EaseInOut)) == "ease_in_out");
     CHECK_FALSE(interpolationFromId("Smooth"));
     CHECK_FALSE(interpolationFromId("cubic"));
     CHECK_FALSE(interpolationFromId(""));

@@ -76,8 +76,15 @@ Project everyField()
     b.interpolation = Interpolation::Step;
     b.pose = PoseData{Vec3(0, 1, 0), {{"Hips", turn(3.0, Vec3(0, 0, 1))}}};
     Keyframe c;
-    c.frame = 299;
-    p.keyframes = {a, b, c};
+    c.frame = 200;
+    c.interpolation = Interpolation::EaseIn;
+    Keyframe d;
+    d.frame = 250;
+    d.interpolation = Interpolation::EaseOut;
+    Keyframe e;
+    e.frame = 299;
+    e.interpolation = Interpolation::EaseInOut;
+    p.keyframes = {a, b, c, d, e};
     return p;
 }
 

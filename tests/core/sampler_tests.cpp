@@ -145,7 +145,7 @@ TEST_CASE("a sequence without keyframes holds the rest pose")
 TEST_CASE("sampling is exact at keys in every interpolation mode")
 {
     const Skeleton s = chain();
-    for (Interpolation mode : {Interpolation::Smooth, Interpolation::Linear, Interpolation::Step}) {
+    for (Interpolation mode : kInterpolations) {
         const AnimationTrack t = fourKeys(mode);
         const BakedSequence seq = bake(s, t);
         for (const SequenceKey &k : t.keys)
@@ -230,6 +230,82 @@ TEST_CASE("a smooth segment next to a linear one joins it with the same speed")
     CHECK((rootVelocity(seq, 10, h, -1) - rootVelocity(seq, 10, h, +1)).norm() < 1e-3);
     for (int j = 0; j < s.size(); ++j)
         CHECK((angularVelocity(seq, j, 10, h, -1) - angularVelocity(seq, j, 10, h, +1)).norm() < 1e-3);
+}
+
+/** How far along segment 0..10 of a two-key track of mode the root is at frame f (0 to 1). */
+static double rootProgress(Interpolation mode, double f)
+{
+    const Skeleton s = chain();
+    AnimationTrack t;
+    t.keys.push_back(key(0, mode, Vec3(0, 1, 0), std::vector<Quat>(4, Quat::Identity())));
+    t.keys.push_back(key(10, mode, Vec3(2, 1, 0), std::vector<Quat>(4, axisAngle(1.0, Vec3::UnitZ()))));
+    const BakedSequence seq = bake(s, t);
+    const Pose p = samplePose(seq, f);
+    // The rotations follow the same timing as the root.
+    CHECK(p.rotations[1].angularDistance(Quat::Identity()) == Approx(p.root.x() / 2).margin(1e-9));
+    return p.root.x() / 2;
+}
+
+TEST_CASE("ease in starts at rest, ease out ends at rest, ease in-out does both")
+{
+    using I = Interpolation;
+    // A lone segment: ease in is u², ease out 2u - u², ease in-out the smoothstep 3u² - 2u³.
+    for (double u : {0.1, 0.25, 0.5, 0.8}) {
+        CHECK(rootProgress(I::EaseIn, 10 * u) == Approx(u * u).margin(1e-12));
+        CHECK(rootProgress(I::EaseOut, 10 * u) == Approx(2 * u - u * u).margin(1e-12));
+        CHECK(rootProgress(I::EaseInOut, 10 * u) == Approx(3 * u * u - 2 * u * u * u).margin(1e-12));
+        CHECK(rootProgress(I::Linear, 10 * u) == Approx(u).margin(1e-12));
+    }
+    // Slow where it says: behind linear early for ease in, ahead for ease out.
+    CHECK(rootProgress(I::EaseIn, 2) < 0.5 * rootProgress(I::Linear, 2));
+    CHECK(rootProgress(I::EaseOut, 8) > rootProgress(I::Linear, 8) + 0.1);
+
+    const Skeleton s = chain();
+    const double h = 1e-5;
+    const AnimationTrack base = fourKeys(I::Smooth);
+    for (I mode : {I::EaseIn, I::EaseOut, I::EaseInOut}) {
+        AnimationTrack t = base;
+        t.keys[1].interpolation = mode; // the segment 10..14
+        const BakedSequence seq = bake(s, t);
+        const bool slowStart = mode != I::EaseOut, slowEnd = mode != I::EaseIn;
+        INFO(interpolationId(mode));
+        CHECK((rootVelocity(seq, 10, h, +1).norm() < 1e-3) == slowStart);
+        CHECK((rootVelocity(seq, 14, h, -1).norm() < 1e-3) == slowEnd);
+        for (int j = 0; j < s.size(); ++j) {
+            CHECK((angularVelocity(seq, j, 10, h, +1).norm() < 1e-3) == slowStart);
+            CHECK((angularVelocity(seq, j, 14, h, -1).norm() < 1e-3) == slowEnd);
+        }
+        // C1 at both keys: the smooth neighbours leave and arrive with the ease's speed.
+        for (double k : {10.0, 14.0}) {
+            CHECK((rootVelocity(seq, k, h, -1) - rootVelocity(seq, k, h, +1)).norm() < 1e-3);
+            for (int j = 0; j < s.size(); ++j)
+                CHECK((angularVelocity(seq, j, k, h, -1) - angularVelocity(seq, j, k, h, +1)).norm() < 1e-3);
+        }
+    }
+}
+
+TEST_CASE("an ease's fast end joins a smooth neighbour and keeps its speed before a hold")
+{
+    using I = Interpolation;
+    const Skeleton s = chain();
+    const double h = 1e-5;
+    AnimationTrack t = fourKeys(I::Smooth);
+    t.keys[0].interpolation = I::EaseIn; // 0..10 eases in, then smooth
+    t.keys[2].interpolation = I::Step;   // 14..30 holds
+    t.keys[1].interpolation = I::EaseIn; // 10..14 eases in and arrives at speed before the hold
+    BakedSequence seq = bake(s, t);
+    // Key 10 is the start of an ease in: at rest on both sides.
+    CHECK(rootVelocity(seq, 10, h, -1).norm() < 1e-3);
+    const Vec3 natural = 2 * (t.keys[2].pose.root - t.keys[1].pose.root) / 4.0;
+    CHECK((rootVelocity(seq, 14, h, -1) - natural).norm() < 1e-3);
+
+    t = fourKeys(I::Smooth);
+    t.keys[0].interpolation = I::EaseIn; // 0..10 then smooth 10..14: C1 at 10, not at rest
+    seq = bake(s, t);
+    const Vec3 left = rootVelocity(seq, 10, h, -1);
+    CHECK(left.norm() > 0.01);
+    CHECK((left - rootVelocity(seq, 10, h, +1)).norm() < 1e-3);
+    CHECK(rootVelocity(seq, 0, h, +1).norm() < 1e-3);
 }
 
 TEST_CASE("quaternion neighbours are kept in one hemisphere: q and -q do not spin")
