@@ -106,6 +106,157 @@
     </message>
 </context>
 <context>
+    <name>CoreMessage</name>
+    <message>
+        <source>stroke has no points; draw a line</source>
+        <translation>le trait n’a aucun point ; tracez une ligne</translation>
+    </message>
+    <message>
+        <source>stroke point %1 is not a finite number</source>
+        <translation>le point %1 du trait n’est pas un nombre fini</translation>
+    </message>
+    <message>
+        <source>stroke has 1 point; draw a longer line</source>
+        <translation>le trait n’a qu’un point ; tracez une ligne plus longue</translation>
+    </message>
+    <message>
+        <source>stroke has 1 distinct point; draw a longer line</source>
+        <translation>le trait n’a qu’un point distinct ; tracez une ligne plus longue</translation>
+    </message>
+    <message>
+        <source>stroke is %1 px long; draw a line of at least %2 px</source>
+        <translation>le trait mesure %1 px ; tracez une ligne d’au moins %2 px</translation>
+    </message>
+    <message>
+        <source>the stroke&apos;s camera has a non-finite value</source>
+        <translation>la caméra du trait a une valeur non finie</translation>
+    </message>
+    <message>
+        <source>the stroke&apos;s camera eye and target are the same point</source>
+        <translation>l’œil et la cible de la caméra du trait sont le même point</translation>
+    </message>
+    <message>
+        <source>the stroke&apos;s camera field of view must be between 0.1 and 179 degrees</source>
+        <translation>le champ de vision de la caméra du trait doit être compris entre 0,1 et 179 degrés</translation>
+    </message>
+    <message>
+        <source>the stroke&apos;s viewport must be at least 1 x 1 pixels</source>
+        <translation>la vue du trait doit mesurer au moins 1 × 1 pixel</translation>
+    </message>
+    <message>
+        <source>unknown body line &apos;%1&apos; for this character; use auto or an id from &apos;linea-cli chains&apos;</source>
+        <translation>ligne du corps « %1 » inconnue pour ce personnage ; utilisez auto ou un identifiant de « linea-cli chains »</translation>
+    </message>
+    <message>
+        <source>the character has no body lines</source>
+        <translation>le personnage n’a aucune ligne du corps</translation>
+    </message>
+    <message>
+        <source>no body line keeps enough free bones for this secondary stroke</source>
+        <translation>aucune ligne du corps ne garde assez d’os libres pour ce trait secondaire</translation>
+    </message>
+    <message>
+        <source>the starting pose does not match the character</source>
+        <translation>la pose de départ ne correspond pas au personnage</translation>
+    </message>
+    <message>
+        <source>the solver needs a skeleton and a fitted stroke</source>
+        <translation>le solveur a besoin d’un squelette et d’un trait ajusté</translation>
+    </message>
+    <message>
+        <source>the body line has no bone</source>
+        <translation>la ligne du corps n’a aucun os</translation>
+    </message>
+    <message>
+        <source>the body line has %1 joints; the solver takes at most %2</source>
+        <translation>la ligne du corps a %1 articulations ; le solveur en accepte au plus %2</translation>
+    </message>
+    <message>
+        <source>the starting pose does not match the skeleton</source>
+        <translation>la pose de départ ne correspond pas au squelette</translation>
+    </message>
+    <message>
+        <source>the stroke is too short to solve for</source>
+        <translation>le trait est trop court pour être résolu</translation>
+    </message>
+    <message>
+        <source>the body line names a joint the skeleton does not have</source>
+        <translation>la ligne du corps nomme une articulation absente du squelette</translation>
+    </message>
+    <message>
+        <source>the body line is not a chain of parent and child joints</source>
+        <translation>la ligne du corps n’est pas une chaîne d’articulations parent et enfant</translation>
+    </message>
+    <message>
+        <source>every bone of the body line has zero length</source>
+        <translation>tous les os de la ligne du corps sont de longueur nulle</translation>
+    </message>
+    <message>
+        <source>no bone of this body line is free to move</source>
+        <translation>aucun os de cette ligne du corps n’est libre de bouger</translation>
+    </message>
+    <message>
+        <source>%1.strokes[%2]: %3</source>
+        <translation>%1.strokes[%2] : %3</translation>
+    </message>
+    <message>
+        <source>%1: the pose has a non-finite value</source>
+        <translation>%1 : la pose a une valeur non finie</translation>
+    </message>
+    <message>
+        <source>frame %1 is outside the sequence (0 to %2); lengthen the sequence first</source>
+        <translation>l’image %1 est hors de la séquence (0 à %2) ; allongez d’abord la séquence</translation>
+    </message>
+    <message>
+        <source>frame %1 already has a keyframe; pick a free frame</source>
+        <translation>l’image %1 a déjà une clé ; choisissez une image libre</translation>
+    </message>
+    <message>
+        <source>fps must be between 1 and 1000</source>
+        <translation>la cadence doit être comprise entre 1 et 1000 images/s</translation>
+    </message>
+    <message>
+        <source>the sequence length must be between 1 and 1000000 frames</source>
+        <translation>la durée de la séquence doit être comprise entre 1 et 1 000 000 images</translation>
+    </message>
+    <message>
+        <source>the keyframe at frame %1 would fall outside a sequence of %2 frames; move or remove it first</source>
+        <translation>la clé de l’image %1 tomberait hors d’une séquence de %2 images ; déplacez-la ou supprimez-la d’abord</translation>
+    </message>
+    <message>
+        <source>keyframes must be sorted with unique frames (frame %1 follows frame %2)</source>
+        <translation>les clés doivent être triées, une seule par image (l’image %1 suit l’image %2)</translation>
+    </message>
+    <message>
+        <source>keyframe %1: %2</source>
+        <translation>clé %1 : %2</translation>
+    </message>
+    <message>
+        <source>there is no keyframe at frame %1; add one first</source>
+        <translation>il n’y a pas de clé à l’image %1 ; ajoutez-en une d’abord</translation>
+    </message>
+    <message>
+        <source>there is no keyframe at frame %1</source>
+        <translation>il n’y a pas de clé à l’image %1</translation>
+    </message>
+    <message>
+        <source>no keyframe number %1</source>
+        <translation>pas de clé numéro %1</translation>
+    </message>
+    <message>
+        <source>the keyframe at frame %1 has no stroke to remove</source>
+        <translation>la clé de l’image %1 n’a aucun trait à retirer</translation>
+    </message>
+    <message>
+        <source>the pose names a joint the character does not have: %1</source>
+        <translation>la pose nomme une articulation absente du personnage : %1</translation>
+    </message>
+    <message>
+        <source>the pose names joints the character does not have: %1</source>
+        <translation>la pose nomme des articulations absentes du personnage : %1</translation>
+    </message>
+</context>
+<context>
     <name>DuplicateKeyframeCommand</name>
     <message>
         <source>Duplicate Keyframe to Frame %1</source>
@@ -144,6 +295,62 @@
     <message>
         <source>Smooth</source>
         <translation>Lisse</translation>
+    </message>
+    <message>
+        <source>Ease In</source>
+        <translation>Départ lent</translation>
+    </message>
+    <message>
+        <source>Ease Out</source>
+        <translation>Arrivée lente</translation>
+    </message>
+    <message>
+        <source>Ease In-Out</source>
+        <translation>Départ et arrivée lents</translation>
+    </message>
+    <message>
+        <source>Constant speed to the next key</source>
+        <translation>Vitesse constante jusqu’à la clé suivante</translation>
+    </message>
+    <message>
+        <source>Hold this pose until the next key</source>
+        <translation>Garder cette pose jusqu’à la clé suivante</translation>
+    </message>
+    <message>
+        <source>Start slowly from this key, then speed up</source>
+        <translation>Partir lentement de cette clé, puis accélérer</translation>
+    </message>
+    <message>
+        <source>Slow down into the next key</source>
+        <translation>Ralentir en arrivant à la clé suivante</translation>
+    </message>
+    <message>
+        <source>Start slowly and slow down into the next key</source>
+        <translation>Partir lentement et ralentir en arrivant à la clé suivante</translation>
+    </message>
+    <message>
+        <source>A smooth curve through the neighbouring keys</source>
+        <translation>Une courbe lisse passant par les clés voisines</translation>
+    </message>
+</context>
+<context>
+    <name>MoveKeyframesCommand</name>
+    <message numerus="yes">
+        <source>Move %n Keyframe(s)</source>
+        <translation>
+            <numerusform>Déplacer %n clé</numerusform>
+            <numerusform>Déplacer %n clés</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>RemoveKeyframesCommand</name>
+    <message numerus="yes">
+        <source>Remove %n Keyframe(s)</source>
+        <translation>
+            <numerusform>Supprimer %n clé</numerusform>
+            <numerusform>Supprimer %n clés</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -310,6 +517,22 @@
         <source>Next K&amp;eyframe</source>
         <translation>Clé suiva&amp;nte</translation>
     </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts…</source>
+        <translation>&amp;Raccourcis clavier…</translation>
+    </message>
+    <message>
+        <source>Linea &amp;Documentation</source>
+        <translation>&amp;Documentation de Linea</translation>
+    </message>
+    <message>
+        <source>&amp;About Linea</source>
+        <translation>À &amp;propos de Linea</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>À propos de &amp;Qt</translation>
+    </message>
 </context>
 <context>
     <name>linea::BodyLinePanel</name>
@@ -328,6 +551,14 @@
     <message>
         <source>The last stroke of this keyframe used this line</source>
         <translation>Le dernier trait de cette clé a utilisé cette ligne</translation>
+    </message>
+    <message>
+        <source>&amp;Lock the picked line</source>
+        <translation>&amp;Verrouiller la ligne choisie</translation>
+    </message>
+    <message>
+        <source>Off: a line picked here poses the next stroke only, then Auto picks again. On: the picked line poses every stroke until you pick another.</source>
+        <translation>Désactivé : une ligne choisie ici pose le trait suivant seulement, puis Auto choisit de nouveau. Activé : la ligne choisie pose chaque trait jusqu’à ce que vous en choisissiez une autre.</translation>
     </message>
 </context>
 <context>
@@ -601,6 +832,32 @@
         <source>&amp;Playback</source>
         <translation>Le&amp;cture</translation>
     </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Aide</translation>
+    </message>
+    <message>
+        <source>Linea Documentation</source>
+        <translation>Documentation de Linea</translation>
+    </message>
+    <message>
+        <source>The documentation is not installed with this copy of Linea: it is README.md and the docs folder of Linea&apos;s source.</source>
+        <translation>La documentation n’est pas installée avec cette copie de Linea : c’est README.md et le dossier docs des sources de Linea.</translation>
+    </message>
+    <message>
+        <source>No program could open the documentation. It is here:
+%1</source>
+        <translation>Aucun programme n’a pu ouvrir la documentation. Elle se trouve ici :
+%1</translation>
+    </message>
+    <message>
+        <source>About Linea</source>
+        <translation>À propos de Linea</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Linea %1&lt;/h3&gt;&lt;p&gt;Pose a 3D character by sketching lines of action: one stroke sets the whole body, the camera turns to edit depth, keyframes play back and export to BVH, FBX and glTF.&lt;/p&gt;&lt;p&gt;After &lt;i&gt;The Line of Action: an Intuitive Interface for Expressive Character Posing&lt;/i&gt;, M. Guay, M.-P. Cani and R. Ronfard, SIGGRAPH Asia 2013.&lt;/p&gt;&lt;p&gt;Built with Qt %2, Eigen and Assimp.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Linea %1&lt;/h3&gt;&lt;p&gt;Posez un personnage 3D en dessinant des lignes d’action : un trait règle tout le corps, la caméra tourne pour régler la profondeur, les clés se lisent et s’exportent en BVH, FBX et glTF.&lt;/p&gt;&lt;p&gt;D’après &lt;i&gt;The Line of Action: an Intuitive Interface for Expressive Character Posing&lt;/i&gt;, M. Guay, M.-P. Cani et R. Ronfard, SIGGRAPH Asia 2013.&lt;/p&gt;&lt;p&gt;Réalisé avec Qt %2, Eigen et Assimp.&lt;/p&gt;</translation>
+    </message>
 </context>
 <context>
     <name>linea::PreferencesDialog</name>
@@ -654,6 +911,109 @@
     </message>
 </context>
 <context>
+    <name>linea::ShortcutsDialog</name>
+    <message>
+        <source>Toolbar</source>
+        <translation>Barre d’outils</translation>
+    </message>
+    <message>
+        <source>Window</source>
+        <translation>Fenêtre</translation>
+    </message>
+    <message>
+        <source>Draw a line of action</source>
+        <translation>Tracer une ligne d’action</translation>
+    </message>
+    <message>
+        <source>Left drag</source>
+        <translation>Glisser avec le bouton gauche</translation>
+    </message>
+    <message>
+        <source>Draw a secondary line</source>
+        <translation>Tracer une ligne secondaire</translation>
+    </message>
+    <message>
+        <source>Shift + left drag</source>
+        <translation>Maj + glisser avec le bouton gauche</translation>
+    </message>
+    <message>
+        <source>Orbit the camera</source>
+        <translation>Tourner la caméra</translation>
+    </message>
+    <message>
+        <source>Right drag, or Alt + left drag</source>
+        <translation>Glisser avec le bouton droit, ou Alt + bouton gauche</translation>
+    </message>
+    <message>
+        <source>Pan the camera</source>
+        <translation>Déplacer la caméra</translation>
+    </message>
+    <message>
+        <source>Middle drag</source>
+        <translation>Glisser avec le bouton du milieu</translation>
+    </message>
+    <message>
+        <source>Zoom the camera</source>
+        <translation>Zoomer la caméra</translation>
+    </message>
+    <message>
+        <source>Wheel</source>
+        <translation>Molette</translation>
+    </message>
+    <message>
+        <source>Zoom the timeline</source>
+        <translation>Zoomer la chronologie</translation>
+    </message>
+    <message>
+        <source>Ctrl + wheel over the timeline</source>
+        <translation>Ctrl + molette sur la chronologie</translation>
+    </message>
+    <message>
+        <source>Scroll the timeline</source>
+        <translation>Faire défiler la chronologie</translation>
+    </message>
+    <message>
+        <source>Wheel over the timeline</source>
+        <translation>Molette sur la chronologie</translation>
+    </message>
+    <message>
+        <source>Retime keys</source>
+        <translation>Recaler les clés</translation>
+    </message>
+    <message>
+        <source>Drag keys in the timeline</source>
+        <translation>Glisser les clés dans la chronologie</translation>
+    </message>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>Raccourcis clavier</translation>
+    </message>
+    <message>
+        <source>Search actions, keys or menus</source>
+        <translation>Chercher une action, une touche ou un menu</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Action</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>Touches</translation>
+    </message>
+    <message>
+        <source>Menu</source>
+        <translation>Menu</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>Mouse</source>
+        <translation>Souris</translation>
+    </message>
+</context>
+<context>
     <name>linea::TimelinePanel</name>
     <message>
         <source> frames</source>
@@ -671,9 +1031,12 @@
         <source>Rate:</source>
         <translation>Cadence :</translation>
     </message>
-    <message>
-        <source>Frame %1 of %2</source>
-        <translation>Image %1 sur %2</translation>
+    <message numerus="yes">
+        <source>Frame %1 / 0–%2 (%n frame(s))</source>
+        <translation>
+            <numerusform>Image %1 / 0–%2 (%n image)</numerusform>
+            <numerusform>Image %1 / 0–%2 (%n images)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -711,8 +1074,8 @@
         <translation>Inte&amp;rpolation</translation>
     </message>
     <message>
-        <source>Click or drag in the ruler to scrub; drag keys to retime them. Segments: solid blue smooth, green linear, dashed orange step.</source>
-        <translation>Cliquez ou glissez dans la règle pour parcourir ; glissez les clés pour les recaler. Segments : bleu plein lisse, vert linéaire, orange pointillé palier.</translation>
+        <source>Click or drag in the ruler to scrub; drag keys to retime them. Segments: blue smooth, purple ease in / out, green linear, dashed orange step.</source>
+        <translation>Cliquez ou glissez dans la règle pour parcourir ; glissez les clés pour les recaler. Segments : bleu lisse, violet départ / arrivée lents, vert linéaire, orange pointillé palier.</translation>
     </message>
 </context>
 <context>

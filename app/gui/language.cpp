@@ -29,14 +29,18 @@ bool Translations::install(const QLocale &locale)
     mPreviousLocale = QLocale();
     mInstalled = true;
     QLocale::setDefault(locale);
-    if (locale.language() == QLocale::English || locale.language() == QLocale::C)
-        return true; // the source strings are English
+    // English is the source language; its translation holds only the plural forms
+    // ("Move %n keyframe(s)": "Move 1 keyframe", "Move 2 keyframes").
+    const bool english = locale.language() == QLocale::English || locale.language() == QLocale::C;
+    const QLocale file = english ? QLocale(QLocale::English, QLocale::UnitedStates) : locale;
     auto linea = std::make_unique<QTranslator>();
-    const bool found = linea->load(locale, QStringLiteral("linea"), QStringLiteral("_"), QStringLiteral(":/i18n"));
+    const bool found = linea->load(file, QStringLiteral("linea"), QStringLiteral("_"), QStringLiteral(":/i18n"));
     if (found) {
         QCoreApplication::installTranslator(linea.get());
         mTranslators.push_back(std::move(linea));
     }
+    if (english)
+        return true;
     auto qt = std::make_unique<QTranslator>();
     if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
                  QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {

@@ -1,6 +1,7 @@
 #include "addkeyframecommand.h"
 
 #include "commandids.h"
+#include "coremessages.h"
 #include "document.h"
 
 #include "anim/keyframeops.h"
@@ -25,7 +26,7 @@ void AddKeyframeCommand::redo()
     if (alreadyApplied())
         return;
     if (auto added = addKeyframe(mDocument->projectForEdit(), mKeyframe); !added) {
-        mDocument->refuse(QString::fromStdString(added.message()));
+        mDocument->refuse(coreMessage(added.message()));
         setObsolete(true);
         return;
     }

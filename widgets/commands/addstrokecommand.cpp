@@ -1,6 +1,7 @@
 #include "addstrokecommand.h"
 
 #include "commandids.h"
+#include "coremessages.h"
 #include "document.h"
 
 #include "anim/keyframeops.h"
@@ -53,7 +54,7 @@ void AddStrokeCommand::redo()
         Keyframe key;
         key.frame = mFrame;
         if (auto added = addKeyframe(project, key); !added) {
-            mDocument->refuse(QString::fromStdString(added.message()));
+            mDocument->refuse(coreMessage(added.message()));
             setObsolete(true);
             return;
         }
@@ -62,7 +63,7 @@ void AddStrokeCommand::redo()
     if (!solved) {
         if (index < 0)
             removeKeyframe(project, mFrame);
-        mDocument->refuse(QString::fromStdString(solved.message()));
+        mDocument->refuse(coreMessage(solved.message()));
         setObsolete(true); // QUndoStack::push drops it: a refused stroke is no undo step
         return;
     }

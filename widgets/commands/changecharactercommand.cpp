@@ -1,5 +1,6 @@
 #include "changecharactercommand.h"
 
+#include "coremessages.h"
 #include "document.h"
 
 #include "anim/strokeops.h"
@@ -16,7 +17,7 @@ std::unique_ptr<ChangeCharacterCommand> ChangeCharacterCommand::create(Document 
     const std::string spec = character.spec;
     if (Status solved = changeCharacter(changed, character, spec); !solved) {
         if (error)
-            *error = QString::fromStdString(solved.message());
+            *error = coreMessage(solved.message());
         return nullptr;
     }
     State after;

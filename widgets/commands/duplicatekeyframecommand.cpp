@@ -1,6 +1,7 @@
 #include "duplicatekeyframecommand.h"
 
 #include "commandids.h"
+#include "coremessages.h"
 #include "document.h"
 
 #include "anim/keyframeops.h"
@@ -25,7 +26,7 @@ void DuplicateKeyframeCommand::redo()
     if (alreadyApplied())
         return;
     if (auto copied = duplicateKeyframe(mDocument->projectForEdit(), mFrom, mTo); !copied) {
-        mDocument->refuse(QString::fromStdString(copied.message()));
+        mDocument->refuse(coreMessage(copied.message()));
         setObsolete(true);
         return;
     }

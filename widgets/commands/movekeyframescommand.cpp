@@ -1,6 +1,7 @@
 #include "movekeyframescommand.h"
 
 #include "commandids.h"
+#include "coremessages.h"
 #include "document.h"
 
 #include "anim/keyframeops.h"
@@ -21,8 +22,9 @@ MoveKeyframesCommand::MoveKeyframesCommand(Document *document, std::vector<int> 
 
 void MoveKeyframesCommand::updateText()
 {
-    setText(QCoreApplication::translate("MoveKeyframesCommand", "Move %n Keyframe(s)", nullptr,
-                                        static_cast<int>(mFrames.size())));
+    // A plain int: lupdate skips a translate() call whose count is written static_cast<int>(…).
+    const int count = int(mFrames.size());
+    setText(QCoreApplication::translate("MoveKeyframesCommand", "Move %n Keyframe(s)", nullptr, count));
 }
 
 int MoveKeyframesCommand::id() const
@@ -69,7 +71,7 @@ void MoveKeyframesCommand::redo()
         return;
     }
     if (Status s = shift(mFrames, mDelta); !s) {
-        mDocument->refuse(QString::fromStdString(s.message()));
+        mDocument->refuse(coreMessage(s.message()));
         setObsolete(true);
     }
 }

@@ -1,6 +1,7 @@
 #include "removekeyframescommand.h"
 
 #include "commandids.h"
+#include "coremessages.h"
 #include "document.h"
 
 #include "anim/keyframeops.h"
@@ -16,8 +17,9 @@ RemoveKeyframesCommand::RemoveKeyframesCommand(Document *document, std::vector<i
 {
     std::sort(mFrames.begin(), mFrames.end());
     mFrames.erase(std::unique(mFrames.begin(), mFrames.end()), mFrames.end());
-    setText(QCoreApplication::translate("RemoveKeyframesCommand", "Remove %n Keyframe(s)", nullptr,
-                                        static_cast<int>(mFrames.size())));
+    // A plain int: lupdate skips a translate() call whose count is written static_cast<int>(…).
+    const int count = int(mFrames.size());
+    setText(QCoreApplication::translate("RemoveKeyframesCommand", "Remove %n Keyframe(s)", nullptr, count));
 }
 
 int RemoveKeyframesCommand::id() const
@@ -32,7 +34,7 @@ void RemoveKeyframesCommand::redo()
     Project &project = mDocument->projectForEdit();
     for (int frame : mFrames)
         if (findKeyframe(project, frame) < 0) { // check all first: remove all or none
-            mDocument->refuse(QString::fromStdString(removeKeyframe(project, frame).message()));
+            mDocument->refuse(coreMessage(removeKeyframe(project, frame).message()));
             setObsolete(true);
             return;
         }

@@ -1,6 +1,7 @@
 #include "removelaststrokecommand.h"
 
 #include "commandids.h"
+#include "coremessages.h"
 #include "document.h"
 
 #include "anim/keyframeops.h"
@@ -44,7 +45,7 @@ void RemoveLastStrokeCommand::redo()
         mBefore = project.keyframes[index];
     auto removed = removeLastStroke(project, *mDocument->character(), mFrame, mDocument->strokeSolver());
     if (!removed) { // core changed nothing
-        mDocument->refuse(QString::fromStdString(removed.message()));
+        mDocument->refuse(coreMessage(removed.message()));
         setObsolete(true);
         return;
     }

@@ -1,6 +1,7 @@
 #include "setfpscommand.h"
 
 #include "commandids.h"
+#include "coremessages.h"
 #include "document.h"
 
 #include "anim/keyframeops.h"
@@ -33,7 +34,7 @@ void SetFpsCommand::redo()
     auto old = setSequenceFps(mDocument->projectForEdit(), mFps);
     if (!old || *old == mFps) {
         if (!old)
-            mDocument->refuse(QString::fromStdString(old.message()));
+            mDocument->refuse(coreMessage(old.message()));
         setObsolete(true);
         return;
     }

@@ -1,6 +1,7 @@
 #include "setinterpolationcommand.h"
 
 #include "commandids.h"
+#include "coremessages.h"
 #include "document.h"
 
 #include "anim/keyframeops.h"
@@ -18,10 +19,35 @@ QString interpolationName(Interpolation interpolation)
         return QCoreApplication::translate("Interpolation", "Linear");
     case Interpolation::Step:
         return QCoreApplication::translate("Interpolation", "Step");
+    case Interpolation::EaseIn:
+        return QCoreApplication::translate("Interpolation", "Ease In");
+    case Interpolation::EaseOut:
+        return QCoreApplication::translate("Interpolation", "Ease Out");
+    case Interpolation::EaseInOut:
+        return QCoreApplication::translate("Interpolation", "Ease In-Out");
     case Interpolation::Smooth:
         break;
     }
     return QCoreApplication::translate("Interpolation", "Smooth");
+}
+
+QString interpolationHint(Interpolation interpolation)
+{
+    switch (interpolation) {
+    case Interpolation::Linear:
+        return QCoreApplication::translate("Interpolation", "Constant speed to the next key");
+    case Interpolation::Step:
+        return QCoreApplication::translate("Interpolation", "Hold this pose until the next key");
+    case Interpolation::EaseIn:
+        return QCoreApplication::translate("Interpolation", "Start slowly from this key, then speed up");
+    case Interpolation::EaseOut:
+        return QCoreApplication::translate("Interpolation", "Slow down into the next key");
+    case Interpolation::EaseInOut:
+        return QCoreApplication::translate("Interpolation", "Start slowly and slow down into the next key");
+    case Interpolation::Smooth:
+        break;
+    }
+    return QCoreApplication::translate("Interpolation", "A smooth curve through the neighbouring keys");
 }
 
 SetInterpolationCommand::SetInterpolationCommand(Document *document, std::vector<int> frames,
@@ -51,7 +77,7 @@ void SetInterpolationCommand::redo()
         if (!old) { // all or none
             for (size_t i = 0; i < mOld.size(); ++i)
                 setKeyframeInterpolation(project, mFrames[i], mOld[i]);
-            mDocument->refuse(QString::fromStdString(old.message()));
+            mDocument->refuse(coreMessage(old.message()));
             setObsolete(true);
             return;
         }

@@ -30,5 +30,7 @@ private:
 
 /** The interpolation's name as the user reads it (translated). */
 QString interpolationName(Interpolation interpolation);
+/** What the interpolation does to the segment, one translated sentence (menu tooltips). */
+QString interpolationHint(Interpolation interpolation);
 
 } // namespace linea

@@ -1,5 +1,6 @@
 #include "setreferenceimagecommand.h"
 
+#include "coremessages.h"
 #include "document.h"
 
 #include "project/projectio.h"
@@ -47,7 +48,7 @@ void SetReferenceImageCommand::redo()
     check.referenceImages = after;
     if (Status valid = validateProject(check); !valid || after == mBefore) {
         if (!valid)
-            mDocument->refuse(QString::fromStdString(valid.message()));
+            mDocument->refuse(coreMessage(valid.message()));
         setObsolete(true);
         return;
     }

@@ -1,6 +1,7 @@
 #include "setsequencelengthcommand.h"
 
 #include "commandids.h"
+#include "coremessages.h"
 #include "document.h"
 
 #include "anim/keyframeops.h"
@@ -35,7 +36,7 @@ void SetSequenceLengthCommand::redo()
     auto old = setSequenceLength(project, mLength);
     if (!old || *old == mLength) {
         if (!old)
-            mDocument->refuse(QString::fromStdString(old.message()));
+            mDocument->refuse(coreMessage(old.message()));
         setObsolete(true);
         return;
     }

@@ -1,5 +1,6 @@
 #include "importcharacterdialog.h"
 
+#include "coremessages.h"
 #include "panels/bodylinenames.h"
 
 #include <QComboBox>
@@ -38,7 +39,7 @@ ImportCharacterDialog::ImportCharacterDialog(const QString &path, Expected<Chara
 
     if (!imported) {
         form->hide();
-        showError(tr("This file cannot be used as a character:\n%1").arg(QString::fromStdString(imported.message())));
+        showError(tr("This file cannot be used as a character:\n%1").arg(coreMessage(imported.message())));
         return;
     }
     mImported = std::move(imported.value());
@@ -128,7 +129,7 @@ void ImportCharacterDialog::validate()
     }
     Expected<HumanoidMap> map = applyHumanoidOverride(mImported->skeleton, mImported->humanoid, chosen);
     if (!map) {
-        showError(QString::fromStdString(map.message()));
+        showError(coreMessage(map.message()));
         return;
     }
     mSummary->setText(tr("%n joints; a humanoid with your corrections.", nullptr, joints));
@@ -149,7 +150,7 @@ void ImportCharacterDialog::accept()
     // Loaded again the way a project load does, so the character matches after save and reopen.
     Expected<Character> character = loadCharacter(mPath.toStdString(), {}, humanoidOverride());
     if (!character) {
-        showError(QString::fromStdString(character.message()));
+        showError(coreMessage(character.message()));
         return;
     }
     mResult = std::move(character.value());

@@ -1,5 +1,6 @@
 #include "autosave.h"
 
+#include "coremessages.h"
 #include "document.h"
 #include "files/projectfile.h"
 
@@ -113,7 +114,7 @@ bool Autosave::writeNow()
     if (!folder.isEmpty() && project.character.rfind("builtin:", 0) != 0)
         project.character = QDir(folder).absoluteFilePath(QString::fromStdString(project.character)).toStdString();
     if (Status s = writeProjectFile(std::move(project), mRecoveryFile, QString()); !s) {
-        mLastError = QString::fromStdString(s.message());
+        mLastError = coreMessage(s.message());
         return false;
     }
     QSaveFile pathFile(companion(mRecoveryFile, ".path"));

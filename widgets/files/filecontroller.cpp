@@ -1,5 +1,6 @@
 #include "filecontroller.h"
 
+#include "coremessages.h"
 #include "dialogs/importprogress.h"
 #include "document.h"
 #include "settings.h"
@@ -71,7 +72,7 @@ bool FileController::openFile(const QString &path)
         return false;
     Expected<LoadedProject> &loaded = *read;
     if (!loaded) {
-        reportError(QString::fromStdString(loaded.message()));
+        reportError(coreMessage(loaded.message()));
         return false;
     }
     if (!maybeSave())
@@ -101,7 +102,7 @@ bool FileController::saveTo(const QString &path)
 {
     const QString fromDir = projectFolder(mDocument->filePath());
     if (Status s = writeProjectFile(mDocument->project(), path, fromDir); !s) {
-        reportError(QString::fromStdString(s.message())); // the document stays modified
+        reportError(coreMessage(s.message())); // the document stays modified
         return false;
     }
     // The saved file's relative character path is relative to its own folder from now on.

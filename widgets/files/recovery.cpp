@@ -1,5 +1,6 @@
 #include "recovery.h"
 
+#include "coremessages.h"
 #include "files/filecontroller.h"
 #include "files/projectfile.h"
 
@@ -42,7 +43,7 @@ bool offerRecovery(FileController &files, const QString &dir, const RecoveryProm
     // Relative character paths in the recovery file were made absolute when it was written.
     auto loaded = readProjectFile(candidate->recoveryFile);
     if (!loaded) {
-        files.reportError(QString::fromStdString(loaded.message()));
+        files.reportError(coreMessage(loaded.message()));
         QFile::rename(candidate->recoveryFile, candidate->recoveryFile + QStringLiteral(".unreadable"));
         return false;
     }
