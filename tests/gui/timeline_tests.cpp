@@ -3,8 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include "actions.h"
+#include "commands/setinterpolationcommand.h"
 #include "document.h"
 #include "framebench.h"
+#include "language.h"
 #include "playback.h"
 #include "sketchcanvas.h"
 #include "timeline/rulerscale.h"
@@ -15,13 +17,19 @@
 #include "anim/posedata.h"
 
 #include <QAction>
+#include <QApplication>
+#include <QContextMenuEvent>
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QLabel>
+#include <QMenu>
 #include <QMouseEvent>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
 #include <QThread>
+#include <QTimer>
 #include <QUndoStack>
 #include <QVBoxLayout>
 #include <QWheelEvent>
@@ -351,4 +359,114 @@ TEST_CASE("playing and scrubbing update the canvas as fast as it can draw", "[.b
     const double scrub = frames / (clock.nsecsElapsed() * 1e-9);
     std::cout << "timeline: scrubbing the mannequin: " << scrub << " canvas updates/s\n";
     CHECK(scrub >= 0.7 * rawRate);
+}
+
+TEST_CASE("a key's menu sets ease in, ease out and ease in-out, and playback samples them", "[timeline][ease]")
+{
+    ShownTimeline shown;
+    TimelineView &view = shown.view();
+    // Right click on the key at 0 opens its menu; pick Interpolation > each ease mode.
+    for (Interpolation mode : {Interpolation::EaseIn, Interpolation::EaseOut, Interpolation::EaseInOut}) {
+        QStringList offered;
+        QTimer::singleShot(0, [&] {
+            auto *menu = qobject_cast<QMenu *>(QApplication::activePopupWidget());
+            REQUIRE(menu);
+            QMenu *modes = nullptr;
+            for (QAction *action : menu->actions())
+                if (action->menu())
+                    modes = action->menu();
+            REQUIRE(modes);
+            for (QAction *action : modes->actions())
+                if (!action->isSeparator())
+                    offered << action->text();
+            for (QAction *action : modes->actions())
+                if (action->text() == interpolationName(mode))
+                    action->trigger();
+            menu->close();
+        });
+        const QPoint at = shown.keyPoint(0).toPoint();
+        QContextMenuEvent event(QContextMenuEvent::Mouse, at, view.mapToGlobal(at));
+        QCoreApplication::sendEvent(&view, &event);
+        CHECK(offered == QStringList({"Smooth", "Ease In", "Ease Out", "Ease In-Out", "Linear", "Step"}));
+        REQUIRE(keyframeAt(shown.document.project(), 0)->interpolation == mode);
+        // The canvas's pose at a frame between the keys is the sampler's (what every export writes).
+        auto baked = bakeProject(shown.document.character()->skeleton, shown.document.project());
+        REQUIRE(baked.ok());
+        shown.document.setCurrentFrame(6);
+        const Pose expected = samplePose(*baked, 6);
+        CHECK((shown.document.pose().root - expected.root).norm() < 1e-12);
+        // Ease in is slow at the start, ease out fast: a quarter of the way at frame 6 (of 24)
+        // is 1/16 of the move for ease in, 7/16 for ease out (the root moves 0.4 in x).
+        const double fraction = (expected.root.x() - shown.document.poseAt(0).root.x()) / 0.4;
+        if (mode == Interpolation::EaseIn)
+            CHECK(fraction == Approx(1.0 / 16).margin(1e-9));
+        if (mode == Interpolation::EaseOut)
+            CHECK(fraction == Approx(7.0 / 16).margin(1e-9));
+        if (mode == Interpolation::EaseInOut)
+            CHECK(fraction == Approx(3.0 / 16 - 2.0 / 64).margin(1e-9));
+        shown.document.setCurrentFrame(0);
+    }
+    CHECK(shown.document.undoStack()->count() == 3);
+    CHECK(shown.document.undoStack()->text(0) == QStringLiteral("Set Interpolation to Ease In"));
+}
+
+TEST_CASE("the whole sequence fits the timeline and the strip ends with the sequence", "[timeline]")
+{
+    ShownTimeline shown;
+    TimelineView &view = shown.view();
+    const double right = view.width() - TimelineView::kMargin;
+    CHECK(view.fitsSequence());
+    CHECK(view.sequenceEndX() == Approx(right).margin(0.5)); // no dead strip after the last frame
+    shown.window.resize(1300, 700);
+    wait(50);
+    CHECK(view.sequenceEndX() == Approx(view.width() - TimelineView::kMargin).margin(0.5));
+    REQUIRE(shown.document.setSequenceLength(120).isEmpty());
+    CHECK(view.sequenceEndX() == Approx(view.width() - TimelineView::kMargin).margin(0.5));
+    CHECK_FALSE(shown.panel->scrollBar()->isEnabled()); // nothing to scroll while it all fits
+}
+
+TEST_CASE("zoomed in, the wheel and the scroll bar scroll the timeline and stop at its ends", "[timeline]")
+{
+    ShownTimeline shown;
+    TimelineView &view = shown.view();
+    auto wheel = [&](int dy, Qt::KeyboardModifiers mods) {
+        const QPointF at(view.width() / 2.0, 30);
+        QWheelEvent event(at, view.mapToGlobal(at), {}, QPoint(0, dy), Qt::NoButton, mods, Qt::NoScrollPhase, false);
+        QCoreApplication::sendEvent(&view, &event);
+    };
+    const double fit = view.pixelsPerFrame();
+    wheel(120 * 6, Qt::ControlModifier); // zoom in 1.25^6, about 3.8 times
+    CHECK(view.pixelsPerFrame() == Approx(std::min(fit * std::pow(1.25, 6), TimelineView::kMaxPixelsPerFrame)));
+    CHECK_FALSE(view.fitsSequence());
+    QScrollBar &bar = *shown.panel->scrollBar();
+    CHECK(bar.isEnabled());
+    CHECK(bar.maximum() == int(std::ceil(view.maxScroll())));
+    for (int i = 0; i < 60; ++i) // far past the end
+        wheel(-120, Qt::NoModifier);
+    CHECK(view.scroll() == Approx(view.maxScroll()));
+    CHECK(view.sequenceEndX() == Approx(view.width() - TimelineView::kMargin).margin(0.5));
+    CHECK(bar.value() == bar.maximum());
+    bar.setValue(0); // the bar scrolls the view
+    CHECK(view.scroll() == 0);
+    CHECK(view.frameX(0) == Approx(TimelineView::kMargin + view.pixelsPerFrame() / 2));
+    wheel(120 * 20, Qt::ControlModifier); // past the maximum zoom
+    CHECK(view.pixelsPerFrame() == Approx(TimelineView::kMaxPixelsPerFrame));
+    wheel(-120 * 40, Qt::ControlModifier); // zoomed out: never past the whole sequence
+    CHECK(view.pixelsPerFrame() == Approx(fit));
+    CHECK(view.fitsSequence());
+    CHECK_FALSE(bar.isEnabled());
+}
+
+TEST_CASE("the frame label numbers frames from 0 as the ruler does and gives the count", "[timeline]")
+{
+    Translations english; // the English plural forms ("1 frame", "48 frames")
+    REQUIRE(english.install(localeFor(Language::English)));
+    ShownTimeline shown;
+    QLabel &label = *shown.panel->frameLabel();
+    CHECK(label.text().toStdString() == "Frame 0 / 0–47 (48 frames)");
+    shown.document.setCurrentFrame(47);
+    CHECK(label.text().toStdString() == "Frame 47 / 0–47 (48 frames)");
+    REQUIRE(shown.document.setSequenceLength(25).isEmpty());
+    CHECK(label.text().toStdString() == "Frame 24 / 0–24 (25 frames)");
+    CHECK_FALSE(shown.document.setSequenceLength(1).isEmpty()); // refused: the key at 24 stays
 }

@@ -98,8 +98,12 @@ void TimelineView::contextMenuEvent(QContextMenuEvent *event)
     QMenu *modes = menu.addMenu(tr("Inte&rpolation"));
     modes->setEnabled(onKey);
     auto *group = new QActionGroup(modes);
-    for (Interpolation mode : {Interpolation::Smooth, Interpolation::Linear, Interpolation::Step}) {
+    modes->setToolTipsVisible(true);
+    for (Interpolation mode : kInterpolations) {
+        if (mode == Interpolation::Linear)
+            modes->addSeparator(); // the curved modes, then linear and step
         QAction *action = modes->addAction(interpolationName(mode));
+        action->setToolTip(interpolationHint(mode));
         action->setCheckable(true);
         group->addAction(action);
         bool all = onKey;

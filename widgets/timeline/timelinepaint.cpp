@@ -21,10 +21,37 @@ QColor segmentColour(Interpolation mode)
         return QColor(90, 170, 90);
     case Interpolation::Step:
         return QColor(220, 140, 50);
+    case Interpolation::EaseIn:
+    case Interpolation::EaseOut:
+    case Interpolation::EaseInOut:
+        return QColor(160, 100, 210);
     case Interpolation::Smooth:
         break;
     }
     return QColor(80, 140, 220);
+}
+
+/** The segment's timing drawn from (x0, bottom) to (x1, top): flat where it moves slowly. */
+QPainterPath timingCurve(Interpolation mode, double x0, double x1, double bottom, double top)
+{
+    QPainterPath path;
+    path.moveTo(x0, bottom);
+    const double mid = (x0 + x1) / 2;
+    switch (mode) {
+    case Interpolation::EaseIn: // u²
+        path.quadTo(mid, bottom, x1, top);
+        break;
+    case Interpolation::EaseOut: // 2u - u²
+        path.quadTo(mid, top, x1, top);
+        break;
+    case Interpolation::EaseInOut: // 3u² - 2u³
+        path.cubicTo(x0 + (x1 - x0) / 3, bottom, x1 - (x1 - x0) / 3, top, x1, top);
+        break;
+    default: // smooth: an S between the keys
+        path.cubicTo(mid, bottom, mid, top, x1, top);
+        break;
+    }
+    return path;
 }
 
 } // namespace
@@ -66,14 +93,27 @@ void TimelineView::paintRuler(QPainter &p) const
     QFont font = p.font();
     font.setPointSizeF(std::max(6.0, font.pointSizeF() * 0.8));
     p.setFont(font);
+    int lastLabel = -1;
     for (int f = first; f <= last; f += tickStep) {
         const double x = frameX(f);
         const bool labelled = f % labelStep == 0;
         const int tick = f % second == 0 ? 10 : labelled ? 7 : 3; // seconds stand out
         p.setPen(text);
         p.drawLine(QPointF(x, kRulerHeight - tick), QPointF(x, kRulerHeight));
-        if (labelled)
+        if (labelled) {
             p.drawText(QPointF(x + 2, kRulerHeight - 10), QString::number(f));
+            lastLabel = f;
+        }
+    }
+    // The last frame is numbered too (where it fits), so the ruler ends where the sequence does,
+    // with the number the frame label shows.
+    const int end = project.length - 1;
+    const double endX = frameX(end);
+    const QString endText = QString::number(end);
+    const double endWidth = p.fontMetrics().horizontalAdvance(endText) + 4;
+    if (end != lastLabel && endX <= width() && (lastLabel < 0 || endX - frameX(lastLabel) > 1.6 * endWidth)) {
+        p.drawLine(QPointF(endX, kRulerHeight - 7), QPointF(endX, kRulerHeight));
+        p.drawText(QRectF(endX - endWidth, 0, endWidth, kRulerHeight - 10), Qt::AlignRight | Qt::AlignBottom, endText);
     }
 }
 
@@ -97,11 +137,9 @@ void TimelineView::paintSegments(QPainter &p) const
             p.setPen(pen);
             p.drawLine(QPointF(x0, y + 5), QPointF(x1, y - 5));
         } else {
-            QPainterPath ease; // an ease in / ease out S between the keys
-            ease.moveTo(x0, y + 5);
-            ease.cubicTo((x0 + x1) / 2, y + 5, (x0 + x1) / 2, y - 5, x1, y - 5);
             p.setPen(pen);
-            p.drawPath(ease);
+            p.setBrush(Qt::NoBrush);
+            p.drawPath(timingCurve(mode, x0, x1, y + 5, y - 5));
         }
     }
 }

@@ -11,10 +11,14 @@
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QToolButton>
 #include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
 
 namespace linea {
 
@@ -27,11 +31,27 @@ TimelinePanel::TimelinePanel(Document *document, QWidget *parent)
     layout->setSpacing(2);
     layout->addWidget(makeBar());
     layout->addWidget(mView);
+    mScrollBar = new QScrollBar(Qt::Horizontal, this);
+    layout->addWidget(mScrollBar);
+    connect(mView, &TimelineView::scrollChanged, this, &TimelinePanel::syncScrollBar);
+    connect(mScrollBar, &QScrollBar::valueChanged, mView, [this](int value) { mView->setScroll(value); });
     connect(mView, &TimelineView::editRefused, this, &TimelinePanel::editRefused);
     connect(document, &Document::currentFrameChanged, this, &TimelinePanel::syncFromDocument);
     connect(document, &Document::projectChanged, this, &TimelinePanel::syncFromDocument);
     connect(document, &Document::sequenceChanged, this, &TimelinePanel::syncFromDocument);
     syncFromDocument();
+    syncScrollBar();
+}
+
+void TimelinePanel::syncScrollBar()
+{
+    const QSignalBlocker block(mScrollBar);
+    const int max = static_cast<int>(std::ceil(mView->maxScroll()));
+    mScrollBar->setRange(0, max);
+    mScrollBar->setPageStep(std::max(mView->width(), 1));
+    mScrollBar->setSingleStep(std::max(static_cast<int>(mView->pixelsPerFrame()), 1));
+    mScrollBar->setValue(static_cast<int>(std::lround(mView->scroll())));
+    mScrollBar->setEnabled(max > 0);
 }
 
 QWidget *TimelinePanel::makeBar()
@@ -42,7 +62,7 @@ QWidget *TimelinePanel::makeBar()
     mPlay = new QToolButton(bar);
     mLoop = new QToolButton(bar);
     mFrameLabel = new QLabel(bar);
-    mFrameLabel->setMinimumWidth(120);
+    mFrameLabel->setMinimumWidth(190);
     mLength = new QSpinBox(bar);
     mLength->setRange(1, kMaxSequenceLength);
     mLength->setKeyboardTracking(false); // one edit when typing "120", not "1", "12", "120"
@@ -68,7 +88,10 @@ QWidget *TimelinePanel::makeBar()
 void TimelinePanel::syncFromDocument()
 {
     const Project &project = mDocument->project();
-    mFrameLabel->setText(tr("Frame %1 of %2").arg(mDocument->currentFrame()).arg(project.length - 1));
+    // Frames are numbered from 0, as in the ruler, the file and linea-cli: say so with the count.
+    mFrameLabel->setText(tr("Frame %1 / 0–%2 (%n frame(s))", nullptr, project.length)
+                             .arg(mDocument->currentFrame())
+                             .arg(project.length - 1));
     if (mLength->value() != project.length) {
         const QSignalBlocker block(mLength);
         mLength->setValue(project.length);

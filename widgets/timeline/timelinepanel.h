@@ -5,6 +5,7 @@
 
 class QDoubleSpinBox;
 class QLabel;
+class QScrollBar;
 class QSpinBox;
 class QToolButton;
 
@@ -31,6 +32,9 @@ public:
     Playback *playback() const { return mPlayback; }
     QSpinBox *lengthBox() const { return mLength; }
     QDoubleSpinBox *fpsBox() const { return mFps; }
+    QLabel *frameLabel() const { return mFrameLabel; }
+    /** Scrolls the view when it is zoomed in (Ctrl + wheel); disabled while the sequence fits. */
+    QScrollBar *scrollBar() const { return mScrollBar; }
 
     /** Wires the playback and keyframe actions of actions to this timeline and its document. */
     void bindActions(Actions *actions);
@@ -44,6 +48,7 @@ private:
     void syncFromDocument();
     void applyLength(int length);
     void applyFps(double fps);
+    void syncScrollBar();
 
     Document *mDocument;
     TimelineView *mView;
@@ -53,6 +58,7 @@ private:
     QLabel *mFrameLabel = nullptr;
     QSpinBox *mLength = nullptr;
     QDoubleSpinBox *mFps = nullptr;
+    QScrollBar *mScrollBar = nullptr;
 };
 
 } // namespace linea

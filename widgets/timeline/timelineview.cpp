@@ -5,6 +5,7 @@
 #include "anim/keyframeops.h"
 
 #include <QMouseEvent>
+#include <QResizeEvent>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -13,8 +14,6 @@
 namespace linea {
 
 namespace {
-constexpr double kMinPixelsPerFrame = 0.5;
-constexpr double kMaxPixelsPerFrame = 60;
 constexpr double kKeyHitRadius = 7;
 constexpr double kDragThreshold = 4;
 } // namespace
@@ -23,20 +22,22 @@ TimelineView::TimelineView(Document *document, QWidget *parent) : QWidget(parent
 {
     setMouseTracking(false);
     setFocusPolicy(Qt::ClickFocus);
-    setToolTip(tr("Click or drag in the ruler to scrub; drag keys to retime them. Segments: solid blue "
-                  "smooth, green linear, dashed orange step."));
+    setToolTip(tr("Click or drag in the ruler to scrub; drag keys to retime them. Segments: blue "
+                  "smooth, purple ease in / out, green linear, dashed orange step."));
     auto repaint = [this] { update(); };
     connect(document, &Document::currentFrameChanged, this, [this](int frame) {
         ensureVisible(frame);
         update();
     });
     connect(document, &Document::projectChanged, this, repaint);
+    connect(document, &Document::sequenceChanged, this, &TimelineView::refit);
     connect(document, &Document::keyframeMoved, this, &TimelineView::onKeyframeMoved);
     connect(document, &Document::keyframesChanged, this, &TimelineView::pruneSelection);
     connect(document, &Document::projectReset, this, [this] {
         setSelectedFrames({});
+        mFit = true; // a new project is shown whole
         mScroll = 0;
-        update();
+        refit();
     });
 }
 
@@ -60,24 +61,71 @@ int TimelineView::frameAt(double x) const
     return static_cast<int>(std::floor((x - kMargin + mScroll) / mPixelsPerFrame));
 }
 
+double TimelineView::fitPixelsPerFrame() const
+{
+    const double usable = std::max(width() - 2.0 * kMargin, 1.0);
+    return std::min(usable / std::max(mDocument->project().length, 1), kMaxPixelsPerFrame);
+}
+
+double TimelineView::sequenceEndX() const
+{
+    return frameX(mDocument->project().length) - mPixelsPerFrame / 2;
+}
+
+double TimelineView::maxScroll() const
+{
+    const double usable = std::max(width() - 2.0 * kMargin, 1.0);
+    return std::max(0.0, mDocument->project().length * mPixelsPerFrame - usable);
+}
+
+void TimelineView::setScroll(double pixels)
+{
+    pixels = std::clamp(pixels, 0.0, maxScroll());
+    if (pixels == mScroll)
+        return;
+    mScroll = pixels;
+    emit scrollChanged();
+    update();
+}
+
 void TimelineView::setPixelsPerFrame(double ppf, double anchorX)
 {
-    ppf = std::clamp(ppf, kMinPixelsPerFrame, kMaxPixelsPerFrame);
+    const double fit = fitPixelsPerFrame();
+    ppf = std::clamp(ppf, fit, std::max(fit, kMaxPixelsPerFrame));
     if (anchorX < 0)
         anchorX = frameX(mDocument->currentFrame());
     const double frameUnder = (anchorX - kMargin + mScroll) / mPixelsPerFrame; // keep it under anchorX
     mPixelsPerFrame = ppf;
-    mScroll = std::max(0.0, frameUnder * ppf - (anchorX - kMargin));
+    mFit = ppf <= fit * (1 + 1e-9);
+    mScroll = std::clamp(frameUnder * ppf - (anchorX - kMargin), 0.0, maxScroll());
+    emit scrollChanged();
     update();
+}
+
+void TimelineView::refit()
+{
+    if (mFit)
+        mPixelsPerFrame = fitPixelsPerFrame();
+    else
+        mPixelsPerFrame = std::max(mPixelsPerFrame, fitPixelsPerFrame());
+    mScroll = std::clamp(mScroll, 0.0, maxScroll());
+    emit scrollChanged();
+    update();
+}
+
+void TimelineView::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    refit();
 }
 
 void TimelineView::ensureVisible(int frame)
 {
     const double x = frameX(frame);
     if (x < kMargin)
-        mScroll = std::max(0.0, mScroll + x - kMargin - mPixelsPerFrame);
+        setScroll(mScroll + x - kMargin - mPixelsPerFrame);
     else if (x > width() - kMargin)
-        mScroll += x - (width() - kMargin) + mPixelsPerFrame;
+        setScroll(mScroll + x - (width() - kMargin) + mPixelsPerFrame);
 }
 
 void TimelineView::setSelectedFrames(const std::vector<int> &frames)
@@ -248,8 +296,7 @@ void TimelineView::wheelEvent(QWheelEvent *event)
         setPixelsPerFrame(mPixelsPerFrame * std::pow(1.25, steps), event->position().x());
     } else {
         const double dx = event->angleDelta().x() ? event->angleDelta().x() / 120.0 : steps;
-        mScroll = std::max(0.0, mScroll - dx * 60);
-        update();
+        setScroll(mScroll - dx * 60);
     }
     event->accept();
 }

@@ -18,6 +18,9 @@ class Document;
  * ruler (or click in the track) to scrub; drag keys to retime them (one undo step per drag);
  * Ctrl + click toggles a key, Shift + click selects a range, a drag in the empty track selects
  * with a rubber band; Ctrl + wheel zooms the ruler, the wheel scrolls it; right click: key menu.
+ * Zoomed out all the way the whole sequence fits the width (the default, kept while the view is
+ * resized or the sequence changes length); scrolling stops at the sequence's ends, so the strip
+ * always ends with the sequence.
  */
 class TimelineView : public QWidget
 {
@@ -34,7 +37,20 @@ public:
     QSize minimumSizeHint() const override;
 
     double pixelsPerFrame() const { return mPixelsPerFrame; }
+    /** Zooms to ppf (between the whole sequence and kMaxPixelsPerFrame), keeping the frame under anchorX. */
     void setPixelsPerFrame(double ppf, double anchorX = -1);
+    /** The zoom that shows the whole sequence in the view's width. */
+    double fitPixelsPerFrame() const;
+    /** True while the zoom follows the view's width (the user has not zoomed in). */
+    bool fitsSequence() const { return mFit; }
+    /** Pixels scrolled right, between 0 and maxScroll(). */
+    double scroll() const { return mScroll; }
+    double maxScroll() const;
+    void setScroll(double pixels);
+    /** The x of the end of the sequence (the right edge of its last frame). */
+    double sequenceEndX() const;
+
+    static constexpr double kMaxPixelsPerFrame = 60;
     /** Horizontal position of a frame's centre, and the frame under x (may be outside the sequence). */
     double frameX(int frame) const;
     int frameAt(double x) const;
@@ -55,6 +71,8 @@ public:
 
 signals:
     void selectionChanged();
+    /** The zoom or the scroll changed: maxScroll(), scroll() and the visible width. */
+    void scrollChanged();
     /** An edit core refused, with its message (for the status bar). */
     void editRefused(const QString &message);
 
@@ -64,6 +82,7 @@ protected:
     void mouseMoveEvent(QMouseEvent *event) override;
     void mouseReleaseEvent(QMouseEvent *event) override;
     void wheelEvent(QWheelEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
     void contextMenuEvent(QContextMenuEvent *event) override;
 
 private:
@@ -83,6 +102,8 @@ private:
     void updateRubberBand(QPointF pos);
     void scrubTo(double x);
     void ensureVisible(int frame);
+    /** Re-applies the fit (when fitting) and the scroll's bounds after a resize or a new length. */
+    void refit();
     void report(const QString &message);
     void onKeyframeMoved(int from, int to);
     void pruneSelection();
@@ -90,6 +111,7 @@ private:
     Document *mDocument;
     double mPixelsPerFrame = 14;
     double mScroll = 0; ///< pixels scrolled right
+    bool mFit = true;   ///< the zoom follows the width: the whole sequence is shown
     std::set<int> mSelection;
     int mAnchor = -1; ///< Shift + click selects from here
 
