@@ -82,7 +82,10 @@ QString Document::addStroke(Stroke stroke)
 {
     if (!mCharacter)
         return tr("There is no character to pose.");
-    return pushEdit(new AddStrokeCommand(this, mCurrentFrame, std::move(stroke)));
+    const QString refused = pushEdit(new AddStrokeCommand(this, mCurrentFrame, std::move(stroke)));
+    if (refused.isEmpty())
+        emit strokeAdded(mCurrentFrame);
+    return refused;
 }
 
 QString Document::pushEdit(QUndoCommand *command)

@@ -114,6 +114,8 @@ signals:
     void keyframeRemoved(int frame);
     void keyframeMoved(int from, int to);
     void keyframesChanged();
+    /** addStroke solved a stroke on the keyframe at frame (not emitted when it was refused). */
+    void strokeAdded(int frame);
     /** The sequence's length or fps changed. */
     void sequenceChanged();
     /** After resetProject: everything may have changed. */

@@ -1,5 +1,6 @@
 #pragma once
-// The drawing tool's state: which body line a new stroke uses, secondary mode, the hovered line.
+// The drawing tool's state: which body line a new stroke uses (and whether it stays picked),
+// secondary mode, the hovered line.
 // UI state only (not document data, not undoable): the body-line panel and the toolbar set it,
 // the canvas reads it when a stroke starts and highlights the hovered line.
 
@@ -17,6 +18,11 @@ public:
 
     /** "auto" or a body-line id (docs/conventions.md), used by the next stroke. */
     QString bodyLine() const { return mBodyLine; }
+    /**
+     * Locked: a picked body line stays for every stroke. Unlocked (the default), a picked line
+     * applies to the next stroke only, then the tool goes back to Auto (strokeApplied()).
+     */
+    bool bodyLineLocked() const { return mLocked; }
     /** True: strokes are secondary lines (as with Shift held). */
     bool secondary() const { return mSecondary; }
     /** The body line the pointer is over in the panel, or empty: the canvas highlights it. */
@@ -29,6 +35,20 @@ public slots:
             return;
         mBodyLine = id.isEmpty() ? QStringLiteral("auto") : id;
         emit changed();
+    }
+    void setBodyLineLocked(bool locked)
+    {
+        if (locked == mLocked)
+            return;
+        mLocked = locked;
+        emit lockedChanged(locked);
+        emit changed();
+    }
+    /** A stroke was drawn and solved with the current line: an unlocked pick returns to Auto. */
+    void strokeApplied()
+    {
+        if (!mLocked)
+            setBodyLine(QStringLiteral("auto"));
     }
     void setSecondary(bool on)
     {
@@ -49,9 +69,11 @@ public slots:
 signals:
     void changed();
     void secondaryChanged(bool on);
+    void lockedChanged(bool locked);
 
 private:
     QString mBodyLine = QStringLiteral("auto");
+    bool mLocked = false;
     bool mSecondary = false;
     QString mHovered;
 };

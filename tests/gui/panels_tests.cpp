@@ -12,6 +12,7 @@
 
 #include "math/camera.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFile>
@@ -102,6 +103,32 @@ std::string lastResultLine(const Document &document, int frame)
     for (const Keyframe &key : document.project().keyframes)
         if (key.frame == frame && !key.strokes.empty() && key.strokes.back().result)
             return key.strokes.back().result->bodyLine;
+    return {};
+}
+
+/** The panel and a shown canvas drawing with its tool, the mannequin seen from the front. */
+struct PanelAndCanvas : ShownPanel {
+    SketchCanvas canvas{&document};
+
+    PanelAndCanvas()
+    {
+        canvas.setSketchTool(&tool);
+        canvas.resize(800, 600);
+        canvas.show();
+        REQUIRE(QTest::qWaitForWindowExposed(&canvas));
+        OrbitCamera orbit;
+        orbit.setPreset(ViewPreset::Front);
+        orbit.frame(characterBounds(*document.character(), document.pose()), canvas.viewport());
+        canvas.setOrbitCamera(orbit);
+    }
+};
+
+/** The body line the last stroke at `frame` asked for ("auto" or an id), as the tool gave it. */
+std::string lastRequestedLine(const Document &document, int frame)
+{
+    for (const Keyframe &key : document.project().keyframes)
+        if (key.frame == frame && !key.strokes.empty())
+            return key.strokes.back().bodyLine;
     return {};
 }
 
@@ -285,16 +312,8 @@ TEST_CASE("a rig file that crashes Assimp is explained in the dialog, and the ap
 
 TEST_CASE("a line chosen in the panel is the body line of the next stroke drawn on the canvas", "[panels]")
 {
-    ShownPanel shown;
-    SketchCanvas canvas(&shown.document);
-    canvas.setSketchTool(&shown.tool);
-    canvas.resize(800, 600);
-    canvas.show();
-    REQUIRE(QTest::qWaitForWindowExposed(&canvas));
-    OrbitCamera orbit;
-    orbit.setPreset(ViewPreset::Front);
-    orbit.frame(characterBounds(*shown.document.character(), shown.document.pose()), canvas.viewport());
-    canvas.setOrbitCamera(orbit);
+    PanelAndCanvas shown;
+    SketchCanvas &canvas = shown.canvas;
     const Character &c = *shown.document.character();
 
     drawAlong(canvas, c, "head-left_foot", 0.12); // Auto: the solver takes the line under the stroke
@@ -306,4 +325,52 @@ TEST_CASE("a line chosen in the panel is the body line of the next stroke drawn 
     drawAlong(canvas, c, "head-left_foot", 0.12);
     CHECK(lastResultLine(shown.document, 10) == "head-right_foot");
     CHECK(shown.panel.markedBodyLine() == QStringLiteral("head-right_foot"));
+}
+
+TEST_CASE("a picked line poses one stroke and the panel falls back to Auto unless the lock is on", "[panels]")
+{
+    PanelAndCanvas shown;
+    SketchCanvas &canvas = shown.canvas;
+    const Character &c = *shown.document.character();
+    QListWidget &list = *shown.panel.list();
+
+    QTest::mouseClick(list.viewport(), Qt::LeftButton, {}, shown.rowCentre("head-right_foot"));
+    drawAlong(canvas, c, "head-left_foot", 0.12);
+    CHECK(lastRequestedLine(shown.document, 0) == "head-right_foot"); // the pick posed this stroke
+    CHECK(lastResultLine(shown.document, 0) == "head-right_foot");
+    CHECK(shown.tool.bodyLine() == QStringLiteral("auto"));          // and only this one
+    CHECK(list.currentItem() == shown.panel.itemFor(QStringLiteral("auto")));
+    shown.document.setCurrentFrame(10);
+    drawAlong(canvas, c, "head-left_foot", 0.12);
+    CHECK(lastRequestedLine(shown.document, 10) == "auto"); // the solver chose again
+
+    // A refused stroke (a click) uses nothing up: the pick stays for the next real stroke.
+    QTest::mouseClick(list.viewport(), Qt::LeftButton, {}, shown.rowCentre("head-right_foot"));
+    canvas.setFocus();
+    const QPointF mid(400, 300);
+    for (QEvent::Type type : {QEvent::MouseButtonPress, QEvent::MouseMove, QEvent::MouseButtonRelease}) {
+        const QPointF at = type == QEvent::MouseButtonPress ? mid : mid + QPointF(2, 0);
+        QMouseEvent event(type, at, canvas.mapToGlobal(at), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton,
+                          type == QEvent::MouseButtonRelease ? Qt::NoButton : Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(&canvas, &event);
+    }
+    CHECK(shown.tool.bodyLine() == QStringLiteral("head-right_foot"));
+
+    // Locked, the pick poses every stroke.
+    REQUIRE_FALSE(shown.panel.lockBox()->isChecked());
+    shown.panel.lockBox()->click();
+    CHECK(shown.tool.bodyLineLocked());
+    for (int frame : {20, 30}) {
+        shown.document.setCurrentFrame(frame);
+        drawAlong(canvas, c, "head-left_foot", 0.12);
+        CHECK(lastRequestedLine(shown.document, frame) == "head-right_foot");
+        CHECK(lastResultLine(shown.document, frame) == "head-right_foot");
+        CHECK(shown.tool.bodyLine() == QStringLiteral("head-right_foot"));
+    }
+    shown.panel.lockBox()->click(); // unlocking keeps the pick for one more stroke
+    CHECK_FALSE(shown.tool.bodyLineLocked());
+    shown.document.setCurrentFrame(40);
+    drawAlong(canvas, c, "head-left_foot", 0.12);
+    CHECK(lastRequestedLine(shown.document, 40) == "head-right_foot");
+    CHECK(shown.tool.bodyLine() == QStringLiteral("auto"));
 }

@@ -6,10 +6,12 @@
 
 #include "anim/keyframeops.h"
 
+#include <QCheckBox>
 #include <QEvent>
 #include <QListWidget>
 #include <QPainter>
 #include <QPixmap>
+#include <QVBoxLayout>
 
 namespace linea {
 
@@ -35,13 +37,23 @@ QIcon markerIcon(bool marked, const QColor &colour)
 } // namespace
 
 BodyLinePanel::BodyLinePanel(Document *document, SketchTool *tool, QWidget *parent)
-    : QDockWidget(tr("Body Lines"), parent), mDocument(document), mTool(tool), mList(new QListWidget(this))
+    : QDockWidget(tr("Body Lines"), parent), mDocument(document), mTool(tool), mList(new QListWidget(this)),
+      mLock(new QCheckBox(tr("&Lock the picked line"), this))
 {
     setObjectName(QStringLiteral("bodyLinePanel"));
     mList->setMouseTracking(true); // itemEntered on hover, without a button held
     mList->setSelectionMode(QAbstractItemView::SingleSelection);
     mList->viewport()->installEventFilter(this);
-    setWidget(mList);
+    mLock->setToolTip(tr("Off: a line picked here poses the next stroke only, then Auto picks again. "
+                         "On: the picked line poses every stroke until you pick another."));
+    mLock->setFocusPolicy(Qt::NoFocus); // keep the canvas's keys (Space, 1–5) working
+    mLock->setChecked(tool->bodyLineLocked());
+    auto *contents = new QWidget(this);
+    auto *layout = new QVBoxLayout(contents);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(mList, 1);
+    layout->addWidget(mLock);
+    setWidget(contents);
 
     connect(mList, &QListWidget::currentItemChanged, this, [this](QListWidgetItem *item) {
         if (item)
@@ -52,6 +64,9 @@ BodyLinePanel::BodyLinePanel(Document *document, SketchTool *tool, QWidget *pare
         mTool->setHoveredBodyLine(id == QLatin1String("auto") ? QString() : id);
     });
     connect(mTool, &SketchTool::changed, this, &BodyLinePanel::selectToolLine);
+    connect(mLock, &QCheckBox::toggled, mTool, &SketchTool::setBodyLineLocked);
+    connect(mTool, &SketchTool::lockedChanged, mLock, &QCheckBox::setChecked);
+    connect(mDocument, &Document::strokeAdded, mTool, &SketchTool::strokeApplied);
     connect(mDocument, &Document::characterChanged, this, &BodyLinePanel::rebuild);
     connect(mDocument, &Document::projectChanged, this, &BodyLinePanel::updateMarker);
     connect(mDocument, &Document::currentFrameChanged, this, &BodyLinePanel::updateMarker);
