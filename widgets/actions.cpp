@@ -21,6 +21,7 @@ Actions::Actions(QObject *parent) : QObject(parent)
     mSecondaryLine->setIconText(tr("Secondary"));
     mSecondaryLine->setToolTip(tr("Draw secondary lines (arms, legs) that keep the spine and root (S, or Shift + drag)"));
     createTimelineActions();
+    createHelpActions();
     mViewPresets = {
         {ViewPreset::Front, makeAction(tr("F&ront"), Qt::Key_1)},
         {ViewPreset::Side, makeAction(tr("&Side"), Qt::Key_2)},
@@ -49,6 +50,21 @@ void Actions::createTimelineActions()
     mNextFrame = makeAction(tr("&Next Frame"), Qt::Key_Right);
     mPreviousKeyframe = makeAction(tr("Previous &Keyframe"), QKeySequence(Qt::ALT | Qt::Key_Left));
     mNextKeyframe = makeAction(tr("Next K&eyframe"), QKeySequence(Qt::ALT | Qt::Key_Right));
+}
+
+void Actions::createHelpActions()
+{
+    mKeyboardShortcuts = makeAction(tr("&Keyboard Shortcuts…"), QKeySequence(Qt::CTRL | Qt::Key_Slash));
+    mDocumentation = makeAction(tr("Linea &Documentation"), QKeySequence::HelpContents);
+    mAbout = makeAction(tr("&About Linea"), {});
+    mAbout->setMenuRole(QAction::AboutRole);
+    mAboutQt = makeAction(tr("About &Qt"), {});
+    mAboutQt->setMenuRole(QAction::AboutQtRole);
+}
+
+QList<QAction *> Actions::all() const
+{
+    return findChildren<QAction *>(QString(), Qt::FindDirectChildrenOnly);
 }
 
 std::vector<QAction *> Actions::playbackActions() const

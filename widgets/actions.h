@@ -3,6 +3,7 @@
 
 #include "orbitcamera.h"
 
+#include <QList>
 #include <QObject>
 
 #include <utility>
@@ -48,6 +49,13 @@ public:
     QAction *nextFrame() const { return mNextFrame; }
     QAction *previousKeyframe() const { return mPreviousKeyframe; }
     QAction *nextKeyframe() const { return mNextKeyframe; }
+    // Help menu
+    QAction *keyboardShortcuts() const { return mKeyboardShortcuts; }
+    QAction *documentation() const { return mDocumentation; }
+    QAction *about() const { return mAbout; }
+    QAction *aboutQt() const { return mAboutQt; }
+    /** Every action this object owns (Help > Keyboard Shortcuts lists them), in creation order. */
+    QList<QAction *> all() const;
     /** The playback actions in menu order. */
     std::vector<QAction *> playbackActions() const;
     /** The view presets in menu order, each with its preset. */
@@ -56,6 +64,7 @@ public:
 private:
     QAction *makeAction(const QString &text, const QKeySequence &shortcut);
     void createTimelineActions();
+    void createHelpActions();
 
     QAction *mQuit;
     QAction *mNewProject;
@@ -80,6 +89,10 @@ private:
     QAction *mNextFrame;
     QAction *mPreviousKeyframe;
     QAction *mNextKeyframe;
+    QAction *mKeyboardShortcuts;
+    QAction *mDocumentation;
+    QAction *mAbout;
+    QAction *mAboutQt;
 };
 
 } // namespace linea

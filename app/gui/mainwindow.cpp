@@ -3,6 +3,7 @@
 #include "actions.h"
 #include "canvas/canvasactions.h"
 #include "document.h"
+#include "keyboardfocus.h"
 #include "settings.h"
 #include "sketchcanvas.h"
 
@@ -30,6 +31,7 @@ MainWindow::MainWindow(Document *document, QWidget *parent)
                 [this, preset = preset] { mCanvas->setViewPreset(preset); });
     connect(mCanvas, &SketchCanvas::strokeRefused, statusBar(),
             [this](const QString &message) { statusBar()->showMessage(message, 6000); });
+    new KeyboardFocus(this, mCanvas); // fields and dialogs give the keys back to the canvas
     resize(1400, 900);
 }
 
@@ -43,9 +45,10 @@ void MainWindow::createMenus()
     file->addSeparator();
     file->addAction(mActions->quit());
     QMenu *edit = menuBar()->addMenu(tr("&Edit"));
-    QAction *undo = mDocument->undoStack()->createUndoAction(this, tr("&Undo"));
+    // Parented to Actions, so Help > Keyboard Shortcuts lists them with the others.
+    QAction *undo = mDocument->undoStack()->createUndoAction(mActions, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
-    QAction *redo = mDocument->undoStack()->createRedoAction(this, tr("&Redo"));
+    QAction *redo = mDocument->undoStack()->createRedoAction(mActions, tr("&Redo"));
     redo->setShortcut(QKeySequence::Redo);
     edit->addAction(undo);
     edit->addAction(redo);
@@ -56,6 +59,7 @@ void MainWindow::createMenus()
     view->addAction(mActions->frameCharacter());
     addCanvasActions(view, mCanvas, mDocument, this); // overlays, onion skin, reference image
     createTimeline(edit, view);
+    createHelpMenu();
 }
 
 } // namespace linea

@@ -3,9 +3,11 @@
 
 #include <QMainWindow>
 
+#include <functional>
 #include <memory>
 
 class QMenu;
+class QUrl;
 
 namespace linea {
 
@@ -35,6 +37,8 @@ public:
     Settings *settings() const { return mSettings.get(); }
     SketchTool *sketchTool() const { return mTool; }
     BodyLinePanel *bodyLinePanel() const { return mBodyLinePanel; }
+    /** How Help > Documentation opens a file (QDesktopServices by default; tests record the URL). */
+    void setUrlOpener(std::function<bool(const QUrl &)> open) { mOpenUrl = std::move(open); }
 
     /** Restores the saved geometry and dock layout; call once every dock exists. */
     void restoreLayout();
@@ -73,6 +77,11 @@ private:
     // mainwindowpanels.cpp: the sketch tool, the body-line panel, the main toolbar, import.
     void setupSketching();
     void chooseCharacterFile();
+    // mainwindowhelp.cpp: Help > Keyboard Shortcuts, Documentation, About.
+    void createHelpMenu();
+    void showShortcuts();
+    void openDocumentation();
+    void showAbout();
 
     Document *mDocument;
     Actions *mActions;
@@ -84,6 +93,7 @@ private:
     TimelinePanel *mTimeline = nullptr;
     SketchTool *mTool = nullptr;
     BodyLinePanel *mBodyLinePanel = nullptr;
+    std::function<bool(const QUrl &)> mOpenUrl;
 };
 
 } // namespace linea
