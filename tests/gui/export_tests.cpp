@@ -13,6 +13,8 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QLabel>
+#include <QLineEdit>
 #include <QTemporaryDir>
 
 #include <regex>
@@ -139,4 +141,16 @@ TEST_CASE("the export dialog names the file after the chosen format", "[export]"
     REQUIRE(dialog.request().path == QStringLiteral("/tmp/walk.glb"));
     dialog.setFormat(ExportFormat::Fbx);
     REQUIRE(dialog.request().path == QStringLiteral("/tmp/walk.fbx"));
+}
+
+TEST_CASE("the export dialog's File label names its field instead of showing F&ile", "[export]")
+{
+    ExportDialog dialog(48, 24, QStringLiteral("/tmp/walk.bvh"));
+    QLabel *fileLabel = nullptr;
+    for (QLabel *label : dialog.findChildren<QLabel *>())
+        if (label->text() == QStringLiteral("F&ile:"))
+            fileLabel = label;
+    REQUIRE(fileLabel);
+    REQUIRE(fileLabel->buddy());
+    CHECK(qobject_cast<QLineEdit *>(fileLabel->buddy())->text() == QStringLiteral("/tmp/walk.bvh"));
 }

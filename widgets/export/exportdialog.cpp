@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSpinBox>
@@ -38,7 +39,9 @@ ExportDialog::ExportDialog(int length, double projectFps, const QString &suggest
 
     auto *form = new QFormLayout(this);
     form->addRow(tr("&Format:"), mFormat);
-    form->addRow(tr("F&ile:"), fileRow);
+    auto *fileLabel = new QLabel(tr("F&ile:"), this); // the row holds a layout: name the field for Alt+I
+    fileLabel->setBuddy(mPath);
+    form->addRow(fileLabel, fileRow);
     form->addRow(tr("F&irst frame:"), mFirst);
     form->addRow(tr("&Last frame:"), mLast);
     form->addRow(tr("Frame &rate:"), mFps);

@@ -1,5 +1,6 @@
 #include "exportrunner.h"
 
+#include "coremessages.h"
 #include "document.h"
 #include "export/exportdialog.h"
 #include "settings.h"
@@ -15,11 +16,15 @@ namespace linea {
 namespace {
 const char *kExportFolderKey = "export";
 
+// Beside the project and named after it (the dialog then gives it the chosen format's suffix);
+// an untitled project goes where the last export went.
 QString suggestedExportPath(const Document &document, const Settings &settings)
 {
-    const QString name = document.filePath().isEmpty() ? QStringLiteral("animation")
-                                                       : QFileInfo(document.filePath()).completeBaseName();
-    return QDir(settings.lastFolder(kExportFolderKey)).absoluteFilePath(name + QStringLiteral(".bvh"));
+    if (!document.filePath().isEmpty()) {
+        const QFileInfo project(document.filePath());
+        return project.absoluteDir().absoluteFilePath(project.completeBaseName() + QStringLiteral(".bvh"));
+    }
+    return QDir(settings.lastFolder(kExportFolderKey)).absoluteFilePath(QStringLiteral("animation.bvh"));
 }
 } // namespace
 
@@ -51,7 +56,7 @@ bool runExport(const Document &document, const ExportRequest &request, QWidget *
     });
     progress.reset();
     if (!s && !cancelled)
-        tell(QString::fromStdString(s.message()));
+        tell(coreMessage(s.message()));
     return s.ok();
 }
 
