@@ -9,13 +9,16 @@
 #include "files/projectfile.h"
 #include "io/atomicfile.h"
 #include "project/projectio.h"
+#include "settings.h"
 
+#include <QApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QTemporaryDir>
+#include <QTimer>
 
 #include <regex>
 
@@ -153,4 +156,27 @@ TEST_CASE("the export dialog's File label names its field instead of showing F&i
     REQUIRE(fileLabel);
     REQUIRE(fileLabel->buddy());
     CHECK(qobject_cast<QLineEdit *>(fileLabel->buddy())->text() == QStringLiteral("/tmp/walk.bvh"));
+}
+
+TEST_CASE("the export dialog starts in the project's folder with its name and the format's suffix", "[export]")
+{
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    Document document;
+    document.setCharacter(makeMannequin());
+    document.setFilePath(dir.filePath(QStringLiteral("walk cycle.linea")));
+    Settings settings(dir.filePath(QStringLiteral("settings.ini")));
+    settings.setLastFolder(QStringLiteral("export"), QDir::tempPath()); // an earlier export elsewhere
+    QString bvh, glb;
+    QTimer::singleShot(100, [&] {
+        if (auto *dialog = qobject_cast<ExportDialog *>(QApplication::activeModalWidget())) {
+            bvh = dialog->request().path;
+            dialog->setFormat(ExportFormat::Glb);
+            glb = dialog->request().path;
+            dialog->reject();
+        }
+    });
+    CHECK_FALSE(exportWithDialog(document, settings, nullptr));
+    CHECK(bvh.toStdString() == dir.filePath(QStringLiteral("walk cycle.bvh")).toStdString());
+    CHECK(glb.toStdString() == dir.filePath(QStringLiteral("walk cycle.glb")).toStdString());
 }
