@@ -33,7 +33,13 @@ if(LINEA_BUILD_GUI)
   add_executable(gui_tests ${LINEA_GUI_TESTS})
   target_link_libraries(gui_tests PRIVATE linea_app linea_widgets Qt6::Test Catch2::Catch2)
   linea_test_definitions(gui_tests)
-  catch_discover_tests(gui_tests TEST_PREFIX "gui: ")
+  # Tests tagged [focus] need the window to hold the X input focus. With no window manager, a
+  # window another test process shows takes it (qWaitForWindowActive failed under ctest -j2), so
+  # they run as one test, alone.
+  catch_discover_tests(gui_tests TEST_PREFIX "gui: " TEST_SPEC "~[focus]")
+  add_test(NAME "gui: keyboard focus: shortcuts, fields and dialogs ([focus], run alone)" COMMAND gui_tests "[focus]")
+  set_tests_properties("gui: keyboard focus: shortcuts, fields and dialogs ([focus], run alone)"
+    PROPERTIES RUN_SERIAL TRUE)
   # Fails while translations/linea_fr.ts leaves any string of app/gui or widgets/ untranslated.
   add_test(NAME "i18n: linea_fr.ts translates every string"
     COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt6::lupdate> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -269,7 +269,7 @@ TEST_CASE("play advances with the clock at the sequence's fps and loops", "[time
     CHECK(shown.document.currentFrame() == 29);
 }
 
-TEST_CASE("Home, End, arrows and Alt + arrows move the current frame", "[timeline]")
+TEST_CASE("Home, End, arrows and Alt + arrows move the current frame", "[timeline][focus]")
 {
     ShownTimeline shown;
     REQUIRE(shown.document.addKeyframe(10).isEmpty());
