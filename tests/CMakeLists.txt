@@ -36,7 +36,7 @@ if(LINEA_BUILD_GUI)
   # Tests tagged [focus] need the window to hold the X input focus. With no window manager, a
   # window another test process shows takes it (qWaitForWindowActive failed under ctest -j2), so
   # they run as one test, alone.
-  catch_discover_tests(gui_tests TEST_PREFIX "gui: " TEST_SPEC "~[focus]")
+  catch_discover_tests(gui_tests TEST_PREFIX "gui: " TEST_SPEC "~[focus]~[.]") # and not the hidden benches
   add_test(NAME "gui: keyboard focus: shortcuts, fields and dialogs ([focus], run alone)" COMMAND gui_tests "[focus]")
   set_tests_properties("gui: keyboard focus: shortcuts, fields and dialogs ([focus], run alone)"
     PROPERTIES RUN_SERIAL TRUE)
