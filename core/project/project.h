@@ -42,6 +42,12 @@ struct Keyframe {
     std::vector<Stroke> strokes;
     std::optional<PoseData> basePose;
     std::optional<PoseData> pose;
+    /// The user's pins on this key (a joint held at a world position): applied to the next stroke
+    /// drawn on it, which records them in its `pins`.
+    std::vector<JointPin> pins;
+    /// Extremities planted on the floor in this key's pose (world positions): when a neighbouring
+    /// key plants the same one at the same place, every frame between keeps it there (foot lock).
+    std::vector<JointPin> contacts;
 };
 
 /**
@@ -64,6 +70,9 @@ struct Project {
     int length = 48;
     std::vector<Keyframe> keyframes;
     std::vector<ReferenceImage> referenceImages; ///< optional "reference_images"
+    /// The floor (y = 0) is a limit of every solve: no joint goes below it. Off for a character
+    /// on a ledge or a rig that does not stand.
+    bool floor = true;
 };
 
 constexpr int kProjectFormatVersion = 1;
