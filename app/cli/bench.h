@@ -8,10 +8,13 @@ namespace linea::cli {
 struct BenchOptions {
     int cases = 200;  ///< generated strokes / samples per figure
     bool quick = false; ///< fewer repetitions, for smoke tests
+    bool verbose = false; ///< per-rig figures on stderr
 };
 
 /** solve_fixed_ms, solve_auto_ms, fit_us, iterations_median, cases (benchsolver.cpp). */
 void benchSolver(const BenchOptions &options, nlohmann::ordered_json &out);
+/** acc_* and ref_*: the paper's solver and the reference on traced strokes (benchaccuracy.cpp). */
+void benchAccuracy(const BenchOptions &options, nlohmann::ordered_json &out);
 /** sample_us, bvh_export_ms_10k, ... (benchanim.cpp). */
 void benchAnimation(const BenchOptions &options, nlohmann::ordered_json &out);
 /** project_load_ms_2000, project_save_ms_2000, peak_rss_mb_2000, ... (benchproject.cpp). */

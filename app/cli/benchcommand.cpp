@@ -8,19 +8,21 @@
 namespace linea::cli {
 
 namespace {
-const char *kUsage = R"(usage: linea-cli bench [--json] [--quick] [--cases N]
+const char *kUsage = R"(usage: linea-cli bench [--json] [--quick] [--cases N] [--only SECTION] [--verbose]
 
 Measures the solver, curve fitting, pose sampling, exporters and a 2,000-keyframe project on
 generated data and prints median figures. --json prints one JSON object; otherwise one
 "name: value" line each.
   --cases N   strokes (or samples) per figure, default 200
   --quick     fewer repetitions (a smoke run, not for quoting)
+  --only S    one section: solver, accuracy, animation or project
+  --verbose   per-rig accuracy figures on stderr
 )";
 } // namespace
 
 int runBench(const std::vector<std::string> &argv)
 {
-    Args args({"--cases"}, {"--json", "--quick"});
+    Args args({"--cases", "--only"}, {"--json", "--quick", "--verbose"});
     if (!args.parse(argv))
         return badInput(args.error());
     if (args.has("--help") || args.has("-h")) {
@@ -31,6 +33,10 @@ int runBench(const std::vector<std::string> &argv)
         return badInput("bench takes no positional arguments (see --help)");
     BenchOptions options;
     options.quick = args.has("--quick");
+    options.verbose = args.has("--verbose");
+    const std::string only = args.value("--only").value_or("");
+    if (!only.empty() && only != "solver" && only != "accuracy" && only != "animation" && only != "project")
+        return badInput("--only takes solver, accuracy, animation or project");
     if (auto cases = args.value("--cases")) {
         try {
             options.cases = std::stoi(*cases);
@@ -41,9 +47,15 @@ int runBench(const std::vector<std::string> &argv)
             return badInput("--cases must be a whole number between 1 and 100000");
     }
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
-    benchSolver(options, out);
-    benchAnimation(options, out);
-    benchProject(options, out);
+    auto wanted = [&](const char *section) { return only.empty() || only == section; };
+    if (wanted("solver"))
+        benchSolver(options, out);
+    if (wanted("accuracy"))
+        benchAccuracy(options, out);
+    if (wanted("animation"))
+        benchAnimation(options, out);
+    if (wanted("project"))
+        benchProject(options, out);
     if (args.has("--json")) {
         std::cout << out.dump(2) << '\n';
     } else {

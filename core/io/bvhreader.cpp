@@ -259,9 +259,11 @@ Status Parser::readMotion()
         }
         mClip.frames.push_back(std::move(pose));
     }
+    // Real files carry more data than Frames: announces (Boxing_Toes.bvh of the CMU set has one
+    // line more): the announced frames are read, the rest is reported and left out.
     if (const std::string_view extra = mLex.next(); !extra.empty())
-        return error("unexpected '" + std::string(extra) + "' after the " + std::to_string(frameCount) +
-                     " frames that Frames: announces");
+        mClip.warnings.push_back("data after the " + std::to_string(frameCount) +
+                                 " frames that Frames: announces was left out (from '" + std::string(extra) + "')");
     return {};
 }
 

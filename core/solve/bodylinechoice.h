@@ -33,6 +33,14 @@ struct SolveOptions {
     double pruneRatio = 2.5;      ///< drop lines whose in-plane length differs from the stroke's by more
     int minFreeSlots = 2;         ///< secondary strokes: a candidate keeps at least this many free joints
     double minFreeFraction = 0.5; ///< ... and this fraction of its rotating joints
+
+    /** The plain reference solver (PoseSolverOptions::reference()) with the same choice rules. */
+    static SolveOptions reference()
+    {
+        SolveOptions o;
+        o.solver = PoseSolverOptions::reference();
+        return o;
+    }
 };
 
 /** What a stroke solve decided and how it went. */

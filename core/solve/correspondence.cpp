@@ -51,6 +51,22 @@ double boneTerms(const CorrespondenceOptions &o, const ArcLengthCurve &curve, co
             normal->grad[2 * index + 1] += j1.dot(r);
         }
     }
+    if (o.lengthWeight > 0) {
+        // E_L: the span covers the bone's projected length (samples are over the stroke length).
+        double length = 0;
+        for (int j = 0; j < n; ++j)
+            length += (bone.samples[j + 1] - bone.samples[j]).norm();
+        const double c = o.lengthWeight;
+        const double r = (w1 - w0) - length;
+        energy += c * r * r;
+        if (normal) {
+            normal->diag[2 * index] += c;
+            normal->diag[2 * index + 1] += c;
+            normal->off[2 * index] -= c;
+            normal->grad[2 * index] -= c * r;
+            normal->grad[2 * index + 1] += c * r;
+        }
+    }
     if (o.curvatureWeight <= 0 || n < 2)
         return energy;
     // E_kappa: second difference over ds_j^2 with ds_j = ds_i / n (appendix).
@@ -76,22 +92,24 @@ double boneTerms(const CorrespondenceOptions &o, const ArcLengthCurve &curve, co
 double connectivityTerms(const CorrespondenceOptions &o, int bones, std::span<const double> warp,
                          Tridiagonal *normal)
 {
-    if (o.connectivityWeight <= 0 || bones == 0)
+    if ((o.connectivityWeight <= 0 && o.endWeight <= 0) || bones == 0)
         return 0;
     const double c2 = o.connectivityWeight;
+    const double ce = o.endWeight < 0 ? c2 : o.endWeight;
     double energy = 0;
     auto link = [&](int a, int b, double target) { // residual w_b - w_a - target, a = -1: fixed 0
         const double wa = a >= 0 ? warp[a] : 0.0;
         const double r = warp[b] - wa - target;
-        energy += c2 * r * r;
+        const double c = a >= 0 ? c2 : ce;
+        energy += c * r * r;
         if (!normal)
             return;
-        normal->diag[b] += c2;
-        normal->grad[b] += c2 * r;
+        normal->diag[b] += c;
+        normal->grad[b] += c * r;
         if (a >= 0) {
-            normal->diag[a] += c2;
-            normal->grad[a] -= c2 * r;
-            normal->off[a] -= c2; // a = b - 1 by construction
+            normal->diag[a] += c;
+            normal->grad[a] -= c * r;
+            normal->off[a] -= c; // a = b - 1 by construction
         }
     };
     link(-1, 0, 0.0);
@@ -100,10 +118,10 @@ double connectivityTerms(const CorrespondenceOptions &o, int bones, std::span<co
     // w_m^1 = 1, written as a residual on the last unknown alone.
     const int last = 2 * bones - 1;
     const double r = warp[last] - 1.0;
-    energy += c2 * r * r;
+    energy += ce * r * r;
     if (normal) {
-        normal->diag[last] += c2;
-        normal->grad[last] += c2 * r;
+        normal->diag[last] += ce;
+        normal->grad[last] += ce * r;
     }
     return energy;
 }
@@ -184,7 +202,7 @@ double solveCorrespondence(const CorrespondenceOptions &options, const ArcLength
         for (int attempt = 0; attempt < 6 && !accepted; ++attempt) {
             solveTridiagonal(normals[current], size, mu, step);
             for (int i = 0; i < size; ++i)
-                trial[i] = std::clamp(warp[i] + step[i], 0.0, 1.0);
+                trial[i] = std::clamp(warp[i] + step[i], -options.overhang, 1.0 + options.overhang);
             makeMonotone(std::span<double>(trial.data(), size));
             Tridiagonal *next = it + 1 < iterations ? &normals[1 - current] : nullptr;
             const double e = evaluate(options, curve, bones, std::span<const double>(trial.data(), size), next);

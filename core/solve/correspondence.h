@@ -15,8 +15,15 @@ namespace linea {
  */
 struct CorrespondenceOptions {
     double positionWeight = 1.0;       ///< lambda^x: closest point on the line
-    double curvatureWeight = 2e-2;     ///< lambda^kappa: rigid bones avoid covering high curvature
+    double curvatureWeight = 0.0;      ///< lambda^kappa: rigid bones avoid covering high curvature (solver.md: off)
     double connectivityWeight = 2.0;   ///< lambda^C: consecutive bones meet; line ends meet the stroke's ends
+    /// lambda^L: a rigid bone covers as much of the stroke as its own projected length (the
+    /// rigidity §3 assumes), so a stroke as long as the body maps in proportion to arc length.
+    double lengthWeight = 5.0;
+    double endWeight = 2.0;            ///< weight of w_1^0 = 0 and w_m^1 = 1; < 0: connectivityWeight
+    /// How far past the stroke's ends the line may map, along the curve's end tangents (a stroke
+    /// drawn shorter than the body); 0 keeps the warp in [0, 1].
+    double overhang = 0.0;
     int iterations = 2;                ///< Gauss-Newton steps between two steps of problem (1), warm-started
     int initialIterations = 8;         ///< steps before the first step of problem (1)
     /** Closest point only (the "first idea" of §3 that Fig. 4 shows failing): no E_kappa, no E_C. */
@@ -25,6 +32,8 @@ struct CorrespondenceOptions {
         CorrespondenceOptions o;
         o.curvatureWeight = 0;
         o.connectivityWeight = 0;
+        o.lengthWeight = 0;
+        o.endWeight = 0;
         return o;
     }
 };

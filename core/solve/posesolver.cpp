@@ -8,15 +8,6 @@ namespace linea {
 
 namespace {
 
-// Rodrigues: v rotated by phi about the unit axis a.
-Vec3 rotateAbout(const Vec3 &a, double phi, const Vec3 &v)
-{
-    if (phi == 0)
-        return v;
-    const double c = std::cos(phi), s = std::sin(phi);
-    return v * c + a.cross(v) * s + a * (a.dot(v) * (1 - c));
-}
-
 // Angles of every joint of the skeleton: the sum of the line's angles at and above it.
 void jointAngles(const LineSetup &setup, const LineState &state, std::vector<double> &phi)
 {
@@ -33,10 +24,11 @@ void jointAngles(const LineSetup &setup, const LineState &state, std::vector<dou
 } // namespace
 
 PoseSolver::PoseSolver(PoseSolverOptions options)
-    : mOptions(options), mJtJ(kMaxLineParams, kMaxLineParams), mSystem(kMaxLineParams, kMaxLineParams),
+    : mOptions(options), mRaw(kMaxLineSamples), mSample(kMaxLineSamples), mRawJ(kMaxLineSamples),
+      mSampleJ(kMaxLineSamples), mJtJ(kMaxLineParams, kMaxLineParams), mSystem(kMaxLineParams, kMaxLineParams),
       mGrad(kMaxLineParams), mStep(kMaxLineParams), mLdlt(kMaxLineParams)
 {
-    mOptions.samplesPerBone = std::clamp(mOptions.samplesPerBone, 1, kMaxSub - 1);
+    mOptions.samplesPerBone = std::clamp(mOptions.samplesPerBone, 1, kMaxSamplesPerBone);
 }
 
 Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
@@ -54,7 +46,7 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
         return makeError("the starting pose does not match the skeleton");
     if (!(problem.curve->length() >= 1.0))
         return makeError("the stroke is too short to solve for");
-    mOptions.samplesPerBone = std::clamp(mOptions.samplesPerBone, 1, kMaxSub - 1);
+    mOptions.samplesPerBone = std::clamp(mOptions.samplesPerBone, 1, kMaxSamplesPerBone);
 
     setup = LineSetup{};
     setup.skeleton = &sk;
@@ -126,7 +118,6 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
         bone.ds = inPlane;
         totalInPlane += inPlane;
         bone.warp = setup.activeBones++;
-        setup.totalWeight += 0; // summed below
         if (setup.slot[bone.pivot] < 0) {
             setup.slot[bone.pivot] = setup.slotCount;
             setup.slotNode[setup.slotCount++] = bone.pivot;
@@ -134,15 +125,24 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
     }
     if (setup.activeBones == 0)
         return makeError("every bone of the body line has zero length");
+    // Problem (1) integrates over s (eq. 1): a bone weighs its share ds of the line, spread over
+    // its n + 1 position samples and n tangent sub-intervals.
+    const int ns = o.samplesPerBone;
     double weights = 0;
     for (int k = 0; k < setup.boneCount; ++k) {
         LineSetup::Bone &bone = setup.bones[k];
         if (!bone.active)
             continue;
         bone.ds = totalInPlane > 0 ? std::max(bone.ds / totalInPlane, 1e-3) : 1.0 / setup.activeBones;
-        weights += bone.wx + bone.wt;
+        bone.wx *= bone.ds / (ns + 1);
+        bone.wt *= bone.ds / ns;
+        bone.firstSample = setup.sampleCount;
+        setup.sampleCount += ns;
+        weights += bone.wx * (ns + 1) + bone.wt * ns;
     }
+    setup.sampleCount += 1;
     setup.totalWeight = weights > 0 ? weights : 1.0;
+    buildKernel(setup);
 
     // Secondary strokes: a joint may rotate only if nothing locked hangs below it.
     mBelowLocked.assign(sk.size(), 0);
@@ -161,137 +161,15 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
     if (setup.freeSlots == 0 && !setup.moveRoot)
         return makeError("no bone of this body line is free to move");
     mWorld.resize(sk.size());
+    if (mOptions.numericJacobian) {
+        // Sized here, not in the loop.
+        const size_t count = size_t(residualCount(setup));
+        mResidual.assign(count, 0.0);
+        mResidualPlus.assign(count, 0.0);
+        mResidualMinus.assign(count, 0.0);
+        mJacobian.resize(Eigen::Index(count), kMaxLineParams);
+    }
     return {};
-}
-
-void PoseSolver::computeNodes(const LineSetup &setup, const LineState &state)
-{
-    const int lca = setup.lcaNode;
-    const Vec3 shift = setup.moveRoot ? Vec3(state.u * setup.right + state.v * setup.up) : Vec3::Zero();
-    mPos[lca] = setup.start[lca] + shift;
-    mPhi[lca] = setup.slot[lca] >= 0 ? state.theta[setup.slot[lca]] : 0.0;
-    auto place = [&](int k, int p) {
-        mPos[k] = mPos[p] + rotateAbout(setup.axis, mPhi[p], setup.start[k] - setup.start[p]);
-        mPhi[k] = mPhi[p] + (setup.slot[k] >= 0 ? state.theta[setup.slot[k]] : 0.0);
-    };
-    for (int k = lca - 1; k >= 0; --k)
-        place(k, k + 1);
-    for (int k = lca + 1; k < setup.nodeCount; ++k)
-        place(k, k - 1);
-    // Appendix: x^b(s_ij) interpolates the nodes; P_vp projects it; pixels / stroke length.
-    const int n = mOptions.samplesPerBone;
-    const double inv = 1.0 / setup.scale;
-    for (int i = 0; i < setup.boneCount; ++i) {
-        const LineSetup::Bone &bone = setup.bones[i];
-        if (!bone.active)
-            continue;
-        for (int j = 0; j <= n; ++j) {
-            const double t = double(j) / n;
-            mPix[i][j] = setup.projector.project((1 - t) * mPos[bone.a] + t * mPos[bone.b]) * inv;
-        }
-    }
-}
-
-void PoseSolver::updateWarp(const LineSetup &setup, LineState &state, int iterations)
-{
-    const int n = mOptions.samplesPerBone;
-    for (int i = 0; i < setup.boneCount; ++i) {
-        const LineSetup::Bone &bone = setup.bones[i];
-        if (bone.active)
-            mWarpBones[bone.warp] = WarpBone{std::span<const Vec2>(mPix[i].data(), size_t(n + 1)), bone.ds};
-    }
-    solveCorrespondence(mOptions.correspondence, *setup.curve,
-                        std::span<const WarpBone>(mWarpBones.data(), size_t(setup.activeBones)),
-                        std::span<double>(state.warp.data(), size_t(2 * setup.activeBones)), iterations);
-}
-
-double PoseSolver::accumulate(const LineSetup &setup, const LineState &state, bool withJacobian)
-{
-    const int n = mOptions.samplesPerBone;
-    const int params = setup.slotCount + 2;
-    const double inv = 1.0 / setup.scale;
-    const ArcLengthCurve &curve = *setup.curve;
-    if (withJacobian) {
-        mJtJ.setZero(params, params);
-        mGrad.setZero(params);
-    }
-    std::array<int, kMaxLineParams> cols;                  // parameter index of each local column
-    std::array<Eigen::Matrix<double, 2, kMaxLineParams>, kMaxSub> rows; // d pixel_j / d params (local)
-    double energy = 0;
-    // Only the first ncols columns are used: products over the full 2 x kMaxLineParams block
-    // would multiply ~60 zero columns for every sample.
-    Eigen::Matrix<double, 2, kMaxLineParams> J;
-    auto addRows = [&](const Vec2 &r, int ncols) {
-        for (int a = 0; a < ncols; ++a) {
-            mGrad[cols[a]] += J.col(a).dot(r);
-            for (int b = a; b < ncols; ++b) // upper triangle: columns are not sorted
-                mJtJ(std::min(cols[a], cols[b]), std::max(cols[a], cols[b])) += J.col(a).dot(J.col(b));
-        }
-    };
-    for (int i = 0; i < setup.boneCount; ++i) {
-        const LineSetup::Bone &bone = setup.bones[i];
-        if (!bone.active)
-            continue;
-        const double w0 = state.warp[2 * bone.warp], w1 = state.warp[2 * bone.warp + 1];
-        int ncols = 0;
-        if (withJacobian) {
-            // Every slot at or above the bone's pivot moves it (one shared axis: a x (p - pivot)).
-            for (int k = bone.pivot; k >= 0; k = setup.parentNode[k])
-                if (setup.slot[k] >= 0)
-                    cols[ncols++] = setup.slot[k];
-            cols[ncols++] = setup.slotCount;
-            cols[ncols++] = setup.slotCount + 1;
-            for (int j = 0; j <= n; ++j) {
-                const double t = double(j) / n;
-                const Vec3 q = (1 - t) * mPos[bone.a] + t * mPos[bone.b];
-                const Eigen::Matrix<double, 2, 3> P = setup.projector.jacobian(q) * inv;
-                int c = 0;
-                for (int k = bone.pivot; k >= 0; k = setup.parentNode[k])
-                    if (setup.slot[k] >= 0)
-                        rows[j].col(c++) = P * setup.axis.cross(q - mPos[k]);
-                rows[j].col(c++) = P * setup.right;
-                rows[j].col(c++) = P * setup.up;
-            }
-        }
-        // E_i^x (appendix): (n + 1) samples, lambda^x_i / (n + 1).
-        const double cx = std::sqrt(bone.wx / (n + 1));
-        for (int j = 0; j <= n; ++j) {
-            const double w = w0 + double(j) / n * (w1 - w0);
-            const Vec2 r = cx * (mPix[i][j] - curve.position(w) * inv);
-            energy += r.squaredNorm();
-            if (withJacobian) {
-                J.leftCols(ncols) = cx * rows[j].leftCols(ncols);
-                addRows(r, ncols);
-            }
-        }
-        // E_i^T: unit tangents of the n sub-intervals against the LOA's at the same warped span.
-        if (bone.wt <= 0)
-            continue;
-        const double ct = std::sqrt(bone.wt / n);
-        const double sign = w1 >= w0 ? 1.0 : -1.0;
-        for (int j = 0; j < n; ++j) {
-            const Vec2 T = mPix[i][j + 1] - mPix[i][j];
-            const double len = T.norm();
-            if (len < 1e-9)
-                continue;
-            const Vec2 that = T / len;
-            const Vec2 target = sign * curve.derivative(w0 + (j + 0.5) / n * (w1 - w0)).normalized();
-            const Vec2 r = ct * (that - target);
-            energy += r.squaredNorm();
-            if (withJacobian) {
-                const Eigen::Matrix2d D = ct * (Eigen::Matrix2d::Identity() - that * that.transpose()) / len;
-                J.leftCols(ncols) = D * (rows[j + 1].leftCols(ncols) - rows[j].leftCols(ncols));
-                addRows(r, ncols);
-            }
-        }
-    }
-    const double norm = 1.0 / setup.totalWeight;
-    if (withJacobian) {
-        mJtJ.topLeftCorner(params, params) = mJtJ.topLeftCorner(params, params).selfadjointView<Eigen::Upper>();
-        mJtJ.topLeftCorner(params, params) *= norm;
-        mGrad.head(params) *= norm;
-    }
-    return energy * norm;
 }
 
 bool PoseSolver::lmStep(const LineSetup &setup, LineState &state, double &energy, double &stepNorm)
@@ -371,11 +249,11 @@ void PoseSolver::iterate(const LineSetup &setup, LineState &state, int iteration
         start(setup, state);
     const int params = setup.slotCount + 2;
     for (int it = 0; it < iterations && !state.converged && state.iterations < mOptions.maxIterations; ++it) {
-        computeNodes(setup, state);
+        computeNodes(setup, state, !mOptions.numericJacobian);
         // Problem (2) between two steps of problem (1), warm-started from the last warp (§3).
         if (mOptions.useCorrespondence)
             updateWarp(setup, state, mOptions.correspondence.iterations);
-        double energy = accumulate(setup, state, true);
+        double energy = mOptions.numericJacobian ? accumulateNumeric(setup, state) : accumulate(setup, state, true);
         const double before = energy;
         if (mGrad.head(params).cwiseAbs().maxCoeff() < mOptions.gradientTolerance) {
             state.energy = energy;
@@ -398,30 +276,6 @@ void PoseSolver::iterate(const LineSetup &setup, LineState &state, int iteration
     computeNodes(setup, state);
 }
 
-double PoseSolver::energy(const LineSetup &setup, const LineState &state)
-{
-    computeNodes(setup, state);
-    return accumulate(setup, state, false);
-}
-
-double PoseSolver::warpRegularisation(const LineSetup &setup, const LineState &state)
-{
-    if (!mOptions.useCorrespondence)
-        return 0;
-    computeNodes(setup, state);
-    const int n = mOptions.samplesPerBone;
-    for (int i = 0; i < setup.boneCount; ++i) {
-        const LineSetup::Bone &bone = setup.bones[i];
-        if (bone.active)
-            mWarpBones[bone.warp] = WarpBone{std::span<const Vec2>(mPix[i].data(), size_t(n + 1)), bone.ds};
-    }
-    CorrespondenceOptions regularOnly = mOptions.correspondence;
-    regularOnly.positionWeight = 0;
-    return correspondenceEnergy(regularOnly, *setup.curve,
-                                std::span<const WarpBone>(mWarpBones.data(), size_t(setup.activeBones)),
-                                std::span<const double>(state.warp.data(), size_t(2 * setup.activeBones)));
-}
-
 void PoseSolver::worldTransforms(const LineSetup &setup, const LineState &state, std::span<RigidTransform> out) const
 {
     const Skeleton &sk = *setup.skeleton;
@@ -433,7 +287,7 @@ void PoseSolver::worldTransforms(const LineSetup &setup, const LineState &state,
         const int p = sk.parents[j];
         out[j].rotation = Quat(Eigen::AngleAxisd(phi[j], setup.axis)) * w.rotation;
         out[j].translation = p < 0 ? Vec3(w.translation + shift)
-                                   : Vec3(out[p].translation + rotateAbout(setup.axis, phi[p], w.translation -
+                                   : Vec3(out[p].translation + turnAbout(setup.axis, phi[p], w.translation -
                                                                                           setup.startWorld[p].translation));
     }
 }

@@ -2,10 +2,8 @@
 // solve/: the line-of-action solver: correspondence (§3), pose problem (1), body-line choice (§4)
 // and the replay of a keyframe's stroke history.
 
-#include "math/camera.h"
-#include "skeleton/skeleton.h"
 #include "solve/correspondence.h"
-#include "stroke/hermitefit.h"
+#include "solve/linesetup.h"
 
 #include <Eigen/Cholesky>
 
@@ -23,7 +21,12 @@ namespace linea {
  * between body lines with different numbers of bones.
  */
 struct PoseSolverOptions {
-    int samplesPerBone = 4;       ///< n of the appendix (n + 1 samples a bone), 1..8
+    int samplesPerBone = 4;       ///< n of the appendix (n + 1 samples a bone), 1..kMaxSamplesPerBone
+    /// The body line is compared with the LOA after a Gaussian smoothing along s of this width
+    /// (a fraction of the line's in-plane length), tapered to zero at the line's ends: a drawn
+    /// line rounds offsets such as the pelvis and the clavicles, so the body line is taken at the
+    /// stroke's scale (solver.md). 0: the appendix's per-bone comparison.
+    double smoothing = 0.0;
     double positionWeight = 1.0;  ///< lambda^x
     double tangentWeight = 4.0;   ///< lambda^T: larger, "tangents should prevail over positions" (§2)
     double principalFactor = 2.5; ///< lower legs, spine, head, forearms (§2, "principal bones")
@@ -36,65 +39,29 @@ struct PoseSolverOptions {
     double stepTolerance = 1e-8;      ///< stop when the step's norm falls below (radians / units)
     double initialDamping = 1e-3;     ///< lambda of Levenberg-Marquardt, relative to diag(J^T J)
     bool useCorrespondence = true;    ///< solve problem (2) between steps; false: fixed bone-length warp
+    /// Between steps, map the line to the stroke in proportion to the arc length of the (smoothed)
+    /// projected body line instead of solving problem (2).
+    bool arcLengthCorrespondence = false;
+    /// Jacobian by central differences of the residuals instead of the analytic one (the
+    /// reference solver's; slower, and a check of the analytic derivatives).
+    bool numericJacobian = false;
     CorrespondenceOptions correspondence;
-};
 
-constexpr int kMaxLineJoints = 64;               ///< longest body line the solver takes
-constexpr int kMaxLineParams = kMaxLineJoints + 2; ///< one angle a rotating joint, plus (u, v)
-
-/** What one body-line solve is given. Spans must outlive the LineSetup built from them. */
-struct LineProblem {
-    const Skeleton *skeleton = nullptr;
-    std::span<const RigidTransform> startWorld; ///< world transforms of the starting pose
-    Vec3 startRoot = Vec3::Zero();              ///< the starting pose's root
-    std::span<const int> path;                  ///< joints in stroke order: path[0] is at the stroke's start
-    std::span<const unsigned char> principal;   ///< optional, per joint: the bone parent(j) -> j is principal
-    std::span<const unsigned char> locked;      ///< optional, per joint: must not move (secondary strokes)
-    Camera camera;
-    Viewport viewport;
-    const ArcLengthCurve *curve = nullptr;      ///< the fitted LOA, already in stroke order
-    bool moveRoot = true;                       ///< false for secondary strokes
-};
-
-/** A body line prepared for solving: fixed-size, built once, reusable for many iterations. */
-struct LineSetup {
-    struct Bone {
-        int a = 0, b = 0;    ///< node indices (b = a + 1)
-        int pivot = 0;       ///< the node whose rotation orients the bone (the tree parent of the two)
-        double ds = 0;       ///< share of the body-line coordinate (in-plane length fraction)
-        double wx = 0, wt = 0; ///< lambda^x_i, lambda^T_i after the principal and in-plane factors
-        bool active = false; ///< zero-length bones are skipped
-        int warp = -1;       ///< index among the active bones (the warp's order)
-    };
-    const Skeleton *skeleton = nullptr;
-    std::span<const RigidTransform> startWorld;
-    Vec3 startRoot = Vec3::Zero();
-    Projector projector{Camera{}, Viewport{}};
-    const ArcLengthCurve *curve = nullptr;
-    Vec3 axis = Vec3::UnitZ(), right = Vec3::UnitX(), up = Vec3::UnitY();
-    double scale = 1;        ///< stroke length in pixels: positions are divided by it
-    double totalWeight = 1;
-    bool moveRoot = true;
-    int nodeCount = 0, lcaNode = 0, boneCount = 0, slotCount = 0, activeBones = 0, freeSlots = 0;
-    std::array<int, kMaxLineJoints> joint{};      ///< skeleton joint of each node
-    std::array<Vec3, kMaxLineJoints> start{};     ///< its starting world position
-    std::array<int, kMaxLineJoints> parentNode{}; ///< tree parent within the line (-1 for the lca)
-    std::array<int, kMaxLineJoints> slot{};       ///< unknown angle index of the node, or -1
-    std::array<int, kMaxLineJoints> slotNode{};
-    std::array<unsigned char, kMaxLineJoints> slotFree{};
-    std::array<Bone, kMaxLineJoints> bones{};
-};
-
-/** The unknowns of one body line and the warp, plus the solver's state between calls. */
-struct LineState {
-    std::array<double, kMaxLineJoints> theta{}; ///< angle about the viewing-plane axis, per slot
-    double u = 0, v = 0;                        ///< root translation along the camera's right and up
-    std::array<double, 2 * kMaxLineJoints> warp{}; ///< [w_i^0, w_i^1] per bone (appendix)
-    double damping = 1e-3;
-    double energy = 0;
-    int iterations = 0;
-    bool converged = false;
-    bool started = false;
+    /**
+     * The plain reference solver the paper's is measured against (docs/solver.md, "Measuring"):
+     * arc-length-proportional correspondence (no warp), every bone's position and tangent with
+     * the same weight, numeric-Jacobian Levenberg-Marquardt, the same unknowns.
+     */
+    static PoseSolverOptions reference()
+    {
+        PoseSolverOptions o;
+        o.useCorrespondence = false;
+        o.principalFactor = 1.0;
+        o.nonPrincipalTangentFactor = 1.0;
+        o.numericJacobian = true;
+        o.smoothing = 0;
+        return o;
+    }
 };
 
 /** What the per-iteration callback sees: the canvas can draw the pose converging. */
@@ -154,30 +121,41 @@ public:
     void worldTransforms(const LineSetup &setup, const LineState &state, std::span<RigidTransform> out) const;
     /** World positions of the line's nodes for the last evaluated state. */
     std::span<const Vec3> nodePositions(const LineSetup &setup) const { return {mPos.data(), size_t(setup.nodeCount)}; }
+    /** The smoothed samples of the line for the last evaluated state (pixels over stroke length). */
+    std::span<const Vec2> samples(const LineSetup &setup) const { return {mSample.data(), size_t(setup.sampleCount)}; }
 
 private:
-    void computeNodes(const LineSetup &setup, const LineState &state);
-    void updateWarp(const LineSetup &setup, LineState &state, int iterations);
-    double accumulate(const LineSetup &setup, const LineState &state, bool withJacobian);
-    bool lmStep(const LineSetup &setup, LineState &state, double &energy, double &stepNorm);
-    void notify(const LineSetup &setup, const LineState &state, const IterationCallback &callback);
-
+    using RowBlock = Eigen::Matrix<double, 2, kMaxLineParams>; ///< d(pixel)/d(params); first P columns used
     using ParamMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLineParams, kMaxLineParams>;
     using ParamVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLineParams, 1>;
-    static constexpr int kMaxSub = 9; // n + 1 with n <= 8
+
+    void buildKernel(LineSetup &setup) const;
+    /// Places the line's nodes for a state and samples the line: raw samples, then smoothed
+    /// ones (mSample), with their Jacobians when asked. Positions are pixels over stroke length.
+    void computeNodes(const LineSetup &setup, const LineState &state, bool withJacobian = false);
+    void updateWarp(const LineSetup &setup, LineState &state, int iterations);
+    /// Energy (1) of the state computeNodes sampled; with withJacobian (computeNodes with it),
+    /// also J^T J and the gradient; with residuals, writes every weighted residual there.
+    double accumulate(const LineSetup &setup, const LineState &state, bool withJacobian, double *residuals = nullptr);
+    /// J^T J and the gradient by central differences of the residuals (numericJacobian).
+    double accumulateNumeric(const LineSetup &setup, const LineState &state);
+    int residualCount(const LineSetup &setup) const;
+    bool lmStep(const LineSetup &setup, LineState &state, double &energy, double &stepNorm);
 
     PoseSolverOptions mOptions;
     std::array<Vec3, kMaxLineJoints> mPos{};
     std::array<double, kMaxLineJoints> mPhi{};
-    std::array<std::array<Vec2, kMaxSub>, kMaxLineJoints> mPix{};
+    std::vector<Vec2> mRaw, mSample;       ///< kMaxLineSamples each: raw and smoothed samples
+    std::vector<RowBlock> mRawJ, mSampleJ; ///< their Jacobians
     std::array<WarpBone, kMaxLineJoints> mWarpBones{};
-    std::array<int, kMaxLineJoints> mWarpIndex{};
     ParamMatrix mJtJ, mSystem;
     ParamVector mGrad, mStep;
     Eigen::LDLT<ParamMatrix> mLdlt;
     LineState mTrial;
     std::vector<unsigned char> mBelowLocked; ///< per joint, sized once per skeleton
     std::vector<RigidTransform> mWorld;      ///< per joint, for callbacks
+    std::vector<double> mResidual, mResidualPlus, mResidualMinus; ///< numeric Jacobian, sized in prepare
+    Eigen::MatrixXd mJacobian;
 };
 
 } // namespace linea

@@ -26,12 +26,10 @@ Vec2 combine(const HermiteSegment &s, const Eigen::Vector4d &h)
 // Which segment a global t falls in, and the local parameter there.
 int locate(const LoaCurve &c, double t, double &u)
 {
-    if (c.segmentCount == 1) {
-        u = t;
-        return 0;
-    }
-    const int k = t < 0.5 ? 0 : 1;
-    u = 2 * t - k;
+    const int count = std::max(c.segmentCount, 1);
+    const double x = t * count;
+    const int k = std::clamp(static_cast<int>(std::floor(x)), 0, count - 1);
+    u = x - k;
     return k;
 }
 
@@ -102,63 +100,78 @@ Vec2 LoaCurve::secondDerivative(double t) const
     return segments[k].secondDerivative(u) * double(segmentCount * segmentCount);
 }
 
+namespace {
+
+/**
+ * The C1 chain of `segments` Hermite curves through the samples at every (n-1)/segments-th index
+ * whose shared tangents minimise the squared distance to every sample (exact linear least
+ * squares: the curve is linear in its tangents). Returns the RMS residual.
+ */
+double fitSegments(std::span<const Vec2> samples, int segments, LoaCurve &curve)
+{
+    const int n = static_cast<int>(samples.size());
+    curve.segmentCount = segments;
+    std::array<int, kMaxLoaSegments + 1> knot{};
+    for (int k = 0; k <= segments; ++k)
+        knot[k] = int(std::lround(double(k) * (n - 1) / segments));
+    using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLoaSegments + 1, kMaxLoaSegments + 1>;
+    using Rhs = Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxLoaSegments + 1, 2>;
+    const int unknowns = segments + 1;
+    Matrix normal = Matrix::Zero(unknowns, unknowns);
+    Rhs rhs = Rhs::Zero(unknowns, 2);
+    for (int s = 0; s < segments; ++s) {
+        const Vec2 a = samples[knot[s]], b = samples[knot[s + 1]];
+        const int from = knot[s], to = knot[s + 1];
+        for (int k = from; k <= to; ++k) {
+            const double u = double(k - from) / double(std::max(to - from, 1));
+            const Eigen::Vector4d h = basis(u);
+            const Vec2 target = samples[k] - h[0] * a - h[2] * b; // what the tangents must explain
+            normal(s, s) += h[1] * h[1];
+            normal(s, s + 1) += h[1] * h[3];
+            normal(s + 1, s) += h[1] * h[3];
+            normal(s + 1, s + 1) += h[3] * h[3];
+            rhs.row(s) += h[1] * target.transpose();
+            rhs.row(s + 1) += h[3] * target.transpose();
+        }
+    }
+    // A tiny ridge keeps degenerate inputs (all samples on the chord ends) finite.
+    for (int i = 0; i < unknowns; ++i)
+        normal(i, i) += 1e-9;
+    const Rhs tangents = normal.ldlt().solve(rhs);
+    for (int s = 0; s < segments; ++s)
+        curve.segments[s] = {samples[knot[s]], samples[knot[s + 1]], Vec2(tangents.row(s).transpose()),
+                             Vec2(tangents.row(s + 1).transpose())};
+    double sum = 0;
+    for (int s = 0; s < segments; ++s) {
+        const int from = knot[s], to = knot[s + 1];
+        for (int k = (s == 0 ? from : from + 1); k <= to; ++k) {
+            const double u = double(k - from) / double(std::max(to - from, 1));
+            sum += (curve.segments[s].position(u) - samples[k]).squaredNorm();
+        }
+    }
+    return std::sqrt(sum / n);
+}
+
+} // namespace
+
 LoaCurve fitLoaCurve(std::span<const Vec2> samples, const HermiteFitOptions &options)
 {
     LoaCurve curve;
     const int n = static_cast<int>(samples.size());
-    curve.segmentCount = (options.segments >= 2 && n >= 5) ? 2 : 1;
-    const int mid = curve.segmentCount == 2 ? (n - 1) / 2 : n - 1;
-    const Vec2 first = samples.front(), last = samples.back(), middle = samples[mid];
-
-    // Unknown tangent vectors, per coordinate: [m0, m_mid, m1] (two segments) or [m0, m1].
-    const int unknowns = curve.segmentCount + 1;
-    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-    Eigen::Matrix<double, 3, 2> rhs = Eigen::Matrix<double, 3, 2>::Zero();
-    auto accumulate = [&](int from, int to, int tangentIndex, const Vec2 &a, const Vec2 &b) {
-        for (int k = from; k <= to; ++k) {
-            const double u = double(k - from) / double(to - from);
-            const Eigen::Vector4d h = basis(u);
-            const Vec2 target = samples[k] - h[0] * a - h[2] * b; // what the tangents must explain
-            const int i = tangentIndex, j = tangentIndex + 1;
-            normal(i, i) += h[1] * h[1];
-            normal(i, j) += h[1] * h[3];
-            normal(j, j) += h[3] * h[3];
-            rhs.row(i) += h[1] * target.transpose();
-            rhs.row(j) += h[3] * target.transpose();
-        }
-    };
-    if (curve.segmentCount == 2) {
-        accumulate(0, mid, 0, first, middle);
-        accumulate(mid, n - 1, 1, middle, last);
-    } else {
-        accumulate(0, n - 1, 0, first, last);
+    // Each segment needs a few samples of its own.
+    const int most = std::clamp(std::min(options.maxSegments, (n - 1) / 4), 1, kMaxLoaSegments);
+    int segments = std::clamp(options.segments, 1, most);
+    double length = 0;
+    for (int k = 1; k < n; ++k)
+        length += (samples[k] - samples[k - 1]).norm();
+    const double tolerance = options.residualTolerancePx + options.residualToleranceFraction * length;
+    curve.residualPx = fitSegments(samples, segments, curve);
+    while (curve.residualPx > tolerance && segments < most) {
+        LoaCurve finer;
+        ++segments;
+        finer.residualPx = fitSegments(samples, segments, finer);
+        curve = finer;
     }
-    normal(1, 0) = normal(0, 1);
-    normal(2, 1) = normal(1, 2);
-    // A tiny ridge keeps degenerate inputs (all samples on the chord ends) finite.
-    for (int i = 0; i < unknowns; ++i)
-        normal(i, i) += 1e-9;
-    Eigen::Matrix<double, 3, 2> tangents = Eigen::Matrix<double, 3, 2>::Zero();
-    if (unknowns == 3) {
-        tangents = normal.ldlt().solve(rhs);
-    } else {
-        tangents.topRows<2>() = normal.topLeftCorner<2, 2>().ldlt().solve(rhs.topRows<2>());
-    }
-    auto tangent = [&](int i) { return Vec2(tangents.row(i).transpose()); };
-    curve.segments[0] = {first, middle, tangent(0), tangent(1)};
-    if (curve.segmentCount == 2)
-        curve.segments[1] = {middle, last, tangent(1), tangent(2)};
-    else
-        curve.segments[0].p1 = last;
-
-    double sum = 0;
-    for (int k = 0; k < n; ++k) {
-        const bool second = curve.segmentCount == 2 && k > mid;
-        const int from = second ? mid : 0, to = second ? n - 1 : mid;
-        const double u = double(k - from) / double(to - from);
-        sum += (curve.segments[second ? 1 : 0].position(u) - samples[k]).squaredNorm();
-    }
-    curve.residualPx = std::sqrt(sum / n);
     classifyShape(curve, options.inflexionDeadBand);
     return curve;
 }

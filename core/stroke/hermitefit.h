@@ -34,9 +34,14 @@ struct HermiteSegment {
 enum class LoaShape { C, S, Multiple };
 const char *loaShapeId(LoaShape shape); ///< "C", "S", "multiple"
 
-/** The fitted LOA-shaped curve: one or two Hermite segments, each covering half the stroke. */
+constexpr int kMaxLoaSegments = 8;
+
+/**
+ * The fitted LOA-shaped curve: Hermite segments joined C1, each covering an equal share of the
+ * stroke's arc length (two in the paper; more when the stroke has more detail than two follow).
+ */
 struct LoaCurve {
-    std::array<HermiteSegment, 2> segments;
+    std::array<HermiteSegment, kMaxLoaSegments> segments;
     int segmentCount = 1;
     double residualPx = 0; ///< RMS distance from the stroke samples to the curve, pixels
     LoaShape shape = LoaShape::C;
@@ -50,13 +55,19 @@ struct LoaCurve {
 };
 
 struct HermiteFitOptions {
-    int segments = 2;                 ///< 1 or 2 (the paper uses two)
+    int segments = 2;                 ///< at least this many (the paper uses two), 1..kMaxLoaSegments
+    /// More segments (up to this many) while the RMS residual exceeds residualTolerance: §2 notes
+    /// that fitting more curves gives the user more freedom; a drawn line is followed where it
+    /// has detail that two cubics smooth away (solver.md, "Following the drawn line").
+    int maxSegments = 8;
+    double residualTolerancePx = 0.5;         ///< ... plus residualToleranceFraction of the length
+    double residualToleranceFraction = 0.003;
     double inflexionDeadBand = 0.15;  ///< |curvature| x length below this counts as straight
 };
 
 /**
  * Fits the LOA-shaped curve of §2 to arc-length samples (prepareStroke's): end points at the
- * stroke's extremities (and, with two segments, at its middle sample), tangents by least squares
+ * stroke's extremities (and, with k segments, at every (n-1)/k-th sample), tangents by least squares
  * on the squared sample-to-curve distances. The curve is linear in the tangent vectors, so the
  * minimum over (angle, length) in polar coordinates is the linear least-squares minimum: we solve
  * those normal equations exactly (no iteration, no local minima) and report polar tangents. With

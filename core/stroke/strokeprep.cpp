@@ -70,6 +70,33 @@ double distanceToPolyline(const Vec2 &p, std::span<const Vec2> polyline)
     return std::sqrt(best);
 }
 
+std::vector<Vec2> resamplePolyline(std::span<const Vec2> points, int n)
+{
+    std::vector<Vec2> out;
+    if (points.empty() || n < 1)
+        return out;
+    out.resize(n, points.front());
+    const double length = polylineLength(points);
+    if (points.size() < 2 || n < 2 || !(length > 0))
+        return out;
+    // Walk the polyline once, emitting a sample every length/(n-1) pixels of arc.
+    size_t seg = 1;
+    double segStart = 0, segLen = (points[1] - points[0]).norm();
+    for (int k = 0; k < n; ++k) {
+        const double s = length * k / (n - 1);
+        while (seg + 1 < points.size() && segStart + segLen < s) {
+            segStart += segLen;
+            ++seg;
+            segLen = (points[seg] - points[seg - 1]).norm();
+        }
+        const double t = segLen > 0 ? std::clamp((s - segStart) / segLen, 0.0, 1.0) : 1.0;
+        out[k] = points[seg - 1] + t * (points[seg] - points[seg - 1]);
+    }
+    out.front() = points.front();
+    out.back() = points.back();
+    return out;
+}
+
 Expected<PreparedStroke> prepareStroke(std::span<const Vec2> points, const StrokePrepOptions &options)
 {
     if (points.empty())
@@ -91,23 +118,7 @@ Expected<PreparedStroke> prepareStroke(std::span<const Vec2> points, const Strok
     PreparedStroke out;
     out.length = length;
     out.keptPoints = static_cast<int>(kept.size());
-    const int n = std::max(options.sampleCount, 3);
-    out.samples.resize(n);
-    // Walk the polyline once, emitting a sample every length/(n-1) pixels of arc.
-    size_t seg = 1;
-    double segStart = 0, segLen = (kept[1] - kept[0]).norm();
-    for (int k = 0; k < n; ++k) {
-        const double s = length * k / (n - 1);
-        while (seg + 1 < kept.size() && segStart + segLen < s) {
-            segStart += segLen;
-            ++seg;
-            segLen = (kept[seg] - kept[seg - 1]).norm();
-        }
-        const double t = segLen > 0 ? std::clamp((s - segStart) / segLen, 0.0, 1.0) : 1.0;
-        out.samples[k] = kept[seg - 1] + t * (kept[seg] - kept[seg - 1]);
-    }
-    out.samples.front() = kept.front();
-    out.samples.back() = kept.back();
+    out.samples = resamplePolyline(kept, std::max(options.sampleCount, 3));
     return out;
 }
 

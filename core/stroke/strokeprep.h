@@ -35,6 +35,9 @@ Expected<PreparedStroke> prepareStroke(std::span<const Vec2> points, const Strok
 /** Arc length of a polyline, pixels. */
 double polylineLength(std::span<const Vec2> points);
 
+/** n points evenly spaced by arc length along a polyline, first and last at its ends. */
+std::vector<Vec2> resamplePolyline(std::span<const Vec2> points, int n);
+
 /** Distance from a point to a polyline (its closest segment). */
 double distanceToPolyline(const Vec2 &p, std::span<const Vec2> polyline);
 

@@ -1,0 +1,170 @@
+// linea-cli bench, accuracy section: the paper's solver and the plain reference on the same
+// traced strokes (issue 12; docs/solver.md, "Measuring").
+#include "cli/bench.h"
+
+#include "eval/accuracy.h"
+#include "eval/reach.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace linea::cli {
+
+namespace {
+
+struct Rig {
+    std::string name;
+    Character character;
+};
+
+std::string modelsDir()
+{
+    if (const char *env = std::getenv("LINEA_ASSIMP_MODELS"))
+        return env;
+    return "/usr/share/assimp/models";
+}
+
+/** The mannequin, and the two real rigs of assimp-testmodels when installed. */
+std::vector<Rig> benchRigs(nlohmann::ordered_json &out)
+{
+    std::vector<Rig> rigs;
+    rigs.push_back({"mannequin", makeMannequin()});
+    std::string missing;
+    for (const auto &[name, file] : {std::pair{"cmu_01_01", "BVH/01_01.bvh"}, std::pair{"boxing_toes", "BVH/Boxing_Toes.bvh"}}) {
+        const std::filesystem::path path = std::filesystem::path(modelsDir()) / file;
+        if (!std::filesystem::exists(path)) {
+            missing += std::string(missing.empty() ? "" : ", ") + path.string();
+            continue;
+        }
+        auto c = importCharacter(path);
+        if (c)
+            rigs.push_back({name, std::move(c.value())});
+        else
+            missing += std::string(missing.empty() ? "" : ", ") + c.message();
+    }
+    if (!missing.empty())
+        out["accuracy_note"] = "not measured on: " + missing + " (Debian package assimp-testmodels)";
+    return rigs;
+}
+
+void put(nlohmann::ordered_json &out, const std::string &prefix, const AccuracySummary &s, double autoRight)
+{
+    out[prefix + "err_median"] = s.errMedian;
+    out[prefix + "err_p90"] = s.errP90;
+    out[prefix + "err_scaled_median"] = s.errScaledMedian;
+    out[prefix + "tangent_excess"] = s.tangentExcess;
+    out[prefix + "adherence_median"] = s.adherenceMedian;
+    out[prefix + "adherence_p90"] = s.adherenceP90;
+    out[prefix + "worse_than_rest"] = s.worseThanRest;
+    out[prefix == "acc_" ? "auto_right" : "ref_auto_right"] = autoRight;
+}
+
+struct Pass {
+    std::vector<BendCase> cases;
+    std::vector<CaseFigures> fixed, chosen;
+};
+
+void appendPass(Pass &all, const Pass &p)
+{
+    all.cases.insert(all.cases.end(), p.cases.begin(), p.cases.end());
+    all.fixed.insert(all.fixed.end(), p.fixed.begin(), p.fixed.end());
+    all.chosen.insert(all.chosen.end(), p.chosen.begin(), p.chosen.end());
+}
+
+Pass runPass(const SolveOptions &options, const Character &ch, const std::vector<BendCase> &cases)
+{
+    StrokeSolver solver(options);
+    Pass p;
+    p.cases = cases;
+    p.fixed = solveCases(solver, ch, cases, false);
+    p.chosen = solveCases(solver, ch, cases, true);
+    return p;
+}
+
+void printRig(const std::string &rig, const std::string &which, const Pass &p)
+{
+    const AccuracySummary f = summarise(p.cases, p.fixed), a = summarise(p.cases, p.chosen);
+    std::cerr << rig << " " << which << ": err " << 100 * f.errMedian << " % / p90 " << 100 * f.errP90
+              << " %, scaled " << 100 * f.errScaledMedian << " %, tangent " << f.tangentExcess << " deg, adherence "
+              << 100 * f.adherenceMedian << " % / p90 " << 100 * f.adherenceP90 << " %, worse " << f.worseThanRest
+              << ", auto right " << 100 * a.autoRight << " % of " << a.distinguishable << " (auto err "
+              << 100 * a.errMedian << " %), fixed " << f.msMedian << " ms, auto " << a.msMedian << " ms\n";
+}
+
+/** Reach figures (median error after each stroke, within 5 %) for one solver over the targets. */
+void putReach(nlohmann::ordered_json &out, const std::string &prefix, const SolveOptions &options,
+              const std::vector<std::pair<const Character *, Pose>> &targets, bool verbose)
+{
+    StrokeSolver solver(options);
+    std::vector<std::vector<double>> after(6);
+    std::vector<double> finals;
+    for (const auto &[ch, target] : targets) {
+        const ReachResult r = reachTarget(solver, *ch, target);
+        for (size_t k = 0; k < r.errorAfter.size() && k < after.size(); ++k)
+            after[k].push_back(r.errorAfter[k]);
+        finals.push_back(r.finalError());
+    }
+    if (finals.empty())
+        return;
+    for (size_t k = 0; k < after.size(); ++k)
+        out[prefix + "reach_err_" + std::to_string(k + 1)] = percentile(after[k], 0.5);
+    out[prefix + "reach_err_6"] = percentile(finals, 0.5);
+    const double within = double(std::count_if(finals.begin(), finals.end(), [](double e) { return e <= 0.05; }));
+    out[prefix + "reach_within5_6"] = within / double(finals.size());
+    if (verbose)
+        std::cerr << prefix << "reach: median " << 100 * percentile(finals, 0.5) << " % of height, "
+                  << 100 * within / double(finals.size()) << " % within 5 %, over " << finals.size() << " targets\n";
+}
+
+} // namespace
+
+void benchAccuracy(const BenchOptions &options, nlohmann::ordered_json &out)
+{
+    const std::vector<Rig> rigs = benchRigs(out);
+    const int perRig = std::max(1, (options.cases + int(rigs.size()) - 1) / int(rigs.size()));
+    Pass paper, reference;
+    std::vector<double> fixedMs, autoMs;
+    for (size_t r = 0; r < rigs.size(); ++r) {
+        const Character &ch = rigs[r].character;
+        const auto cases = makeBendCases(ch, perRig, 1213u + unsigned(r));
+        const Pass p = runPass(SolveOptions{}, ch, cases);
+        const Pass q = runPass(SolveOptions::reference(), ch, cases);
+        if (options.verbose) {
+            printRig(rigs[r].name, "paper", p);
+            printRig(rigs[r].name, "reference", q);
+        }
+        appendPass(paper, p);
+        appendPass(reference, q);
+    }
+    const AccuracySummary pf = summarise(paper.cases, paper.fixed), pa = summarise(paper.cases, paper.chosen);
+    const AccuracySummary rf = summarise(reference.cases, reference.fixed),
+                          ra = summarise(reference.cases, reference.chosen);
+    out["accuracy_cases"] = pf.cases;
+    put(out, "acc_", pf, pa.autoRight);
+    put(out, "ref_", rf, ra.autoRight);
+    out["accuracy_solve_fixed_ms"] = pf.msMedian;
+    out["accuracy_solve_auto_ms"] = pa.msMedian;
+    out["ref_solve_fixed_ms"] = rf.msMedian;
+
+    // Real poses: CMU 01_03 on 01_01's skeleton, Boxing_Toes on its own.
+    std::vector<std::pair<const Character *, Pose>> targets;
+    for (const Rig &rig : rigs) {
+        std::string clipFile = rig.name == "cmu_01_01" ? "BVH/01_03.bvh" : rig.name == "boxing_toes" ? "BVH/Boxing_Toes.bvh" : "";
+        if (clipFile.empty())
+            continue;
+        auto clip = readBvh(std::filesystem::path(modelsDir()) / clipFile);
+        if (!clip)
+            continue;
+        for (Pose &p : mocapTargets(rig.character, *clip, options.quick ? 3 : 12))
+            targets.emplace_back(&rig.character, std::move(p));
+    }
+    out["reach_targets"] = int(targets.size());
+    putReach(out, "", SolveOptions{}, targets, options.verbose);
+    putReach(out, "ref_", SolveOptions::reference(), targets, options.verbose);
+}
+
+} // namespace linea::cli

@@ -1,0 +1,64 @@
+#pragma once
+// eval/: the accuracy figures of a solved stroke against the pose that made it (issue 12).
+
+#include "eval/bendcases.h"
+#include "solve/bodylinechoice.h"
+
+#include <string>
+#include <vector>
+
+namespace linea {
+
+/** Figures of one solved case (fractions of lengths, angles in degrees). */
+struct CaseFigures {
+    /// Mean over the generating line's joints (tips included) of |solved - generating| on screen,
+    /// over the generating line's projected length. Secondary cases: over its free joints.
+    double jointError = 0;
+    double restJointError = 0; ///< the same for the start pose: what doing nothing gives
+    /// Bone-length-weighted mean angle between each projected bone of the line and the stroke's
+    /// tangent at the stroke point nearest the bone's middle, minus the same for the target.
+    double tangentExcess = 0;
+    /// Mean distance from the solved projected line (resampled evenly) to the stroke, over the
+    /// stroke's length.
+    double adherence = 0;
+    bool lineRight = false;    ///< the solve used the generating line
+    /// Largest move of a joint the stroke must not move (off the solved chain; secondary cases:
+    /// the locked ones), as a fraction of the height.
+    double outsideMove = 0;
+    double ms = 0;             ///< solve time
+};
+
+/** Figures of a solved pose; `solvedLine` is the body line the solver chose. */
+CaseFigures measureCase(const Character &character, const BendCase &c, const Pose &solved,
+                        const std::string &solvedLine);
+
+/** Mean distance of the projected `joints` of `pose` (resampled) to the stroke, over its length. */
+double strokeAdherence(const Character &character, const std::vector<int> &joints, const Pose &pose,
+                       const Stroke &stroke);
+
+/** Aggregates over many cases (medians and 90th percentiles). */
+struct AccuracySummary {
+    int cases = 0, unscaled = 0, scaled = 0, distinguishable = 0;
+    double errMedian = 0, errP90 = 0;             ///< unscaled cases
+    double errScaledMedian = 0, errScaledP90 = 0; ///< scaled cases, same measure
+    double tangentExcess = 0;                     ///< median, unscaled cases
+    double adherenceMedian = 0, adherenceP90 = 0; ///< every case
+    double autoRight = 0;                         ///< fraction of distinguishable cases
+    int worseThanRest = 0;      ///< cases where the start was > 1 % off and the solve is not closer
+    double outsideMoveMax = 0;  ///< largest move of a joint that had to stay (fraction of height)
+    double msMedian = 0;
+};
+
+AccuracySummary summarise(const std::vector<BendCase> &cases, const std::vector<CaseFigures> &figures);
+
+/** Median and percentile of a copy (0 for an empty set). */
+double percentile(std::vector<double> values, double p);
+
+/**
+ * Solves every case with `solver` (Auto: the stroke's body line stays "auto"; fixed: the
+ * generating line is asked for) and measures it. Secondary cases pass their primary line.
+ */
+std::vector<CaseFigures> solveCases(StrokeSolver &solver, const Character &character,
+                                    const std::vector<BendCase> &cases, bool autoLine);
+
+} // namespace linea

@@ -1,0 +1,308 @@
+#include "eval/bendcases.h"
+
+#include "stroke/strokeprep.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace linea {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+int lcaNode(const Skeleton &sk, const std::vector<int> &path)
+{
+    for (int k = 0; k < int(path.size()); ++k) {
+        const int p = sk.parents[path[k]];
+        const bool up = k + 1 < int(path.size()) && p == path[k + 1];
+        const bool down = k > 0 && p == path[k - 1];
+        if (!up && !down)
+            return k;
+    }
+    return 0;
+}
+
+/** Path nodes of the line's two extremity joints (its ends on a rig without a humanoid map). */
+std::pair<int, int> extremityNodes(const Character &ch, const std::vector<int> &path)
+{
+    int first = 0, last = int(path.size()) - 1;
+    if (!ch.humanoid)
+        return {first, last};
+    std::vector<int> found;
+    for (int k = 0; k < int(path.size()); ++k)
+        for (int j : ch.humanoid->extremities)
+            if (path[k] == j)
+                found.push_back(k);
+    if (found.size() >= 2)
+        return {found.front(), found.back()};
+    return {first, last};
+}
+
+/** Joints that may turn when `locked` joints must stay: none of their descendants is locked. */
+std::vector<unsigned char> freeJoints(const Skeleton &sk, const std::vector<unsigned char> &locked)
+{
+    std::vector<unsigned char> belowLocked(sk.size(), 0);
+    for (int j = sk.size() - 1; j >= 0; --j) {
+        if (locked[j])
+            belowLocked[j] = 1;
+        if (belowLocked[j] && sk.parents[j] >= 0)
+            belowLocked[sk.parents[j]] = 1;
+    }
+    std::vector<unsigned char> free(sk.size());
+    for (int j = 0; j < sk.size(); ++j)
+        free[j] = belowLocked[j] ? 0 : 1;
+    return free;
+}
+
+double boneLength(const std::vector<Vec3> &rest, int a, int b) { return (rest[a] - rest[b]).norm(); }
+
+/**
+ * Turning angles for a C or S bend of `total` radians along the path: the curvature is spread
+ * evenly over the line's arc length (each node turns in proportion to half the in-plane length
+ * of its two bones, so short offsets such as the pelvis turn little), times a random weight per
+ * node; an S flips sign at the middle of the nodes' span.
+ */
+std::vector<double> spreadBend(const std::vector<int> &nodes, const std::vector<double> &arc, double total,
+                               bool sShape, std::mt19937 &rng)
+{
+    std::vector<double> turning(arc.size(), 0.0);
+    if (nodes.empty())
+        return turning;
+    std::uniform_real_distribution<double> weight(0.6, 1.4);
+    std::vector<double> w(nodes.size());
+    double sum = 0;
+    for (size_t i = 0; i < nodes.size(); ++i)
+        sum += (w[i] = weight(rng) * arc[nodes[i]]);
+    if (!(sum > 0))
+        return turning;
+    const double sign = (rng() % 2) ? 1.0 : -1.0;
+    double before = 0, all = 0;
+    for (int k : nodes)
+        all += arc[k];
+    for (size_t i = 0; i < nodes.size(); ++i) {
+        const bool second = before + 0.5 * arc[nodes[i]] > 0.5 * all;
+        before += arc[nodes[i]];
+        turning[nodes[i]] = (sShape && second ? -sign : sign) * total * w[i] / sum;
+    }
+    return turning;
+}
+
+/** Per path node, half the in-plane length of its two bones (about `axis`). */
+std::vector<double> nodeArc(const std::vector<Vec3> &world, const std::vector<int> &path, const Vec3 &axis)
+{
+    std::vector<double> arc(path.size(), 0.0);
+    for (size_t k = 0; k + 1 < path.size(); ++k) {
+        const Vec3 d = world[path[k + 1]] - world[path[k]];
+        const double len = (d - d.dot(axis) * axis).norm();
+        arc[k] += 0.5 * len;
+        arc[k + 1] += 0.5 * len;
+    }
+    return arc;
+}
+
+struct CaseView {
+    ViewKind view;
+    Camera camera;
+};
+
+/** In-plane share of a line's length seen from a camera (1: across the view, 0: end-on). */
+double inPlaneShare(const std::vector<Vec3> &world, const std::vector<int> &path, const Camera &camera)
+{
+    const Vec3 a = viewingPlaneAxis(camera);
+    double all = 0, in = 0;
+    for (size_t k = 0; k + 1 < path.size(); ++k) {
+        const Vec3 d = world[path[k + 1]] - world[path[k]];
+        all += d.norm();
+        in += (d - d.dot(a) * a).norm();
+    }
+    return all > 0 ? in / all : 0.0;
+}
+
+CaseView randomView(const Character &ch, const BendCaseOptions &o, std::mt19937 &rng)
+{
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const ViewKind view = static_cast<ViewKind>(rng() % kViewKindCount);
+    const int side = (rng() % 2) ? 1 : -1;
+    const double elevation = o.maxElevationDeg * unit(rng);
+    const double size = std::max(ch.height, 1e-6);
+    return {view, viewCamera(restCentre(ch), restFacing(ch), view, side, elevation, o.distanceHeights * size)};
+}
+
+/** Fills stroke, distinguishable, scale and reversal of a case whose target, line and camera are set. */
+void traceCase(const Character &ch, BendCase &c, const Camera &camera, double scale, bool reversed,
+               const BendCaseOptions &o, std::mt19937 &rng)
+{
+    const BodyLine &line = ch.bodyLines[c.line];
+    const auto target = projectJoints(ch.skeleton, c.target, line.joints, camera, o.viewport);
+    TraceStyle style = o.trace;
+    style.scale = scale;
+    style.reversed = reversed;
+    c.scale = scale;
+    c.reversed = reversed;
+    c.stroke.camera = camera;
+    c.stroke.viewport = o.viewport;
+    c.stroke.bodyLine = "auto";
+    c.stroke.points = traceThrough(target, style, rng);
+    const double length = polylineLength(target);
+    c.distinguishable = true;
+    for (int other = 0; other < int(ch.bodyLines.size()); ++other) {
+        if (other == c.line)
+            continue;
+        const auto px = projectJoints(ch.skeleton, c.target, ch.bodyLines[other].joints, camera, o.viewport);
+        if (polylineDistance(px, target) < 0.02 * length)
+            c.distinguishable = false;
+    }
+}
+
+double randomScale(const BendCaseOptions &o, std::mt19937 &rng)
+{
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    if (unit(rng) >= o.scaledFraction)
+        return 1.0;
+    return (rng() % 2) ? o.scaleUp : o.scaleDown;
+}
+
+} // namespace
+
+std::vector<double> bendAngles(const Skeleton &skeleton, const std::vector<int> &path,
+                               const std::vector<double> &turning, double lcaTilt)
+{
+    std::vector<double> angles(skeleton.size(), 0.0);
+    const int lca = lcaNode(skeleton, path);
+    for (int k = 0; k < int(path.size()) && k < int(turning.size()); ++k) {
+        if (k == lca)
+            continue;
+        // Before the common ancestor the joint at node k turns the part of the line before k, so
+        // the turning seen walking the path is the opposite of its rotation; after it, the same.
+        angles[path[k]] = k < lca ? -turning[k] : turning[k];
+    }
+    angles[path[lca]] = lcaTilt;
+    return angles;
+}
+
+double polylineDistance(const std::vector<Vec2> &a, const std::vector<Vec2> &b, int samples)
+{
+    if (a.size() < 2 || b.size() < 2)
+        return 1e300;
+    const auto ra = resamplePolyline(a, samples), rb = resamplePolyline(b, samples);
+    double sum = 0;
+    for (const Vec2 &p : ra)
+        sum += distanceToPolyline(p, b);
+    for (const Vec2 &p : rb)
+        sum += distanceToPolyline(p, a);
+    return sum / (2.0 * samples);
+}
+
+std::vector<BendCase> makeBendCases(const Character &ch, int count, unsigned seed, const BendCaseOptions &o)
+{
+    std::vector<BendCase> cases;
+    if (ch.bodyLines.empty())
+        return cases;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0), sym(-1.0, 1.0);
+    const Skeleton &sk = ch.skeleton;
+    const Pose rest = Pose::rest(sk);
+    const auto restPos = worldPositions(sk, rest);
+    for (int i = 0; i < count; ++i) {
+        BendCase c;
+        c.line = i % int(ch.bodyLines.size());
+        const std::vector<int> &path = ch.bodyLines[c.line].joints;
+        // A line seen mostly end-on cannot be drawn from that view: nobody poses it from there.
+        CaseView v = randomView(ch, o, rng);
+        for (int tries = 0; tries < 20 && inPlaneShare(restPos, path, v.camera) < o.minInPlaneShare; ++tries)
+            v = randomView(ch, o, rng);
+        c.view = v.view;
+        const int lca = lcaNode(sk, path);
+        const auto [first, last] = extremityNodes(ch, path);
+        std::vector<int> nodes;
+        for (int k = first; k <= last; ++k)
+            if (k != lca && k > 0 && k + 1 < int(path.size()) && boneLength(restPos, path[k - 1], path[k]) > 1e-9 &&
+                boneLength(restPos, path[k], path[k + 1]) > 1e-9)
+                nodes.push_back(k);
+        c.sShape = rng() % 2;
+        c.bendDeg = o.minBendDeg + (o.maxBendDeg - o.minBendDeg) * unit(rng);
+        const Vec3 axis = viewingPlaneAxis(v.camera);
+        const auto turning = spreadBend(nodes, nodeArc(restPos, path, axis), c.bendDeg * kDeg, c.sShape, rng);
+        const double tilt = o.tiltDeg * kDeg * sym(rng);
+        const ViewFrame frame = viewFrame(v.camera);
+        const Vec3 shift = o.rootShift * ch.height * (sym(rng) * frame.right + sym(rng) * frame.up);
+        c.start = rest;
+        c.target = rotateAboutAxis(sk, rest, viewingPlaneAxis(v.camera), bendAngles(sk, path, turning, tilt), shift);
+        const double scale = randomScale(o, rng);
+        const bool reversed = unit(rng) < o.reversedFraction;
+        traceCase(ch, c, v.camera, scale, reversed, o, rng);
+        cases.push_back(std::move(c));
+    }
+    return cases;
+}
+
+std::vector<BendCase> makeSecondaryCases(const Character &ch, int count, unsigned seed, const BendCaseOptions &o)
+{
+    std::vector<BendCase> cases;
+    if (!ch.humanoid)
+        return cases;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0), sym(-1.0, 1.0);
+    const Skeleton &sk = ch.skeleton;
+    const Pose rest = Pose::rest(sk);
+    const auto restPos = worldPositions(sk, rest);
+    int attempts = 0;
+    while (int(cases.size()) < count && attempts++ < 20 * count) {
+        const char *primaryId = (rng() % 2) ? "head-left_foot" : "head-right_foot";
+        const BodyLine *primary = ch.findBodyLine(primaryId);
+        if (!primary)
+            return cases;
+        // The start: rest, or rest bent along the primary line from a random view.
+        Pose start = rest;
+        if (rng() % 2) {
+            const CaseView pv = randomView(ch, o, rng);
+            std::vector<int> nodes;
+            const auto [first, last] = extremityNodes(ch, primary->joints);
+            const int lca = lcaNode(sk, primary->joints);
+            for (int k = std::max(first, 1); k <= last && k + 1 < int(primary->joints.size()); ++k)
+                if (k != lca)
+                    nodes.push_back(k);
+            const auto turning =
+                spreadBend(nodes, nodeArc(restPos, primary->joints, viewingPlaneAxis(pv.camera)),
+                           (20 + 40 * unit(rng)) * kDeg, rng() % 2, rng);
+            start = rotateAboutAxis(sk, rest, viewingPlaneAxis(pv.camera),
+                                    bendAngles(sk, primary->joints, turning, 0.0));
+        }
+        std::vector<unsigned char> locked(sk.size(), 0);
+        for (int j : primary->joints)
+            locked[j] = 1;
+        const auto free = freeJoints(sk, locked);
+        BendCase c;
+        c.line = int(rng() % ch.bodyLines.size());
+        if (ch.bodyLines[c.line].id == primaryId)
+            continue;
+        const std::vector<int> &path = ch.bodyLines[c.line].joints;
+        const auto [first, last] = extremityNodes(ch, path);
+        std::vector<int> nodes;
+        for (int k = std::max(first, 1); k <= last && k + 1 < int(path.size()); ++k)
+            if (free[path[k]] && boneLength(restPos, path[k - 1], path[k]) > 1e-9 &&
+                boneLength(restPos, path[k], path[k + 1]) > 1e-9)
+                nodes.push_back(k);
+        if (nodes.size() < 2)
+            continue;
+        const CaseView v = randomView(ch, o, rng);
+        if (inPlaneShare(worldPositions(sk, start), path, v.camera) < o.minInPlaneShare)
+            continue;
+        c.view = v.view;
+        c.sShape = rng() % 2;
+        c.bendDeg = o.minBendDeg + (o.maxBendDeg - o.minBendDeg) * unit(rng);
+        const auto startPos = worldPositions(sk, start);
+        const auto turning = spreadBend(nodes, nodeArc(startPos, path, viewingPlaneAxis(v.camera)),
+                                        c.bendDeg * kDeg, c.sShape, rng);
+        c.start = start;
+        c.target = rotateAboutAxis(sk, start, viewingPlaneAxis(v.camera), bendAngles(sk, path, turning, 0.0));
+        c.primaryLine = primaryId;
+        c.stroke.kind = StrokeKind::Secondary;
+        traceCase(ch, c, v.camera, 1.0, unit(rng) < o.reversedFraction, o, rng);
+        cases.push_back(std::move(c));
+    }
+    return cases;
+}
+
+} // namespace linea

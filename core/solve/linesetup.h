@@ -1,0 +1,96 @@
+#pragma once
+// solve/: the line-of-action solver: correspondence (§3), pose problem (1), body-line choice (§4)
+// and the replay of a keyframe's stroke history. This header: what one body-line solve is
+// given, and the fixed-size data it prepares and iterates on.
+
+#include "math/camera.h"
+#include "skeleton/skeleton.h"
+#include "stroke/hermitefit.h"
+
+#include <array>
+#include <span>
+#include <vector>
+
+namespace linea {
+
+constexpr int kMaxLineJoints = 64;                 ///< longest body line the solver takes
+constexpr int kMaxLineParams = kMaxLineJoints + 2; ///< one angle a rotating joint, plus (u, v)
+constexpr int kMaxSamplesPerBone = 8;              ///< n of the appendix, at most
+constexpr int kMaxLineSamples = kMaxLineJoints * kMaxSamplesPerBone + 1;
+
+/** What one body-line solve is given. Spans must outlive the LineSetup built from them. */
+struct LineProblem {
+    const Skeleton *skeleton = nullptr;
+    std::span<const RigidTransform> startWorld; ///< world transforms of the starting pose
+    Vec3 startRoot = Vec3::Zero();              ///< the starting pose's root
+    std::span<const int> path;                  ///< joints in stroke order: path[0] is at the stroke's start
+    std::span<const unsigned char> principal;   ///< optional, per joint: the bone parent(j) -> j is principal
+    std::span<const unsigned char> locked;      ///< optional, per joint: must not move (secondary strokes)
+    Camera camera;
+    Viewport viewport;
+    const ArcLengthCurve *curve = nullptr;      ///< the fitted LOA, already in stroke order
+    bool moveRoot = true;                       ///< false for secondary strokes
+};
+
+/**
+ * A body line prepared for solving: built once, reusable for many iterations. The line is
+ * sampled densely along its body coordinate s (n sub-samples a bone, appendix), and the samples
+ * are compared with the LOA after a smoothing along s at the scale of a drawn line (solver.md,
+ * "The body line at the stroke's scale").
+ */
+struct LineSetup {
+    struct Bone {
+        int a = 0, b = 0;      ///< node indices (b = a + 1)
+        int pivot = 0;         ///< the node whose rotation orients the bone (the tree parent of the two)
+        double ds = 0;         ///< share of the body-line coordinate (in-plane length fraction)
+        double wx = 0, wt = 0; ///< lambda^x_i, lambda^T_i per sample, after the principal and in-plane factors
+        bool active = false;   ///< zero-length bones are skipped
+        int warp = -1;         ///< index among the active bones (the warp's order)
+        int firstSample = 0;   ///< its n + 1 samples are firstSample .. firstSample + n
+    };
+    const Skeleton *skeleton = nullptr;
+    std::span<const RigidTransform> startWorld;
+    Vec3 startRoot = Vec3::Zero();
+    Projector projector{Camera{}, Viewport{}};
+    const ArcLengthCurve *curve = nullptr;
+    Vec3 axis = Vec3::UnitZ(), right = Vec3::UnitX(), up = Vec3::UnitY();
+    double scale = 1; ///< stroke length in pixels: positions are divided by it
+    double totalWeight = 1;
+    bool moveRoot = true;
+    int nodeCount = 0, lcaNode = 0, boneCount = 0, slotCount = 0, activeBones = 0, freeSlots = 0;
+    int sampleCount = 0;                          ///< dense samples along the line
+    std::array<int, kMaxLineJoints> joint{};      ///< skeleton joint of each node
+    std::array<Vec3, kMaxLineJoints> start{};     ///< its starting world position
+    std::array<int, kMaxLineJoints> parentNode{}; ///< tree parent within the line (-1 for the lca)
+    std::array<int, kMaxLineJoints> slot{};       ///< unknown angle index of the node, or -1
+    std::array<int, kMaxLineJoints> slotNode{};
+    std::array<unsigned char, kMaxLineJoints> slotFree{};
+    std::array<Bone, kMaxLineJoints> bones{};
+    /// Smoothing of the dense samples along s: sample m is the weighted sum of samples
+    /// kernelFirst[m] .. kernelFirst[m] + kernelCount[m] - 1, weights from kernelOffset[m].
+    std::vector<int> kernelFirst, kernelCount, kernelOffset;
+    std::vector<double> kernel;
+};
+
+/** The unknowns of one body line and the warp, plus the solver's state between calls. */
+struct LineState {
+    std::array<double, kMaxLineJoints> theta{};    ///< angle about the viewing-plane axis, per slot
+    double u = 0, v = 0;                           ///< root translation along the camera's right and up
+    std::array<double, 2 * kMaxLineJoints> warp{}; ///< [w_i^0, w_i^1] per bone (appendix)
+    double damping = 1e-3;
+    double energy = 0;
+    int iterations = 0;
+    bool converged = false;
+    bool started = false;
+};
+
+/** Rodrigues: v rotated by phi about the unit axis a. */
+inline Vec3 turnAbout(const Vec3 &a, double phi, const Vec3 &v)
+{
+    if (phi == 0)
+        return v;
+    const double c = std::cos(phi), s = std::sin(phi);
+    return v * c + a.cross(v) * s + a * (a.dot(v) * (1 - c));
+}
+
+} // namespace linea
