@@ -171,7 +171,12 @@ void StrokeSolver::score(Candidate &c)
     // stroke as posed now (viewDistance, ~0.03 for the head line there, ~0.18 for the arm) keeps
     // the line drawn over; on the bench's 200 generated strokes Auto found the generating line
     // 80 % of the time with it, 73 % without (viewPrior 3-5 all gave 80-81 %).
-    c.score = c.state.energy * std::exp(mOptions.viewPrior * c.viewDistance);
+    double e = c.state.energy;
+    if (mOptions.proportionalScoreWeight > 0)
+        e += mOptions.proportionalScoreWeight * mSolver.proportionalEnergy(c.setup, c.state);
+    if (mOptions.allTangentScoreWeight > 0)
+        e += mOptions.allTangentScoreWeight * mSolver.allTangentEnergy(c.setup, c.state);
+    c.score = e * std::exp(mOptions.viewPrior * c.viewDistance);
     if (mOptions.warpScoreWeight > 0)
         c.score += mOptions.warpScoreWeight * mSolver.warpRegularisation(c.setup, c.state);
 }

@@ -29,7 +29,9 @@ struct SolveOptions {
     double viewPrior = 4.0;
     /// Weight of the warp's E_kappa + E_C in the choice's score; 0: energy (1) alone, as in §4
     /// (docs/solver.md, "Body-line choice": the regularisers' common baseline hid the differences).
-    double warpScoreWeight = 0.0;
+    double warpScoreWeight = 1.0;
+    double proportionalScoreWeight = 0.0;
+    double allTangentScoreWeight = 3.0;
     double pruneRatio = 2.5;      ///< drop lines whose in-plane length differs from the stroke's by more
     int minFreeSlots = 2;         ///< secondary strokes: a candidate keeps at least this many free joints
     double minFreeFraction = 0.5; ///< ... and this fraction of its rotating joints

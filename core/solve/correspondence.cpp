@@ -25,7 +25,7 @@ struct Tridiagonal {
 
 // E_x and E_kappa of one bone (appendix, problem (2)); adds its rows to the normal equations.
 double boneTerms(const CorrespondenceOptions &o, const ArcLengthCurve &curve, const WarpBone &bone,
-                 double w0, double w1, int index, Tridiagonal *normal)
+                 double w0, double w1, int index, double lineLength, Tridiagonal *normal)
 {
     const int n = std::min(static_cast<int>(bone.samples.size()) - 1, kMaxSub - 1);
     if (n < 1)
@@ -57,7 +57,7 @@ double boneTerms(const CorrespondenceOptions &o, const ArcLengthCurve &curve, co
         for (int j = 0; j < n; ++j)
             length += (bone.samples[j + 1] - bone.samples[j]).norm();
         const double c = o.lengthWeight;
-        const double r = (w1 - w0) - length;
+        const double r = (w1 - w0) - length / lineLength;
         energy += c * r * r;
         if (normal) {
             normal->diag[2 * index] += c;
@@ -132,9 +132,19 @@ double evaluate(const CorrespondenceOptions &o, const ArcLengthCurve &curve, std
     const int m = std::min(static_cast<int>(bones.size()), kMaxBones);
     if (normal)
         normal->clear(2 * m);
+    // E_L's spans: each bone's share of the line's projected length (relativeLength), or its
+    // length over the stroke's.
+    double lineLength = 1.0;
+    if (o.relativeLength) {
+        lineLength = 0;
+        for (int i = 0; i < m; ++i)
+            for (size_t j = 0; j + 1 < bones[i].samples.size(); ++j)
+                lineLength += (bones[i].samples[j + 1] - bones[i].samples[j]).norm();
+        lineLength = std::max(lineLength, 1e-12);
+    }
     double energy = 0;
     for (int i = 0; i < m; ++i)
-        energy += boneTerms(o, curve, bones[i], warp[2 * i], warp[2 * i + 1], i, normal);
+        energy += boneTerms(o, curve, bones[i], warp[2 * i], warp[2 * i + 1], i, lineLength, normal);
     return energy + connectivityTerms(o, m, warp, normal);
 }
 

@@ -14,12 +14,16 @@ namespace linea {
  * Pixel distances are divided by the stroke's length, so the weights are scale-free.
  */
 struct CorrespondenceOptions {
-    double positionWeight = 1.0;       ///< lambda^x: closest point on the line
+    double positionWeight = 0.15;      ///< lambda^x: closest point on the line (solver.md: why small)
     double curvatureWeight = 0.0;      ///< lambda^kappa: rigid bones avoid covering high curvature (solver.md: off)
     double connectivityWeight = 2.0;   ///< lambda^C: consecutive bones meet; line ends meet the stroke's ends
     /// lambda^L: a rigid bone covers as much of the stroke as its own projected length (the
     /// rigidity §3 assumes), so a stroke as long as the body maps in proportion to arc length.
     double lengthWeight = 5.0;
+    /// E_L's target span is the bone's share of the line's projected length (a stroke shorter or
+    /// longer than the body spreads the difference over every bone) instead of its length over
+    /// the stroke's.
+    bool relativeLength = true;
     double endWeight = 2.0;            ///< weight of w_1^0 = 0 and w_m^1 = 1; < 0: connectivityWeight
     /// How far past the stroke's ends the line may map, along the curve's end tangents (a stroke
     /// drawn shorter than the body); 0 keeps the warp in [0, 1].

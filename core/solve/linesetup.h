@@ -44,6 +44,7 @@ struct LineSetup {
         int pivot = 0;         ///< the node whose rotation orients the bone (the tree parent of the two)
         double ds = 0;         ///< share of the body-line coordinate (in-plane length fraction)
         double wx = 0, wt = 0; ///< lambda^x_i, lambda^T_i per sample, after the principal and in-plane factors
+        double wtAll = 0;      ///< lambda^T_i with a tangent on every bone (the choice's score)
         bool active = false;   ///< zero-length bones are skipped
         int warp = -1;         ///< index among the active bones (the warp's order)
         int firstSample = 0;   ///< its n + 1 samples are firstSample .. firstSample + n

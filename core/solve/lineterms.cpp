@@ -152,6 +152,8 @@ int PoseSolver::residualCount(const LineSetup &setup) const
         if (bone.active)
             count += 2 * (n + 1) + (bone.wt > 0 ? 2 * n : 0);
     }
+    if (mOptions.stiffness > 0)
+        count += 2 * setup.slotCount;
     return count;
 }
 
@@ -194,9 +196,10 @@ double PoseSolver::accumulate(const LineSetup &setup, const LineState &state, bo
             add(cx * (q[j] - curve.position(w) * inv));
         }
         // E_i^T: unit tangents of the n sub-intervals against the LOA's at the same warped span.
-        if (bone.wt <= 0)
+        const double wt = mAllTangents ? bone.wtAll : bone.wt;
+        if (wt <= 0)
             continue;
-        const double ct = std::sqrt(bone.wt);
+        const double ct = std::sqrt(wt);
         const double sign = w1 >= w0 ? 1.0 : -1.0;
         for (int j = 0; j < n; ++j) {
             const Vec2 T = q[j + 1] - q[j];
@@ -214,6 +217,18 @@ double PoseSolver::accumulate(const LineSetup &setup, const LineState &state, bo
                 J.leftCols(params) = D * (qJ[j + 1].leftCols(params) - qJ[j].leftCols(params));
             }
             add(ct * (that - target));
+        }
+    }
+    if (mOptions.stiffness > 0) {
+        // A prior on change: every turn of a joint costs a little, so what the stroke leaves free
+        // (the turn of a short offset such as the pelvis, which only folds the line) stays put.
+        const double c = std::sqrt(mOptions.stiffness * setup.totalWeight);
+        for (int k = 0; k < setup.slotCount; ++k) {
+            if (withJacobian) {
+                J.leftCols(params).setZero();
+                J(0, k) = c;
+            }
+            add(Vec2(c * state.theta[k], 0.0));
         }
     }
     const double norm = 1.0 / setup.totalWeight;
@@ -262,6 +277,31 @@ double PoseSolver::energy(const LineSetup &setup, const LineState &state)
 {
     computeNodes(setup, state);
     return accumulate(setup, state, false);
+}
+
+double PoseSolver::proportionalEnergy(const LineSetup &setup, const LineState &state)
+{
+    LineState proportional = state;
+    double s = 0;
+    for (int i = 0; i < setup.boneCount; ++i) {
+        const LineSetup::Bone &bone = setup.bones[i];
+        if (!bone.active)
+            continue;
+        proportional.warp[2 * bone.warp] = s;
+        s += bone.ds;
+        proportional.warp[2 * bone.warp + 1] = std::min(s, 1.0);
+    }
+    computeNodes(setup, proportional);
+    return accumulate(setup, proportional, false);
+}
+
+double PoseSolver::allTangentEnergy(const LineSetup &setup, const LineState &state)
+{
+    mAllTangents = true;
+    computeNodes(setup, state);
+    const double e = accumulate(setup, state, false);
+    mAllTangents = false;
+    return e;
 }
 
 double PoseSolver::warpRegularisation(const LineSetup &setup, const LineState &state)

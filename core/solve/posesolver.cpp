@@ -115,6 +115,7 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
         const double rho = inPlane / len;
         bone.wx = o.positionWeight * f;
         bone.wt = rho < 0.05 ? 0.0 : o.tangentWeight * ft * rho * rho;
+        bone.wtAll = rho < 0.05 ? 0.0 : o.tangentWeight * f * rho * rho;
         bone.ds = inPlane;
         totalInPlane += inPlane;
         bone.warp = setup.activeBones++;
@@ -135,7 +136,9 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
             continue;
         bone.ds = totalInPlane > 0 ? std::max(bone.ds / totalInPlane, 1e-3) : 1.0 / setup.activeBones;
         bone.wx *= bone.ds / (ns + 1);
-        bone.wt *= bone.ds / ns;
+        const double tangentShare = o.tangentsByLength ? bone.ds : 1.0 / setup.activeBones;
+        bone.wt *= tangentShare / ns;
+        bone.wtAll *= tangentShare / ns;
         bone.firstSample = setup.sampleCount;
         setup.sampleCount += ns;
         weights += bone.wx * (ns + 1) + bone.wt * ns;

@@ -27,6 +27,8 @@ struct PoseSolverOptions {
     /// line rounds offsets such as the pelvis and the clavicles, so the body line is taken at the
     /// stroke's scale (solver.md). 0: the appendix's per-bone comparison.
     double smoothing = 0.0;
+    double stiffness = 0.0;       ///< weight of theta^2 per joint (a prior on change)
+    bool tangentsByLength = true; ///< a bone's tangent weighs its share of s; false: every bone alike
     double positionWeight = 1.0;  ///< lambda^x
     double tangentWeight = 4.0;   ///< lambda^T: larger, "tangents should prevail over positions" (§2)
     double principalFactor = 2.5; ///< lower legs, spine, head, forearms (§2, "principal bones")
@@ -113,6 +115,13 @@ public:
      * correspondence had to bend, stretch or collapse. The body-line choice adds it to energy (1).
      */
     double warpRegularisation(const LineSetup &setup, const LineState &state);
+    /**
+     * Energy (1) of a state's pose with the line mapped to the stroke in proportion to its bones'
+     * in-plane lengths (no warp): how well the line fits when it must cover the stroke rigidly.
+     */
+    double proportionalEnergy(const LineSetup &setup, const LineState &state);
+    /** Energy (1) with a tangent term on every bone, the offsets included (the choice's score). */
+    double allTangentEnergy(const LineSetup &setup, const LineState &state);
     /** Energy (1) of a state with its current warp (no side effects on the state). */
     double energy(const LineSetup &setup, const LineState &state);
     /** The pose a state describes: world' = R_a(theta) world, turned back into local rotations. */
@@ -143,6 +152,7 @@ private:
     bool lmStep(const LineSetup &setup, LineState &state, double &energy, double &stepNorm);
 
     PoseSolverOptions mOptions;
+    bool mAllTangents = false; ///< accumulate with Bone::wtAll
     std::array<Vec3, kMaxLineJoints> mPos{};
     std::array<double, kMaxLineJoints> mPhi{};
     std::vector<Vec2> mRaw, mSample;       ///< kMaxLineSamples each: raw and smoothed samples
