@@ -172,8 +172,6 @@ void StrokeSolver::score(Candidate &c)
     // the line drawn over; on the bench's 200 generated strokes Auto found the generating line
     // 80 % of the time with it, 73 % without (viewPrior 3-5 all gave 80-81 %).
     double e = c.state.energy;
-    if (mOptions.proportionalScoreWeight > 0)
-        e += mOptions.proportionalScoreWeight * mSolver.proportionalEnergy(c.setup, c.state);
     if (mOptions.allTangentScoreWeight > 0)
         e += mOptions.allTangentScoreWeight * mSolver.allTangentEnergy(c.setup, c.state);
     c.score = e * std::exp(mOptions.viewPrior * c.viewDistance);

@@ -30,7 +30,6 @@ struct SolveOptions {
     /// Weight of the warp's E_kappa + E_C in the choice's score; 0: energy (1) alone, as in §4
     /// (docs/solver.md, "Body-line choice": the regularisers' common baseline hid the differences).
     double warpScoreWeight = 1.0;
-    double proportionalScoreWeight = 0.0;
     double allTangentScoreWeight = 3.0;
     double pruneRatio = 2.5;      ///< drop lines whose in-plane length differs from the stroke's by more
     int minFreeSlots = 2;         ///< secondary strokes: a candidate keeps at least this many free joints

@@ -212,7 +212,7 @@ double solveCorrespondence(const CorrespondenceOptions &options, const ArcLength
         for (int attempt = 0; attempt < 6 && !accepted; ++attempt) {
             solveTridiagonal(normals[current], size, mu, step);
             for (int i = 0; i < size; ++i)
-                trial[i] = std::clamp(warp[i] + step[i], -options.overhang, 1.0 + options.overhang);
+                trial[i] = std::clamp(warp[i] + step[i], 0.0, 1.0);
             makeMonotone(std::span<double>(trial.data(), size));
             Tridiagonal *next = it + 1 < iterations ? &normals[1 - current] : nullptr;
             const double e = evaluate(options, curve, bones, std::span<const double>(trial.data(), size), next);

@@ -25,9 +25,6 @@ struct CorrespondenceOptions {
     /// the stroke's.
     bool relativeLength = true;
     double endWeight = 2.0;            ///< weight of w_1^0 = 0 and w_m^1 = 1; < 0: connectivityWeight
-    /// How far past the stroke's ends the line may map, along the curve's end tangents (a stroke
-    /// drawn shorter than the body); 0 keeps the warp in [0, 1].
-    double overhang = 0.0;
     int iterations = 2;                ///< Gauss-Newton steps between two steps of problem (1), warm-started
     int initialIterations = 8;         ///< steps before the first step of problem (1)
     /** Closest point only (the "first idea" of §3 that Fig. 4 shows failing): no E_kappa, no E_C. */

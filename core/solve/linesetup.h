@@ -34,9 +34,8 @@ struct LineProblem {
 
 /**
  * A body line prepared for solving: built once, reusable for many iterations. The line is
- * sampled densely along its body coordinate s (n sub-samples a bone, appendix), and the samples
- * are compared with the LOA after a smoothing along s at the scale of a drawn line (solver.md,
- * "The body line at the stroke's scale").
+ * sampled along its body coordinate s: n sub-samples a bone (appendix), consecutive bones
+ * sharing their common node's sample.
  */
 struct LineSetup {
     struct Bone {
@@ -59,7 +58,7 @@ struct LineSetup {
     double totalWeight = 1;
     bool moveRoot = true;
     int nodeCount = 0, lcaNode = 0, boneCount = 0, slotCount = 0, activeBones = 0, freeSlots = 0;
-    int sampleCount = 0;                          ///< dense samples along the line
+    int sampleCount = 0;                          ///< samples along the line
     std::array<int, kMaxLineJoints> joint{};      ///< skeleton joint of each node
     std::array<Vec3, kMaxLineJoints> start{};     ///< its starting world position
     std::array<int, kMaxLineJoints> parentNode{}; ///< tree parent within the line (-1 for the lca)
@@ -67,10 +66,6 @@ struct LineSetup {
     std::array<int, kMaxLineJoints> slotNode{};
     std::array<unsigned char, kMaxLineJoints> slotFree{};
     std::array<Bone, kMaxLineJoints> bones{};
-    /// Smoothing of the dense samples along s: sample m is the weighted sum of samples
-    /// kernelFirst[m] .. kernelFirst[m] + kernelCount[m] - 1, weights from kernelOffset[m].
-    std::vector<int> kernelFirst, kernelCount, kernelOffset;
-    std::vector<double> kernel;
 };
 
 /** The unknowns of one body line and the warp, plus the solver's state between calls. */

@@ -24,8 +24,7 @@ void jointAngles(const LineSetup &setup, const LineState &state, std::vector<dou
 } // namespace
 
 PoseSolver::PoseSolver(PoseSolverOptions options)
-    : mOptions(options), mRaw(kMaxLineSamples), mSample(kMaxLineSamples), mRawJ(kMaxLineSamples),
-      mSampleJ(kMaxLineSamples), mJtJ(kMaxLineParams, kMaxLineParams), mSystem(kMaxLineParams, kMaxLineParams),
+    : mOptions(options), mJtJ(kMaxLineParams, kMaxLineParams), mSystem(kMaxLineParams, kMaxLineParams),
       mGrad(kMaxLineParams), mStep(kMaxLineParams), mLdlt(kMaxLineParams)
 {
     mOptions.samplesPerBone = std::clamp(mOptions.samplesPerBone, 1, kMaxSamplesPerBone);
@@ -136,16 +135,14 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
             continue;
         bone.ds = totalInPlane > 0 ? std::max(bone.ds / totalInPlane, 1e-3) : 1.0 / setup.activeBones;
         bone.wx *= bone.ds / (ns + 1);
-        const double tangentShare = o.tangentsByLength ? bone.ds : 1.0 / setup.activeBones;
-        bone.wt *= tangentShare / ns;
-        bone.wtAll *= tangentShare / ns;
+        bone.wt *= bone.ds / ns;
+        bone.wtAll *= bone.ds / ns;
         bone.firstSample = setup.sampleCount;
         setup.sampleCount += ns;
         weights += bone.wx * (ns + 1) + bone.wt * ns;
     }
     setup.sampleCount += 1;
     setup.totalWeight = weights > 0 ? weights : 1.0;
-    buildKernel(setup);
 
     // Secondary strokes: a joint may rotate only if nothing locked hangs below it.
     mBelowLocked.assign(sk.size(), 0);
@@ -252,7 +249,7 @@ void PoseSolver::iterate(const LineSetup &setup, LineState &state, int iteration
         start(setup, state);
     const int params = setup.slotCount + 2;
     for (int it = 0; it < iterations && !state.converged && state.iterations < mOptions.maxIterations; ++it) {
-        computeNodes(setup, state, !mOptions.numericJacobian);
+        computeNodes(setup, state);
         // Problem (2) between two steps of problem (1), warm-started from the last warp (§3).
         if (mOptions.useCorrespondence)
             updateWarp(setup, state, mOptions.correspondence.iterations);

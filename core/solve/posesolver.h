@@ -22,13 +22,6 @@ namespace linea {
  */
 struct PoseSolverOptions {
     int samplesPerBone = 4;       ///< n of the appendix (n + 1 samples a bone), 1..kMaxSamplesPerBone
-    /// The body line is compared with the LOA after a Gaussian smoothing along s of this width
-    /// (a fraction of the line's in-plane length), tapered to zero at the line's ends: a drawn
-    /// line rounds offsets such as the pelvis and the clavicles, so the body line is taken at the
-    /// stroke's scale (solver.md). 0: the appendix's per-bone comparison.
-    double smoothing = 0.0;
-    double stiffness = 0.0;       ///< weight of theta^2 per joint (a prior on change)
-    bool tangentsByLength = true; ///< a bone's tangent weighs its share of s; false: every bone alike
     double positionWeight = 1.0;  ///< lambda^x
     double tangentWeight = 4.0;   ///< lambda^T: larger, "tangents should prevail over positions" (§2)
     double principalFactor = 2.5; ///< lower legs, spine, head, forearms (§2, "principal bones")
@@ -41,9 +34,6 @@ struct PoseSolverOptions {
     double stepTolerance = 1e-8;      ///< stop when the step's norm falls below (radians / units)
     double initialDamping = 1e-3;     ///< lambda of Levenberg-Marquardt, relative to diag(J^T J)
     bool useCorrespondence = true;    ///< solve problem (2) between steps; false: fixed bone-length warp
-    /// Between steps, map the line to the stroke in proportion to the arc length of the (smoothed)
-    /// projected body line instead of solving problem (2).
-    bool arcLengthCorrespondence = false;
     /// Jacobian by central differences of the residuals instead of the analytic one (the
     /// reference solver's; slower, and a check of the analytic derivatives).
     bool numericJacobian = false;
@@ -61,7 +51,6 @@ struct PoseSolverOptions {
         o.principalFactor = 1.0;
         o.nonPrincipalTangentFactor = 1.0;
         o.numericJacobian = true;
-        o.smoothing = 0;
         return o;
     }
 };
@@ -115,11 +104,6 @@ public:
      * correspondence had to bend, stretch or collapse. The body-line choice adds it to energy (1).
      */
     double warpRegularisation(const LineSetup &setup, const LineState &state);
-    /**
-     * Energy (1) of a state's pose with the line mapped to the stroke in proportion to its bones'
-     * in-plane lengths (no warp): how well the line fits when it must cover the stroke rigidly.
-     */
-    double proportionalEnergy(const LineSetup &setup, const LineState &state);
     /** Energy (1) with a tangent term on every bone, the offsets included (the choice's score). */
     double allTangentEnergy(const LineSetup &setup, const LineState &state);
     /** Energy (1) of a state with its current warp (no side effects on the state). */
@@ -130,7 +114,7 @@ public:
     void worldTransforms(const LineSetup &setup, const LineState &state, std::span<RigidTransform> out) const;
     /** World positions of the line's nodes for the last evaluated state. */
     std::span<const Vec3> nodePositions(const LineSetup &setup) const { return {mPos.data(), size_t(setup.nodeCount)}; }
-    /** The smoothed samples of the line for the last evaluated state (pixels over stroke length). */
+    /** The samples of the line for the last evaluated state (pixels over stroke length). */
     std::span<const Vec2> samples(const LineSetup &setup) const { return {mSample.data(), size_t(setup.sampleCount)}; }
 
 private:
@@ -138,13 +122,12 @@ private:
     using ParamMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLineParams, kMaxLineParams>;
     using ParamVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLineParams, 1>;
 
-    void buildKernel(LineSetup &setup) const;
-    /// Places the line's nodes for a state and samples the line: raw samples, then smoothed
-    /// ones (mSample), with their Jacobians when asked. Positions are pixels over stroke length.
-    void computeNodes(const LineSetup &setup, const LineState &state, bool withJacobian = false);
+    /// Places the line's nodes for a state and samples the line (mSample): pixels over the
+    /// stroke's length.
+    void computeNodes(const LineSetup &setup, const LineState &state);
     void updateWarp(const LineSetup &setup, LineState &state, int iterations);
-    /// Energy (1) of the state computeNodes sampled; with withJacobian (computeNodes with it),
-    /// also J^T J and the gradient; with residuals, writes every weighted residual there.
+    /// Energy (1) of the state computeNodes sampled; with withJacobian, also J^T J and the
+    /// gradient; with residuals, writes every weighted residual there.
     double accumulate(const LineSetup &setup, const LineState &state, bool withJacobian, double *residuals = nullptr);
     /// J^T J and the gradient by central differences of the residuals (numericJacobian).
     double accumulateNumeric(const LineSetup &setup, const LineState &state);
@@ -155,8 +138,7 @@ private:
     bool mAllTangents = false; ///< accumulate with Bone::wtAll
     std::array<Vec3, kMaxLineJoints> mPos{};
     std::array<double, kMaxLineJoints> mPhi{};
-    std::vector<Vec2> mRaw, mSample;       ///< kMaxLineSamples each: raw and smoothed samples
-    std::vector<RowBlock> mRawJ, mSampleJ; ///< their Jacobians
+    std::array<Vec2, kMaxLineSamples> mSample{}; ///< the line's samples, bone after bone
     std::array<WarpBone, kMaxLineJoints> mWarpBones{};
     ParamMatrix mJtJ, mSystem;
     ParamVector mGrad, mStep;
