@@ -19,9 +19,12 @@ struct SolveOptions {
     StrokePrepOptions prep;
     HermiteFitOptions fit;
     PoseSolverOptions solver;
-    int coarseIterations = 3;     ///< §4 choice: iterations run on every candidate first
+    int coarseIterations = 2;     ///< §4 choice: iterations run on every candidate first
     int fixedCoarseIterations = 2; ///< a given line: iterations on each drawing direction first
-    int refineCount = 2;          ///< then the best few are converged
+    /// Then the best few are converged. One: converging the runner-up and letting the lowest
+    /// converged score win took the wrong line more often (bench: Auto right 90.7 % with 2, 96.9 %
+    /// with 1, 450 cases), as more joints can always fit a stroke a little better.
+    int refineCount = 1;
     double choiceMargin = 0.50;   ///< scores within (1 + margin) x best count as similar (§4)
     /// The choice's score is energy (1) x exp(viewPrior x the start pose's view distance): a line
     /// lying far from the stroke as posed now needs a large change of pose to take it (0: §4 as
