@@ -161,6 +161,14 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
     return {};
 }
 
+double StrokeSolver::poseChange(const Candidate &c) const
+{
+    double sum = 0;
+    for (int k = 0; k < c.setup.slotCount; ++k)
+        sum += c.state.theta[k] * c.state.theta[k];
+    return sum;
+}
+
 void StrokeSolver::score(Candidate &c)
 {
     // §4 compares energy (1). The warp's E_kappa + E_C can be added (warpScoreWeight), but they are
@@ -201,14 +209,23 @@ int StrokeSolver::chooseDirection(int chosen, const IterationCallback &callback)
     if (sibling < 0)
         return chosen;
     Candidate &other = mCandidates[sibling];
-    if (!(other.viewDistance < winner.viewDistance - 1e-9))
+    const double tie = mOptions.directionTie * std::max(winner.viewDistance, other.viewDistance);
+    const bool tied = std::abs(other.viewDistance - winner.viewDistance) <= tie;
+    if (!tied && !(other.viewDistance < winner.viewDistance - 1e-9))
         return chosen;
     if (!other.refined) {
         mSolver.iterate(other.setup, other.state, mOptions.solver.maxIterations, callback);
         other.refined = true;
         score(other);
     }
-    return other.score <= winner.score * (1 + mOptions.choiceMargin) ? sibling : chosen;
+    if (other.score > winner.score * (1 + mOptions.choiceMargin))
+        return chosen;
+    if (!tied)
+        return sibling;
+    // Seen so that both directions lie about as near the stroke (a hand-to-hand line from the
+    // side, its two hands on one spot), the view cannot tell them apart: the direction the pose
+    // reaches with less turning wins (the other one turns the line end over end).
+    return poseChange(other) < poseChange(winner) ? sibling : chosen;
 }
 
 Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, const Stroke &stroke, const Pose &start,

@@ -26,6 +26,9 @@ struct SolveOptions {
     /// with 1, 450 cases), as more joints can always fit a stroke a little better.
     int refineCount = 1;
     double choiceMargin = 0.50;   ///< scores within (1 + margin) x best count as similar (§4)
+    /// A line's two drawing directions whose view distances differ by less than this fraction
+    /// are a tie the view cannot break: the one needing less turning wins (chooseDirection).
+    double directionTie = 0.5;
     /// The choice's score is energy (1) x exp(viewPrior x the start pose's view distance): a line
     /// lying far from the stroke as posed now needs a large change of pose to take it (0: §4 as
     /// written; docs/solver.md, "Body-line choice").
@@ -97,6 +100,7 @@ private:
                            std::string_view primaryLine);
     double viewDistance(const LineSetup &setup) const;
     void score(Candidate &c);
+    double poseChange(const Candidate &c) const; ///< sum of the squared angles its solve turned
     int chooseDirection(int chosen, const IterationCallback &callback);
 
     SolveOptions mOptions;
