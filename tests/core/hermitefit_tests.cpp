@@ -58,6 +58,7 @@ TEST_CASE("a single segment fit is the least-squares minimum over its tangents",
     const auto s = sampled(arc);
     HermiteFitOptions one;
     one.segments = 1;
+    one.maxSegments = 1;
     const LoaCurve c = fitLoaCurve(s, one);
     REQUIRE(c.segmentCount == 1);
     auto cost = [&](const HermiteSegment &seg) {
