@@ -7,7 +7,8 @@
 #                        check of linea-cli solve / export; any sanitizer report fails
 #   ./setup.sh fuzz      the libFuzzer targets (same build), FUZZ_SECONDS each (default 60)
 # Environment: BUILD_DIR (default build), SAN_BUILD_DIR (default build-asan),
-# LINEA_SKIP_APT=1 to skip package checks.
+# LINEA_SKIP_APT=1 to skip package checks, LINEA_NODE_DIR (default ~/.cache/linea/node) for the
+# npm packages of tests/readers/package.json (three.js), kept outside the repository.
 set -euo pipefail
 cd "$(dirname "$0")"
 BUILD_DIR=${BUILD_DIR:-build}
@@ -39,6 +40,35 @@ install_missing() {
   echo "setup: installing ${missing[*]}"
   as_root apt-get update -q
   DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+# Readers we did not write, for the export tests (tests/readers/three_check.mjs): three.js' own
+# BVHLoader and FBXLoader, run by Node. Debian's nodejs and npm when there is no node or npm (a
+# machine with another Node, e.g. NodeSource's, which bundles npm, keeps it: Debian's npm would
+# conflict with it). The npm install lives outside the repository and is skipped when the
+# installed package.json is already this one. Failing here only warns: the tests then say they
+# skipped their three.js checks.
+NODE_DIR=${LINEA_NODE_DIR:-$HOME/.cache/linea/node}
+install_node_readers() {
+  local packages=()
+  command -v node >/dev/null 2>&1 || packages+=(nodejs)
+  command -v npm >/dev/null 2>&1 || packages+=(npm)
+  [ ${#packages[@]} -eq 0 ] || install_missing "${packages[@]}" || true
+  if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+    echo "setup: warning: no node/npm; the three.js reader tests will be skipped" >&2
+    return 0
+  fi
+  if cmp -s tests/readers/package.json "$NODE_DIR/package.json" &&
+      [ -f "$NODE_DIR/node_modules/three/examples/jsm/loaders/BVHLoader.js" ]; then
+    return 0
+  fi
+  echo "setup: installing three.js for the reader tests into $NODE_DIR"
+  mkdir -p "$NODE_DIR"
+  cp tests/readers/package.json "$NODE_DIR/package.json"
+  if ! (cd "$NODE_DIR" && npm install --no-audit --no-fund --no-package-lock --loglevel=error); then
+    rm -f "$NODE_DIR/package.json" # so the next run tries again
+    echo "setup: warning: npm install failed; the three.js reader tests will be skipped" >&2
+  fi
 }
 
 build() {
@@ -76,7 +106,7 @@ with_xvfb() {
 }
 
 run_tests() {
-  with_xvfb ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 900
+  LINEA_NODE_DIR="$NODE_DIR" with_xvfb ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 900
 }
 
 # Sanitizer runtime options for everything started below (tests, linea-cli, fuzzers, and the
@@ -107,7 +137,10 @@ run_sanitized_tests() {
   # Also left out, by name: a wall-clock budget (the 2,000-keyframe load/save, meaningless at
   # ASan speed).
   local timing="2,000 keyframes of 5 strokes"
-  "${xvfb[@]}" "${ctest[@]}" -E "Blender|^gui:|$timing"
+  # And the foreign-reader checks (three.js, the Maya script): Node and python3 are the point
+  # there; the writers they read run sanitized in the round-trip and Assimp tests.
+  local readers="three.js|Maya import script"
+  "${xvfb[@]}" "${ctest[@]}" -E "Blender|^gui:|$timing|$readers"
   # GUI tests with Mesa's llvmpipe preloaded: libGL unloads the driver at exit, and its live state
   # would then be reported as leaked with no module to name (tests/sanitizers/lsan.supp).
   local dri
@@ -222,7 +255,7 @@ run_app() {
 
 case "${1:-run}" in
   run)   shift || true; install_missing "${BUILD_PACKAGES[@]}" "${RUN_PACKAGES[@]}"; build; run_app "$@" ;;
-  test)  install_missing "${BUILD_PACKAGES[@]}" "${TEST_PACKAGES[@]}"; build; run_tests ;;
+  test)  install_missing "${BUILD_PACKAGES[@]}" "${TEST_PACKAGES[@]}"; install_node_readers; build; run_tests ;;
   build) install_missing "${BUILD_PACKAGES[@]}"; build ;;
   sanitize)
     install_missing "${BUILD_PACKAGES[@]}" "${TEST_PACKAGES[@]}" "${SANITIZE_PACKAGES[@]}"

@@ -638,6 +638,68 @@
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… et %n autre</numerusform>
+            <numerusform>… et %n autres</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Joints Renamed</source>
+        <translation>Articulations renommées</translation>
+    </message>
+    <message>
+        <source>Maya / MotionBuilder (cm)</source>
+        <translation>Maya / MotionBuilder (cm)</translation>
+    </message>
+    <message>
+        <source>Blender (m)</source>
+        <translation>Blender (m)</translation>
+    </message>
+    <message>
+        <source>Keep the rig&apos;s units</source>
+        <translation>Garder les unités du squelette</translation>
+    </message>
+    <message>
+        <source>The unit of the numbers in the file. Maya and MotionBuilder work in centimetres, Blender in metres; a BVH file does not say which it uses.</source>
+        <translation>L’unité des nombres du fichier. Maya et MotionBuilder travaillent en centimètres, Blender en mètres ; un fichier BVH ne dit pas laquelle il utilise.</translation>
+    </message>
+    <message>
+        <source>&amp;Preset:</source>
+        <translation>&amp;Préréglage :</translation>
+    </message>
+    <message>
+        <source>Units:</source>
+        <translation>Unités :</translation>
+    </message>
+    <message>
+        <source>1 unit = 1 unit of %1 (its file does not say which)</source>
+        <translation>1 unité = 1 unité de %1 (son fichier ne dit pas laquelle)</translation>
+    </message>
+    <message>
+        <source>1 unit = 1 cm</source>
+        <translation>1 unité = 1 cm</translation>
+    </message>
+    <message>
+        <source>1 unit = 1 m (glTF is always in metres)</source>
+        <translation>1 unité = 1 m (le glTF est toujours en mètres)</translation>
+    </message>
+    <message>
+        <source>1 unit = 1 m</source>
+        <translation>1 unité = 1 m</translation>
+    </message>
+    <message>
+        <source>1 unit = %1 cm</source>
+        <translation>1 unité = %1 cm</translation>
+    </message>
+    <message numerus="yes">
+        <source>BVH readers (Maya&apos;s among them) take joint names of letters, digits and _ only, so the file names %n joint(s) differently:</source>
+        <translation>
+            <numerusform>Les lecteurs BVH (dont ceux de Maya) n’acceptent que des noms d’articulation faits de lettres, de chiffres et de _ : le fichier nomme donc %n articulation autrement :</numerusform>
+            <numerusform>Les lecteurs BVH (dont ceux de Maya) n’acceptent que des noms d’articulation faits de lettres, de chiffres et de _ : le fichier nomme donc %n articulations autrement :</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>linea::FileController</name>

@@ -92,6 +92,16 @@ void Settings::clearRecentFiles() { mSettings->remove("files/recent"); }
 
 // A folder that does not exist (deleted since, or no ~/Documents on this system) would make the
 // file dialog open elsewhere with the folder's name typed in as the file name.
+QString Settings::exportPreset() const
+{
+    return mSettings->value("export/preset", QStringLiteral("maya")).toString();
+}
+
+void Settings::setExportPreset(const QString &key)
+{
+    mSettings->setValue("export/preset", key);
+}
+
 QString Settings::lastFolder(const QString &kind) const
 {
     const QString remembered = mSettings->value("folders/" + kind).toString();

@@ -51,6 +51,10 @@ public:
     QString lastFolder(const QString &kind) const;
     void setLastFolder(const QString &kind, const QString &folder);
 
+    /** The export dialog's last preset ("maya", "blender", "source"; core's presetKey). */
+    QString exportPreset() const;
+    void setExportPreset(const QString &key);
+
     QByteArray windowGeometry() const;
     void setWindowGeometry(const QByteArray &geometry);
     QByteArray windowState() const;

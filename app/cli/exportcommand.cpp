@@ -2,14 +2,10 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 
-#include "anim/keyframeops.h"
-#include "anim/sampler.h"
 #include "character/character.h"
-#include "io/bvhwriter.h"
-#include "io/fbxwriter.h"
-#include "io/gltfwriter.h"
+#include "anim/keyframeops.h"
+#include "export/exportanimation.h"
 #include "project/projectio.h"
-#include "solve/strokehistory.h"
 
 #include <cctype>
 #include <cmath>
@@ -22,15 +18,22 @@ namespace linea::cli {
 
 namespace {
 
-const char *kUsage = R"(usage: linea-cli export IN.linea -o OUT.bvh|OUT.fbx|OUT.glb [--fps N] [--range A:B]
+const char *kUsage = R"(usage: linea-cli export IN.linea -o OUT.bvh|OUT.fbx|OUT.glb [--units m|cm|source]
+                       [--fps N] [--range A:B]
 
 Samples every frame of the sequence and writes it for Maya, Blender and MotionBuilder.
   -o, --output FILE  the file to write; its extension picks the format: .bvh,
                      .fbx (binary FBX 7.4) or .glb (binary glTF 2.0)
+  --units U          the unit of the file's numbers: cm (what Maya and MotionBuilder
+                     expect; the default for BVH and FBX), m (Blender; always for .glb),
+                     or source (the rig's own). A rig whose file does not say its unit
+                     (a BVH rig) keeps its own numbers: it cannot be converted.
   --fps N            frames per second of the file (default: the project's); other rates
                      resample the sequence in time
   --range A:B        project frames A to B, inclusive (default 0:length-1)
 The file is written atomically: on any error no file (or the previous one) is left.
+BVH joint names keep to letters, digits and _ (mixamorig:Hips becomes mixamorig_Hips);
+each rename is listed on stderr.
 )";
 
 constexpr int kMaxExportFrames = 10000000;
@@ -79,51 +82,11 @@ Expected<double> parseFps(const std::string &text)
     return fps;
 }
 
-std::string lowerExtension(const std::filesystem::path &p)
-{
-    std::string ext = p.extension().string();
-    for (char &c : ext)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
-}
-
-
-Status exportBvh(const std::filesystem::path &outPath, const Character &character, int frameCount,
-                 const BvhFrameSource &sample, double fps, bool tty)
-{
-    BvhWriteOptions options;
-    options.fps = fps;
-    options.progress = [tty](int done, int total) {
-        if (tty)
-            std::cerr << "\rexporting frame " << done << " of " << total << (done == total ? "\n" : "")
-                      << std::flush;
-        return true;
-    };
-    return writeBvhFile(outPath, character.skeleton, frameCount, sample, options);
-}
-
-/** FBX and glTF take every frame's pose up front. */
-Status exportSampled(const std::filesystem::path &outPath, const std::string &ext, const Character &character,
-                     int frameCount, const BvhFrameSource &sample, double fps, bool tty)
-{
-    std::vector<Pose> frames(static_cast<size_t>(frameCount), Pose::rest(character.skeleton));
-    for (int i = 0; i < frameCount; ++i)
-        sample(i, frames[i]);
-    const FbxExportInput input{&character, frames, fps, 0, "Take 001"};
-    const ExportProgressFn progress = [tty](double fraction) {
-        if (tty)
-            std::cerr << "\rexporting " << static_cast<int>(fraction * 100) << "%" << (fraction >= 1 ? "\n" : "")
-                      << std::flush;
-        return true;
-    };
-    return ext == ".fbx" ? writeFbx(input, outPath, progress) : writeGlb(input, outPath, progress);
-}
-
 } // namespace
 
 int runExport(const std::vector<std::string> &argv)
 {
-    Args args({"-o", "--output", "--fps", "--range"}, {});
+    Args args({"-o", "--output", "--fps", "--range", "--units"}, {});
     if (!args.parse(argv))
         return badInput(args.error());
     if (args.has("--help") || args.has("-h")) {
@@ -136,11 +99,17 @@ int runExport(const std::vector<std::string> &argv)
     if (!output || output->empty())
         return badInput("export needs an output file: -o OUT.bvh");
     const std::filesystem::path outPath = *output;
-    const std::string ext = lowerExtension(outPath);
-    if (ext == ".gltf")
+    const auto format = exportFormatForPath(outPath.string());
+    std::string extension = outPath.extension().string();
+    for (char &c : extension)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (extension == ".gltf")
         return badInput("text glTF is not written; use a .glb file name for binary glTF");
-    if (ext != ".bvh" && ext != ".fbx" && ext != ".glb")
+    if (!format)
         return badInput("cannot tell the format of " + outPath.string() + "; use a .bvh, .fbx or .glb file name");
+    const auto units = args.value("--units") ? parseUnits(*args.value("--units")) : ExportUnits::Default;
+    if (!units || (*units == ExportUnits::Default && args.value("--units")))
+        return badInput("--units must be m, cm or source");
 
     const std::filesystem::path inPath = args.positionals()[0];
     auto project = loadProject(inPath);
@@ -157,33 +126,28 @@ int runExport(const std::vector<std::string> &argv)
     auto character = loadCharacter(project->character, inPath.parent_path(), project->humanoid);
     if (!character)
         return badInput(character.message());
-    if (Status s = solveMissingPoses(*project, *character); !s)
-        return badInput(s.message());
-    int missing = 0;
-    auto sequence = bakeProject(character->skeleton, *project, &missing);
-    if (!sequence)
-        return badInput(sequence.message());
-
-    // Output frame i is at time i / outFps from the range's start: project frame first + i * fps / outFps.
-    const double step = project->fps / *outFps;
-    const int frameCount = static_cast<int>(std::floor((range->last - range->first) / step + 1e-9)) + 1;
+    const ExportSettings settings{*format, outPath, range->first, range->last, *outFps, *units};
+    const int frameCount = exportFrameCount(*project, settings);
     if (frameCount > kMaxExportFrames)
         return badInput("that is " + std::to_string(frameCount) + " frames; export at most " +
                         std::to_string(kMaxExportFrames) + " at a time (use --range or a lower --fps)");
     const bool tty = ::isatty(STDERR_FILENO) == 1;
-    SamplingJob job{&*sequence, 0.0, nullptr};
-    const auto sample = [&](int i, Pose &out) {
-        job.frame = range->first + i * step;
-        job.output = &out;
-        job.run();
+    const ExportProgressFn progress = [tty](double fraction) {
+        if (tty)
+            std::cerr << "\rexporting " << static_cast<int>(fraction * 100) << "%" << (fraction >= 1 ? "\n" : "")
+                      << std::flush;
+        return true;
     };
-    const Status written = ext == ".bvh" ? exportBvh(outPath, *character, frameCount, sample, *outFps, tty)
-                                         : exportSampled(outPath, ext, *character, frameCount, sample, *outFps, tty);
-    if (!written)
-        return badInput(written.message());
-    if (missing > 0)
-        std::cerr << "warning: " << missing << " keyframe(s) have no pose and no strokes; exported at rest\n";
-    std::cout << "wrote " << outPath.string() << ": " << frameCount << " frames at " << *outFps << " fps\n";
+    auto summary = exportAnimation(*project, *character, settings, progress);
+    if (!summary)
+        return badInput(summary.message());
+    for (const JointRename &r : summary->renames)
+        std::cerr << "note: joint '" << r.from << "' is '" << r.to << "' in the BVH file\n";
+    if (summary->keyframesAtRest > 0)
+        std::cerr << "warning: " << summary->keyframesAtRest
+                  << " keyframe(s) have no pose and no strokes; exported at rest\n";
+    std::cout << "wrote " << outPath.string() << ": " << summary->frames << " frames at " << *outFps << " fps, "
+              << describeFileUnit(summary->units) << "\n";
     return kExitOk;
 }
 

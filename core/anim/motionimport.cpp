@@ -1,11 +1,48 @@
 #include "anim/motionimport.h"
 
 #include "anim/posedata.h"
+#include "io/bvhwriter.h"
+
+#include <cmath>
 
 namespace linea {
 
+std::vector<int> matchClipJoints(const Skeleton &character, const BvhClip &clip)
+{
+    const std::vector<std::string> exported = bvhJointNames(character);
+    std::vector<int> clipJointOf(character.size(), -1);
+    for (int j = 0; j < character.size(); ++j) {
+        clipJointOf[j] = clip.skeleton.find(character.names[j]);
+        if (clipJointOf[j] < 0)
+            clipJointOf[j] = clip.skeleton.find(exported[j]);
+    }
+    return clipJointOf;
+}
+
+double clipUnitScale(const Skeleton &character, const BvhClip &clip, const std::vector<int> &clipJointOf)
+{
+    double ours = 0, theirs = 0;
+    for (int j = 0; j < character.size(); ++j) {
+        const int c = clipJointOf[j];
+        if (c < 0 || character.parents[j] < 0 || clip.skeleton.parents[c] < 0)
+            continue;
+        ours += character.restTranslations[j].norm();
+        theirs += clip.skeleton.restTranslations[c].norm();
+    }
+    if (!(ours > 0 && theirs > 0))
+        return 1.0;
+    const double ratio = ours / theirs;
+    if (ratio >= 0.5 && ratio <= 2.0)
+        return 1.0;
+    for (double unit : {10.0, 100.0, 1000.0, 39.3700787, 3.2808399, 2.54, 30.48, 25.4})
+        for (double candidate : {unit, 1.0 / unit})
+            if (std::abs(ratio / candidate - 1.0) < 0.02)
+                return candidate;
+    return ratio;
+}
+
 Pose retargetPose(const Skeleton &character, const BvhClip &clip, const std::vector<int> &clipJointOf,
-                  const Pose &clipPose)
+                  const Pose &clipPose, double clipScale)
 {
     const int n = character.size();
     const std::vector<RigidTransform> clipRest = restWorldTransforms(clip.skeleton);
@@ -29,9 +66,9 @@ Pose retargetPose(const Skeleton &character, const BvhClip &clip, const std::vec
     }
     const int rootClip = clipJointOf.empty() ? -1 : clipJointOf[0];
     if (rootClip >= 0)
-        pose.root = clipWorld[rootClip].translation;
+        pose.root = clipWorld[rootClip].translation * clipScale;
     else
-        pose.root = character.restTranslations[0] + (clipPose.root - clip.skeleton.restTranslations[0]);
+        pose.root = character.restTranslations[0] + (clipPose.root - clip.skeleton.restTranslations[0]) * clipScale;
     return pose;
 }
 
@@ -54,22 +91,23 @@ Expected<ImportedMotion> motionToKeyframes(const Skeleton &character, const BvhC
         return makeError("the first keyframe must be at frame 0 or later");
 
     ImportedMotion result;
-    std::vector<int> clipJointOf(character.size(), -1);
-    for (int j = 0; j < character.size(); ++j) {
-        clipJointOf[j] = clip.skeleton.find(character.names[j]);
-        if (clipJointOf[j] >= 0)
-            ++result.matchedJoints;
-    }
+    const std::vector<int> clipJointOf = matchClipJoints(character, clip);
+    for (int c : clipJointOf)
+        result.matchedJoints += c >= 0;
     if (result.matchedJoints == 0)
         return makeError("the clip shares no joint names with the character (clip root: " +
                          clip.skeleton.names[0] + ", character root: " + character.names[0] + ")");
+    if (!(options.clipScale >= 0) || !std::isfinite(options.clipScale))
+        return makeError("the clip's unit scale must be a positive number (or 0 to find it)");
+    result.clipScale = options.clipScale > 0 ? options.clipScale : clipUnitScale(character, clip, clipJointOf);
     result.fps = clip.fps() / options.every;
     int frame = options.firstKeyframe;
     for (int f = options.firstClipFrame; f <= last; f += options.every, ++frame) {
         Keyframe key;
         key.frame = frame;
         key.interpolation = options.interpolation;
-        key.pose = toPoseData(character, retargetPose(character, clip, clipJointOf, clip.frames[f]));
+        key.pose =
+            toPoseData(character, retargetPose(character, clip, clipJointOf, clip.frames[f], result.clipScale));
         result.keyframes.push_back(std::move(key));
     }
     return result;

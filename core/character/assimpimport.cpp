@@ -9,6 +9,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/version.h>
 
+#include <cctype>
+#include <cmath>
 #include <exception>
 #include <fstream>
 #include <system_error>
@@ -41,6 +43,36 @@ std::string oneLine(std::string text)
     return text.empty() ? "unknown Assimp error" : text;
 }
 
+std::string lowerExtension(const std::string &name)
+{
+    std::string ext = std::filesystem::path(name).extension().string();
+    for (char &c : ext)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+/**
+ * What one unit of the imported rig is in metres (Character::metresPerUnit). Assimp keeps FBX
+ * numbers as the file has them and records its UnitScaleFactor (centimetres per unit; FBX's
+ * default is 1), scales Collada scenes to metres by their <unit>, and glTF is in metres by
+ * definition. BVH and .x say nothing: 0.
+ */
+double metresPerUnit(const aiScene &scene, const std::string &name)
+{
+    const std::string ext = lowerExtension(name);
+    if (ext == ".fbx") {
+        double factor = 1.0;
+        float single = 0;
+        if (scene.mMetaData && !scene.mMetaData->Get("UnitScaleFactor", factor) &&
+            scene.mMetaData->Get("UnitScaleFactor", single))
+            factor = single;
+        return factor > 0 && std::isfinite(factor) ? factor / 100.0 : 0.01;
+    }
+    if (ext == ".gltf" || ext == ".glb" || ext == ".dae" || ext == ".zae")
+        return 1.0;
+    return 0.0;
+}
+
 /** The rig as the file has it; `finish` derives the humanoid map, body lines and height too. */
 Expected<Character> characterFromScene(const aiScene *scene, const std::string &name,
                                        const std::string &error, bool finish)
@@ -52,6 +84,7 @@ Expected<Character> characterFromScene(const aiScene *scene, const std::string &
         return skeleton.error();
     Character character;
     character.spec = name;
+    character.metresPerUnit = metresPerUnit(*scene, name);
     character.meshes = sceneMeshes(*scene, *skeleton);
     character.skeleton = std::move(skeleton->skeleton);
     if (finish)

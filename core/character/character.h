@@ -22,6 +22,12 @@ struct Character {
     std::vector<BodyLine> bodyLines;     ///< ten for a humanoid, leaf-to-leaf chains otherwise
     double height = 0;                   ///< rest-pose height in the character's units
     double restExtent = 0;               ///< the rest pose's largest side (a rig lying down: its length)
+    /**
+     * One of the character's units in metres, as its file says: 1 for the mannequin and glTF
+     * (metres by definition), UnitScaleFactor / 100 for FBX, Collada's <unit>; 0 when the file
+     * does not say (BVH, DirectX .x), so exports keep its numbers as they are.
+     */
+    double metresPerUnit = 0;
 
     const BodyLine *findBodyLine(std::string_view id) const;
 };

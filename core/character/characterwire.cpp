@@ -8,7 +8,7 @@ namespace linea {
 
 namespace {
 
-constexpr char kMagic[8] = {'L', 'N', 'C', 'H', 'A', 'R', '0', '1'};
+constexpr char kMagic[8] = {'L', 'N', 'C', 'H', 'A', 'R', '0', '2'};
 
 template <typename T> constexpr bool kRawBytes = std::is_trivially_copyable_v<T>;
 template <> constexpr bool kRawBytes<Vec3f> = true; // Eigen's fixed vectors are plain arrays of scalars
@@ -168,6 +168,7 @@ std::string encodeImportResult(const Expected<Character> &result)
         return w.take();
     }
     w.text(result->spec);
+    w.pod(result->metresPerUnit);
     writeSkeleton(w, result->skeleton);
     w.pod<std::uint64_t>(result->meshes.size());
     for (const SkinnedMesh &mesh : result->meshes)
@@ -189,6 +190,7 @@ Expected<Character> decodeImportResult(std::string_view bytes)
     }
     Character c;
     c.spec = r.text();
+    c.metresPerUnit = r.pod<double>();
     c.skeleton = readSkeleton(r);
     const size_t meshes = r.count(1);
     for (size_t i = 0; i < meshes && r.ok(); ++i)

@@ -60,6 +60,7 @@ Character makeMannequin()
 {
     Character character;
     character.spec = kMannequinSpec;
+    character.metresPerUnit = 1.0;
     character.skeleton = mannequinSkeleton();
     character.meshes.push_back(mannequinMesh(character.skeleton));
     // The mannequin is a known-good humanoid; finishing it cannot fail.

@@ -259,9 +259,22 @@ Status Parser::readMotion()
         }
         mClip.frames.push_back(std::move(pose));
     }
-    if (const std::string_view extra = mLex.next(); !extra.empty())
-        return error("unexpected '" + std::string(extra) + "' after the " + std::to_string(frameCount) +
-                     " frames that Frames: announces");
+    // Whole frames of numbers past the count (Boxing_Toes.bvh of assimp-testmodels has one) are
+    // ignored as three.js and Assimp ignore them, with a warning; anything else is an error.
+    size_t surplus = 0;
+    for (std::string_view extra = mLex.next(); !extra.empty(); extra = mLex.next(), ++surplus) {
+        double ignored = 0;
+        if (!parseDouble(extra, ignored))
+            return error("unexpected '" + std::string(extra) + "' after the " + std::to_string(frameCount) +
+                         " frames that Frames: announces");
+    }
+    if (surplus % static_cast<size_t>(std::max(mChannelCount, 1)) != 0)
+        return error("the data after the " + std::to_string(frameCount) + " frames that Frames: announces is " +
+                     std::to_string(surplus) + " numbers, not whole frames of " + std::to_string(mChannelCount));
+    if (surplus > 0)
+        mClip.warnings.push_back(std::to_string(surplus / std::max(mChannelCount, 1)) +
+                                 " frame(s) of data past the " + std::to_string(frameCount) +
+                                 " that Frames: announces were ignored");
     return {};
 }
 

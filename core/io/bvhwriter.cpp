@@ -5,14 +5,13 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cctype>
 #include <cmath>
 #include <set>
 
 namespace linea {
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 /**
  * Appends value with exactly `decimals` digits after the point (no exponent, which some BVH
@@ -91,8 +90,8 @@ void writeJoint(std::string &out, const Layout &layout, int joint, int depth)
     appendVec(out, layout.offsets[joint]);
     out += '\n';
     appendIndent(out, depth + 1);
-    out += depth == 0 ? "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-                      : "CHANNELS 3 Zrotation Xrotation Yrotation\n";
+    out += depth == 0 ? "CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+                      : "CHANNELS 3 Zrotation Yrotation Xrotation\n";
     bool wroteEnd = false;
     for (int child : layout.children[joint]) {
         if (layout.endSite[child]) {
@@ -153,10 +152,15 @@ std::vector<std::string> bvhJointNames(const Skeleton &skeleton)
     std::set<std::string> used;
     for (const std::string &original : skeleton.names) {
         std::string name;
-        for (unsigned char c : original)
-            name += (c <= ' ' || c >= 0x7f || c == '{' || c == '}') ? '_' : static_cast<char>(c);
+        for (unsigned char c : original) {
+            if (c >= 0x80 && c < 0xc0) // a UTF-8 continuation byte: its character is already a '_'
+                continue;
+            name += std::isalnum(c) && c < 0x80 ? static_cast<char>(c) : '_';
+        }
         if (name.empty())
             name = "joint";
+        if (std::isdigit(static_cast<unsigned char>(name[0])))
+            name.insert(name.begin(), '_');
         std::string unique = name;
         for (int k = 2; used.count(unique); ++k)
             unique = name + "_" + std::to_string(k);
@@ -198,7 +202,7 @@ Layout makeLayout(const Skeleton &skeleton, const std::vector<RigidTransform> &r
 {
     Layout layout{bvhJointNames(skeleton), bvhEndSites(skeleton), skeleton.children(), {}, {}};
     layout.offsets.resize(skeleton.size());
-    layout.offsets[0] = skeleton.restTranslations[0];
+    layout.offsets[0] = Vec3::Zero(); // the root's world position is all in its position channels
     for (int j = 1; j < skeleton.size(); ++j)
         layout.offsets[j] = rest[skeleton.parents[j]].rotation * skeleton.restTranslations[j];
     collectChannelJoints(layout, 0, layout.channelJoints);
@@ -234,13 +238,15 @@ public:
         for (int j : mLayout.channelJoints) {
             const int p = mSkeleton.parents[j];
             const Quat local = p < 0 ? mFileWorld[j] : mFileWorld[p].conjugate() * mFileWorld[j];
-            mPrevious[j] = eulerZXYNearest(local, mPrevious[j]);
-            for (int i = 0; i < 3; ++i) {
+            mPrevious[j] = eulerXYZDegrees(local, mPrevious[j]);
+            for (int i = 2; i >= 0; --i) { // Zrotation Yrotation Xrotation
                 out += ' ';
-                appendFixed(out, mPrevious[j][i] * kRadToDeg, kAngleDecimals);
+                appendFixed(out, mPrevious[j][i], kAngleDecimals);
             }
         }
-        out += '\n';
+        // mayaImporterBVH reads all but the last space-separated field of a line (it expects
+        // the newline there): a trailing space keeps the last joint's Xrotation.
+        out += " \n";
     }
 
 private:
@@ -249,7 +255,7 @@ private:
     Pose mPose;
     std::vector<RigidTransform> mWorld;
     std::vector<Quat> mFileWorld;
-    std::vector<Vec3> mPrevious; ///< last frame's Euler angles, for continuity
+    std::vector<Vec3> mPrevious; ///< last frame's Euler angles (x, y, z degrees), for continuity
     std::vector<Quat> mRestInverse;
 };
 

@@ -6,19 +6,17 @@
 namespace linea {
 
 /**
- * Euler angles of the BVH channel order we write: R = Rz(z) · Rx(x) · Ry(y), column vectors.
- * Vectors hold (z, x, y) in radians, in channel order.
+ * The rotation order BVH (`Zrotation Yrotation Xrotation`) and FBX (eEulerXYZ) files get from us,
+ * Maya's default "xyz": R = Rz(z) · Ry(y) · Rx(x), column vectors. Angles (x, y, z) in degrees.
  */
-Quat quatFromEulerZXY(const Vec3 &zxy);
-
-/** One set of (z, x, y) angles for q, each in (-pi, pi]; x in [-pi/2, pi/2]. */
-Vec3 eulerZXYFromQuat(const Quat &q);
+Quat quatFromEulerXYZDegrees(const Vec3 &xyz);
 
 /**
- * The (z, x, y) angles for q closest to `previous` (the previous frame's angles): picks between
- * the two Euler solutions and unwraps each angle by whole turns, so consecutive frames never jump
- * by ±360° or flip through the equivalent solution. At gimbal lock it keeps previous z-free angle.
+ * Angles (x, y, z) in degrees with quatFromEulerXYZDegrees(angles) = q. Of the two solutions and
+ * their ±360° unwrappings, returns the one closest to `previous` (the previous frame's angles),
+ * so a curve sampled frame by frame never jumps by ±180° or ±360°. At gimbal lock (y = ±90°)
+ * only x ∓ z is defined: x keeps its previous value.
  */
-Vec3 eulerZXYNearest(const Quat &q, const Vec3 &previous);
+Vec3 eulerXYZDegrees(const Quat &q, const Vec3 &previous = Vec3::Zero());
 
 } // namespace linea

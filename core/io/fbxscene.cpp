@@ -79,7 +79,7 @@ std::vector<Node> headerNodes()
     return nodes;
 }
 
-Node globalSettingsNode(double fps, std::int64_t start, std::int64_t stop)
+Node globalSettingsNode(double fps, std::int64_t start, std::int64_t stop, double unitScaleFactor)
 {
     Node gs("GlobalSettings");
     gs.add("Version", std::int32_t(1000));
@@ -93,9 +93,9 @@ Node globalSettingsNode(double fps, std::int64_t start, std::int64_t stop)
     p.add(property70("CoordAxisSign", "int", "Integer", "", std::int32_t(1)));
     p.add(property70("OriginalUpAxis", "int", "Integer", "", std::int32_t(1)));
     p.add(property70("OriginalUpAxisSign", "int", "Integer", "", std::int32_t(1)));
-    // FBX units are centimetres; 100 says one file unit is one metre.
-    p.add(property70("UnitScaleFactor", "double", "Number", "", 100.0));
-    p.add(property70("OriginalUnitScaleFactor", "double", "Number", "", 100.0));
+    // Centimetres per file unit: 1 for centimetres, 100 for metres.
+    p.add(property70("UnitScaleFactor", "double", "Number", "", unitScaleFactor));
+    p.add(property70("OriginalUnitScaleFactor", "double", "Number", "", unitScaleFactor));
     p.add(property70("TimeMode", "enum", "", "", std::int32_t(14))); // eCustom: use CustomFrameRate
     p.add(property70("TimeProtocol", "enum", "", "", std::int32_t(2)));
     p.add(property70("SnapOnFrameMode", "enum", "", "", std::int32_t(0)));

@@ -50,7 +50,8 @@ Node property70(const std::string &name, const std::string &type, const std::str
 }
 
 std::vector<Node> headerNodes();
-Node globalSettingsNode(double fps, std::int64_t start, std::int64_t stop);
+/** unitScaleFactor: centimetres per file unit (1 for a file in cm, 100 for one in metres). */
+Node globalSettingsNode(double fps, std::int64_t start, std::int64_t stop, double unitScaleFactor);
 Node documentsNode(const std::string &takeName);
 Node takesNode(const std::string &takeName, std::int64_t start, std::int64_t stop);
 

@@ -1,7 +1,7 @@
 #include "io/fbxwriter.h"
 
 #include "io/atomicfile.h"
-#include "io/fbxeuler.h"
+#include "io/euler.h"
 #include "io/fbxscene.h"
 
 #include <algorithm>
@@ -270,7 +270,8 @@ Expected<std::string> buildFbx(const FbxExportInput &in, const ExportProgressFn 
     const std::int64_t start = frameToTicks(in.firstFrame, in.fps);
     const std::int64_t stop = frameToTicks(in.firstFrame + double(in.frames.size()) - 1, in.fps);
     std::vector<Node> top = headerNodes();
-    top.push_back(globalSettingsNode(in.fps, start, stop));
+    const double unitScaleFactor = in.metresPerUnit > 0 ? in.metresPerUnit * 100 : 100.0;
+    top.push_back(globalSettingsNode(in.fps, start, stop, unitScaleFactor));
     top.push_back(documentsNode(in.takeName));
     top.emplace_back("References");
     top.push_back(scene.definitionsNode());

@@ -20,12 +20,19 @@ struct FbxExportInput {
     double fps = 24;
     int firstFrame = 0;
     std::string takeName = "Take 001";
+    /**
+     * One unit of the character's numbers in metres; GlobalSettings' UnitScaleFactor (centimetres
+     * per unit) is 100 times this. 0 (unknown: a BVH rig) writes 100, the metres Blender reads a
+     * BVH unit as.
+     */
+    double metresPerUnit = 1;
 };
 
 /**
  * Builds a binary FBX 7.4 file in memory (docs/export.md): LimbNode skeleton at rest, skinned
  * meshes with a Skin deformer, clusters and a bind pose, one animation stack of per-frame keys.
- * One Linea unit is written as one metre (UnitScaleFactor 100), Y up, facing +Z.
+ * Numbers are the character's, their unit in UnitScaleFactor (FbxExportInput::metresPerUnit),
+ * Y up, facing +Z.
  */
 Expected<std::string> buildFbx(const FbxExportInput &input, const ExportProgressFn &progress = {});
 

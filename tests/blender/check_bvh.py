@@ -1,7 +1,9 @@
 # Blender headless check of a Linea BVH export:
 #   blender -b --factory-startup --python-exit-code 1 -P check_bvh.py -- FILE.bvh EXPECTED.json
 # EXPECTED.json: {"height": h, "joints": [{"name": n, "bone": b, "at": "head" | "tail"}, ...],
-#                 "frames": {"<file frame>": [[x, y, z], ...]}} with our world joint positions (Y up).
+#                 "frames": {"<file frame>": [[x, y, z], ...]}, "import_scale": s} with the world joint
+#                 positions Blender should show (Y up) when it imports with Scale = s (default 1: a
+#                 file in cm is imported at 0.01 to give metres, as a Blender user sets it).
 # A joint is the head of its bone; a leaf we write as an End Site is the tail of its parent's bone.
 # Blender maps BVH (x, y, z) to (x, -z, y) and file frame 0 to scene frame 1. Exits 1 on any
 # mismatch beyond 1e-4 of the height.
@@ -20,7 +22,8 @@ path, expected_path = args[0], args[1]
 with open(expected_path) as f:
     expected = json.load(f)
 
-result = bpy.ops.import_anim.bvh(filepath=path, rotate_mode="NATIVE", use_fps_scale=False, global_scale=1.0,
+result = bpy.ops.import_anim.bvh(filepath=path, rotate_mode="NATIVE", use_fps_scale=False,
+                                 global_scale=expected.get("import_scale", 1.0),
                                  frame_start=1, update_scene_fps=True, update_scene_duration=True)
 if "FINISHED" not in result:
     print("check_bvh: import failed: %s" % result)

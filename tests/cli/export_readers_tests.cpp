@@ -110,6 +110,8 @@ fs::path expectedPositions(const TempDir &dir, const Character &c, const Project
     j["fps"] = solved.fps;
     j["joints"] = c.skeleton.names;
     if (forBvh) {
+        // The BVH is in centimetres for a metre rig: imported at 0.01, Blender shows our metres.
+        j["import_scale"] = c.metresPerUnit > 0 ? 0.01 / c.metresPerUnit : 1.0;
         const auto names = bvhJointNames(c.skeleton);
         const auto endSites = bvhEndSites(c.skeleton);
         j["joints"] = nlohmann::json::array();

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -62,10 +63,20 @@ TEST_CASE("BVH as we write it: channel lines, braces on their own lines, Frames 
     options.fps = 24;
     auto text = writeBvhString(m.skeleton, poses, options);
     REQUIRE(text.ok());
+    CHECK(text->rfind("HIERARCHY\nROOT Hips\n{\n\tOFFSET 0.00000000 0.00000000 0.00000000\n", 0) == 0);
     const auto all = lines(*text);
     REQUIRE(all.size() > 10);
     CHECK(all[0] == "HIERARCHY");
     CHECK(all[1] == "ROOT Hips");
+    const std::regex name("[A-Za-z_][A-Za-z0-9_]*");
+    for (const std::string &l : all) {
+        const std::string t = trim(l);
+        if (t.rfind("JOINT ", 0) == 0 || t.rfind("ROOT ", 0) == 0)
+            CHECK(std::regex_match(t.substr(t.find(' ') + 1), name));
+        // Indentation is tabs only: a space starts no line (mayaImporterBVH splits on single spaces).
+        CHECK(l.find("  ") == std::string::npos);
+        CHECK((l.empty() || l[0] != ' '));
+    }
     int roots = 0, joints = 0, endSites = 0, open = 0, close = 0, channels6 = 0, channels3 = 0;
     size_t motion = 0;
     for (size_t i = 0; i < all.size(); ++i) {
@@ -83,9 +94,9 @@ TEST_CASE("BVH as we write it: channel lines, braces on their own lines, Frames 
         if (t != "{" && t != "}")
             CHECK(t.find_first_of("{}") == std::string::npos);
         if (t.rfind("CHANNELS", 0) == 0) {
-            if (t == "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation")
+            if (t == "CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation")
                 ++channels6;
-            else if (t == "CHANNELS 3 Zrotation Xrotation Yrotation")
+            else if (t == "CHANNELS 3 Zrotation Yrotation Xrotation")
                 ++channels3;
             else
                 FAIL("unexpected channels line: " << t);
@@ -109,7 +120,34 @@ TEST_CASE("BVH as we write it: channel lines, braces on their own lines, Frames 
         for (double v; row >> v;)
             ++values;
         CHECK(values == 6 + 3 * joints);
+        // Single spaces between values and one after the last (mayaImporterBVH drops a line's
+        // last field, expecting the newline there).
+        CHECK(all[i].back() == ' ');
+        CHECK(all[i].find("  ") == std::string::npos);
     }
+    CHECK(text->back() == '\n');
+    CHECK(text->find("\n\n") == std::string::npos);
+}
+
+TEST_CASE("the root's OFFSET is zero and its position channels hold its world position")
+{
+    const Character m = makeMannequin();
+    Pose pose = Pose::rest(m.skeleton);
+    pose.root = Vec3(0.25, 1.5, -2);
+    pose.rotations[0] = Quat(Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized()));
+    auto text = writeBvhString(m.skeleton, std::vector<Pose>{pose});
+    REQUIRE(text.ok());
+    const auto all = lines(*text);
+    std::istringstream row(all.back());
+    double x, y, z, rz, ry, rx;
+    row >> x >> y >> z >> rz >> ry >> rx;
+    CHECK((Vec3(x, y, z) - pose.root).norm() < 1e-8);
+    // Zrotation Yrotation Xrotation: R = Rz * Ry * Rx.
+    const double d = M_PI / 180;
+    const Quat r = Quat(Eigen::AngleAxisd(rz * d, Vec3::UnitZ())) * Quat(Eigen::AngleAxisd(ry * d, Vec3::UnitY())) *
+                   Quat(Eigen::AngleAxisd(rx * d, Vec3::UnitX()));
+    const Quat restRoot = m.skeleton.restRotations[0];
+    CHECK(r.angularDistance(restRoot * pose.rotations[0] * restRoot.conjugate()) < 1e-7);
 }
 
 TEST_CASE("Frame Time has at least 7 significant digits at common rates")
@@ -136,7 +174,7 @@ TEST_CASE("Frame Time has at least 7 significant digits at common rates")
     }
 }
 
-TEST_CASE("BVH joint names are space-free and unique")
+TEST_CASE("BVH joint names keep to letters, digits and _, never start with a digit, and are unique")
 {
     Skeleton s;
     s.addJoint("my hips", -1, Vec3::Zero());
@@ -145,7 +183,10 @@ TEST_CASE("BVH joint names are space-free and unique")
     s.addJoint("left\tarm", 2, Vec3(1, 0, 0));
     s.addJoint("", 3, Vec3(1, 0, 0));
     s.addJoint("{x}", 4, Vec3(1, 0, 0));
-    s.addJoint("tip", 5, Vec3(1, 0, 0));
+    const int mixamo = s.addJoint("mixamorig:Hips", 5, Vec3(1, 0, 0));
+    s.addJoint("1st.finger", mixamo, Vec3(1, 0, 0));
+    s.addJoint("t\xc3\xaate", mixamo + 1, Vec3(1, 0, 0)); // "tête" in UTF-8
+    s.addJoint("tip", mixamo + 2, Vec3(1, 0, 0));
     const auto names = bvhJointNames(s);
     CHECK(names[0] == "my_hips");
     CHECK(names[1] == "left_arm");
@@ -153,6 +194,9 @@ TEST_CASE("BVH joint names are space-free and unique")
     CHECK(names[3] == "left_arm_3");
     CHECK(names[4] == "joint");
     CHECK(names[5] == "_x_");
+    CHECK(names[6] == "mixamorig_Hips");
+    CHECK(names[7] == "_1st_finger");
+    CHECK(names[8] == "t_te");
     CHECK(std::set<std::string>(names.begin(), names.end()).size() == names.size());
     const auto poses = randomPoses(s, 3, 2);
     auto text = writeBvhString(s, poses);
@@ -174,12 +218,13 @@ TEST_CASE("our BVH read back gives the mannequin's world joint positions at ever
     CHECK(clip->frames.size() == poses.size());
     CHECK(std::abs(clip->frameTime - 1.0 / 24) < 1e-10);
     CHECK(maxWorldError(m.skeleton, poses, *clip) < 1e-6 * m.height);
-    // OFFSETs are the rest pose: the read rest positions are ours.
+    // OFFSETs are the rest pose about a root at the origin.
     const auto ours = worldPositions(m.skeleton, Pose::rest(m.skeleton));
     const auto read = worldPositions(clip->skeleton, Pose::rest(clip->skeleton));
     const auto map = test::bvhJointMap(m.skeleton, clip->skeleton);
+    CHECK(read[0].norm() == 0);
     for (int j = 0; j < m.skeleton.size(); ++j)
-        CHECK((ours[j] - read[map[j]]).norm() < 1e-7);
+        CHECK((ours[j] - ours[0] - read[map[j]]).norm() < 1e-7);
 }
 
 TEST_CASE("rigs with non-axis-aligned rest joints are baked so the file's FK matches ours")
@@ -287,6 +332,14 @@ TEST_CASE("bad BVH files give errors that name the line")
     check(head + "}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2 nan\n", "line 10: expected a number in frame 0");
     check(head + "}\nMOTION\nFrames: 1\nFrame Time: 0\n1 2 3\n", "line 9: Frame Time: needs a positive");
     check(head + " JOINT B\n OFFSET 0 0 0\n", "line 7: expected '{' but found 'OFFSET'");
+    check(head + "}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3\n4 five 6\n", "unexpected 'five' after the 1 frames");
+    check(head + "}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3\n4 5\n", "is 2 numbers, not whole frames of 3");
+    // Whole frames past the count (assimp-testmodels' Boxing_Toes.bvh has one) are read past.
+    auto surplus = parseBvh(head + "}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3\n4 5 6\n");
+    REQUIRE(surplus.ok());
+    CHECK(surplus->frames.size() == 1);
+    REQUIRE(surplus->warnings.size() == 1);
+    CHECK(surplus->warnings[0] == "1 frame(s) of data past the 1 that Frames: announces were ignored");
     CHECK(readBvh("/nonexistent/clip.bvh").message().find("cannot open /nonexistent/clip.bvh") !=
           std::string::npos);
 }
@@ -298,9 +351,11 @@ TEST_CASE("written Euler angles are continuous across frames: no 180 or 360 degr
     s.addJoint("arm", 0, Vec3(0, 1, 0));
     s.addJoint("tip", 1, Vec3(1, 0, 0));
     std::vector<Pose> poses;
-    for (int f = 0; f < 720; ++f) { // two turns about a tilted axis, one degree a frame
+    // Two turns about a tilted axis, one degree a frame; the axis is off Y, the middle angle of
+    // Rz Ry Rx, whose ±90° (gimbal lock) makes any Euler curve steep.
+    for (int f = 0; f < 720; ++f) {
         Pose p = Pose::rest(s);
-        p.rotations[0] = Quat(Eigen::AngleAxisd(f * M_PI / 180, Vec3(0.2, 1, 0.1).normalized()));
+        p.rotations[0] = Quat(Eigen::AngleAxisd(f * M_PI / 180, Vec3(0.2, 0.1, 1).normalized()));
         p.rotations[1] = Quat(Eigen::AngleAxisd(-f * M_PI / 180, Vec3::UnitX()));
         poses.push_back(p);
     }

@@ -1,5 +1,5 @@
 #include "character/character.h"
-#include "io/fbxeuler.h"
+#include "io/euler.h"
 #include "io/fbxnode.h"
 #include "io/fbxwriter.h"
 #include "../support/externaltools.h"
@@ -99,7 +99,7 @@ TEST_CASE("FBX Euler angles reproduce the rotation and stay continuous")
     Vec3 previous = Vec3::Zero();
     for (int i = 0; i < 500; ++i) {
         const Quat q = Quat(Eigen::AngleAxisd(3.0 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()));
-        const Vec3 e = fbx::eulerXYZDegrees(q, previous);
+        const Vec3 e = eulerXYZDegrees(q, previous);
         const double k = M_PI / 180.0;
         const Quat back = Eigen::AngleAxisd(e.z() * k, Vec3::UnitZ()) * Eigen::AngleAxisd(e.y() * k, Vec3::UnitY()) *
                           Eigen::AngleAxisd(e.x() * k, Vec3::UnitX());
@@ -112,7 +112,7 @@ TEST_CASE("FBX Euler angles reproduce the rotation and stay continuous")
             for (double y : {M_PI / 2, -M_PI / 2}) {
                 const Quat q = Eigen::AngleAxisd(0.4, Vec3::UnitZ()) * Eigen::AngleAxisd(y, Vec3::UnitY()) *
                                Eigen::AngleAxisd(x, Vec3::UnitX());
-                const Vec3 e = fbx::eulerXYZDegrees(q, Vec3(10, 0, 0));
+                const Vec3 e = eulerXYZDegrees(q, Vec3(10, 0, 0));
                 const double k = M_PI / 180.0;
                 const Quat back = Eigen::AngleAxisd(e.z() * k, Vec3::UnitZ()) *
                                   Eigen::AngleAxisd(e.y() * k, Vec3::UnitY()) *
@@ -125,7 +125,7 @@ TEST_CASE("FBX Euler angles reproduce the rotation and stay continuous")
         Vec3 prev = Vec3::Zero();
         for (int f = 0; f <= 720; ++f) {
             const Quat q(Eigen::AngleAxisd(f * M_PI / 180.0, Vec3(0.3, 1, 0.2).normalized()));
-            const Vec3 e = fbx::eulerXYZDegrees(q, prev);
+            const Vec3 e = eulerXYZDegrees(q, prev);
             if (f > 0)
                 CHECK((e - prev).cwiseAbs().maxCoeff() < 45.0); // no flips to the other solution
             prev = e;

@@ -12,14 +12,17 @@
 #include "settings.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QTimer>
 
+#include <map>
 #include <regex>
 
 using namespace linea;
@@ -56,7 +59,7 @@ TEST_CASE("a BVH export writes the chosen frame range at the chosen rate", "[exp
     ExportRequest request{ExportFormat::Bvh, dir.filePath("jump.bvh"), 12, 35, 12};
     REQUIRE(exportFrameCount(loaded->project, request) == 12);
     int calls = 0;
-    const Status s = exportAnimation(loaded->project, loaded->character, request, [&](double f) {
+    const auto s = exportAnimation(loaded->project, loaded->character, request, [&](double f) {
         ++calls;
         REQUIRE(f >= 0);
         REQUIRE(f <= 1);
@@ -96,7 +99,7 @@ TEST_CASE("a cancelled export leaves the previous file and no partial one", "[ex
             old.write("previous");
         }
         ExportRequest request{format, path, 0, 47, 24};
-        const Status s = exportAnimation(loaded->project, loaded->character, request, [](double) { return false; });
+        const auto s = exportAnimation(loaded->project, loaded->character, request, [](double) { return false; });
         REQUIRE_FALSE(s);
         REQUIRE(s.message() == "export cancelled");
         REQUIRE(readText(path) == "previous");
@@ -116,17 +119,17 @@ TEST_CASE("export errors are reported and the document does not change", "[expor
     const auto report = [&](const QString &m) { messages << m; };
 
     ExportRequest badRange{ExportFormat::Bvh, dir.filePath("a.bvh"), 10, 99, 24};
-    REQUIRE_FALSE(runExport(document, badRange, nullptr, report));
+    REQUIRE_FALSE(runExport(document, badRange, nullptr, report).has_value());
     REQUIRE(messages.size() == 1);
     REQUIRE(messages[0].contains("frame range"));
 
     ExportRequest badFolder{ExportFormat::Bvh, dir.filePath("missing/folder/a.bvh"), 0, 47, 24};
-    REQUIRE_FALSE(runExport(document, badFolder, nullptr, report));
+    REQUIRE_FALSE(runExport(document, badFolder, nullptr, report).has_value());
     REQUIRE(messages.size() == 2);
     REQUIRE(messages[1].contains("missing/folder"));
 
     ExportRequest good{ExportFormat::Bvh, dir.filePath("a.bvh"), 0, 47, 24};
-    REQUIRE(runExport(document, good, nullptr, report));
+    REQUIRE(runExport(document, good, nullptr, report).has_value());
     REQUIRE(messages.size() == 2);
     REQUIRE(bvhFrames(readText(good.path)) == 48);
     REQUIRE(serializeProject(document.project()) == before);
@@ -179,4 +182,86 @@ TEST_CASE("the export dialog starts in the project's folder with its name and th
     CHECK_FALSE(exportWithDialog(document, settings, nullptr));
     CHECK(bvh.toStdString() == dir.filePath(QStringLiteral("walk cycle.bvh")).toStdString());
     CHECK(glb.toStdString() == dir.filePath(QStringLiteral("walk cycle.glb")).toStdString());
+}
+
+namespace {
+/** The root's height in the first frame of a BVH (its Yposition): tells the file's unit. */
+double firstRootHeight(const std::string &text)
+{
+    std::smatch m;
+    REQUIRE(std::regex_search(text, m, std::regex("Frame Time: [0-9.]+\\n(\\S+) (\\S+)")));
+    return std::stod(m[2]);
+}
+} // namespace
+
+TEST_CASE("the export dialog's presets choose the file's units and say what a unit is", "[export]")
+{
+    auto loaded = readProjectFile(kTwoKeyframes);
+    REQUIRE(loaded);
+    ExportDialog dialog(48, 24, QStringLiteral("/tmp/walk.bvh"));
+    dialog.setCharacter(loaded->character);
+    dialog.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&dialog));
+    // The preset box and the unit line as the user sees them.
+    QComboBox *presets = nullptr;
+    for (QComboBox *box : dialog.findChildren<QComboBox *>())
+        if (box->findText(QStringLiteral("Blender (m)")) >= 0)
+            presets = box;
+    REQUIRE(presets != nullptr);
+    QLabel *unitLine = nullptr;
+    for (QLabel *label : dialog.findChildren<QLabel *>())
+        if (label->text().startsWith(QStringLiteral("1 unit")))
+            unitLine = label;
+    REQUIRE(unitLine != nullptr);
+    REQUIRE(presets->currentText() == QStringLiteral("Maya / MotionBuilder (cm)"));
+    REQUIRE(unitLine->text() == QStringLiteral("1 unit = 1 cm"));
+    REQUIRE(dialog.request().units == ExportUnits::Default);
+
+    QTemporaryDir dir;
+    std::map<QString, double> heights;
+    for (const QString &name : {QStringLiteral("Maya / MotionBuilder (cm)"), QStringLiteral("Blender (m)"),
+                                QStringLiteral("Keep the rig's units")}) {
+        presets->setFocus();
+        presets->setCurrentIndex(presets->findText(name));
+        QCoreApplication::processEvents();
+        dialog.setPath(dir.filePath("walk.bvh"));
+        const ExportRequest request = dialog.request();
+        REQUIRE(exportAnimation(loaded->project, loaded->character, request));
+        heights[name] = firstRootHeight(readText(request.path));
+        INFO(name.toStdString() << ": " << unitLine->text().toStdString());
+        REQUIRE(unitLine->text() == (name.startsWith("Maya") ? QStringLiteral("1 unit = 1 cm")
+                                                             : QStringLiteral("1 unit = 1 m")));
+    }
+    // The mannequin's hips, in centimetres for Maya and in its own metres otherwise.
+    REQUIRE(heights[QStringLiteral("Blender (m)")] > 0.5);
+    REQUIRE(heights[QStringLiteral("Blender (m)")] < 1.5);
+    REQUIRE(heights[QStringLiteral("Maya / MotionBuilder (cm)")] ==
+            Approx(100 * heights[QStringLiteral("Blender (m)")]).epsilon(1e-7));
+    REQUIRE(heights[QStringLiteral("Keep the rig's units")] == heights[QStringLiteral("Blender (m)")]);
+
+    // glTF is in metres whatever the preset; a BVH rig keeps its own numbers, and says so.
+    dialog.setPreset(ExportPreset::MayaMotionBuilder);
+    dialog.setFormat(ExportFormat::Glb);
+    REQUIRE(unitLine->text() == QStringLiteral("1 unit = 1 m (glTF is always in metres)"));
+    Character cmu;
+    cmu.spec = LINEA_ASSIMP_MODELS "/BVH/01_01.bvh";
+    dialog.setFormat(ExportFormat::Bvh);
+    dialog.setCharacter(cmu);
+    REQUIRE(unitLine->text() == QStringLiteral("1 unit = 1 unit of 01_01.bvh (its file does not say which)"));
+    REQUIRE(dialog.request().units == ExportUnits::Default);
+    dialog.setPreset(ExportPreset::Blender);
+    REQUIRE(dialog.request().units == ExportUnits::Source);
+}
+
+TEST_CASE("renamed joints are listed for the user", "[export]")
+{
+    ExportSummary summary;
+    REQUIRE(renamesMessage(summary).isEmpty());
+    summary.renames = {{"mixamorig:Hips", "mixamorig_Hips"}, {"1st", "_1st"}};
+    const QString text = renamesMessage(summary);
+    REQUIRE(text.contains(QStringLiteral("names 2 joint")));
+    REQUIRE(text.contains(QStringLiteral("mixamorig:Hips → mixamorig_Hips")));
+    for (int i = 0; i < 20; ++i)
+        summary.renames.push_back({"a:" + std::to_string(i), "a_" + std::to_string(i)});
+    REQUIRE(renamesMessage(summary).contains(QStringLiteral("and 10 more")));
 }

@@ -12,10 +12,13 @@
 #include <QPushButton>
 #include <QSpinBox>
 
+#include <cmath>
+
 namespace linea {
 
 ExportDialog::ExportDialog(int length, double projectFps, const QString &suggestedPath, QWidget *parent)
-    : QDialog(parent), mFormat(new QComboBox(this)), mPath(new QLineEdit(this)), mFirst(new QSpinBox(this)),
+    : QDialog(parent), mFormat(new QComboBox(this)), mPreset(new QComboBox(this)), mUnit(new QLabel(this)),
+      mPath(new QLineEdit(this)), mFirst(new QSpinBox(this)),
       mLast(new QSpinBox(this)), mFps(new QDoubleSpinBox(this)),
       mButtons(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this))
 {
@@ -23,6 +26,12 @@ ExportDialog::ExportDialog(int length, double projectFps, const QString &suggest
     mFormat->addItem(tr("BVH motion (*.bvh)"), int(ExportFormat::Bvh));
     mFormat->addItem(tr("FBX binary 7.4 (*.fbx)"), int(ExportFormat::Fbx));
     mFormat->addItem(tr("glTF binary (*.glb)"), int(ExportFormat::Glb));
+    mPreset->addItem(tr("Maya / MotionBuilder (cm)"), int(ExportPreset::MayaMotionBuilder));
+    mPreset->addItem(tr("Blender (m)"), int(ExportPreset::Blender));
+    mPreset->addItem(tr("Keep the rig's units"), int(ExportPreset::KeepRigUnits));
+    mPreset->setToolTip(tr("The unit of the numbers in the file. Maya and MotionBuilder work in centimetres, "
+                           "Blender in metres; a BVH file does not say which it uses."));
+    mRig.metresPerUnit = 1; // the mannequin's, until setCharacter says otherwise
     mPath->setText(suggestedPath);
     auto *browse = new QPushButton(tr("&Browse…"), this);
     auto *fileRow = new QHBoxLayout;
@@ -39,6 +48,8 @@ ExportDialog::ExportDialog(int length, double projectFps, const QString &suggest
 
     auto *form = new QFormLayout(this);
     form->addRow(tr("&Format:"), mFormat);
+    form->addRow(tr("&Preset:"), mPreset);
+    form->addRow(tr("Units:"), mUnit);
     auto *fileLabel = new QLabel(tr("F&ile:"), this); // the row holds a layout: name the field for Alt+I
     fileLabel->setBuddy(mPath);
     form->addRow(fileLabel, fileRow);
@@ -49,6 +60,7 @@ ExportDialog::ExportDialog(int length, double projectFps, const QString &suggest
 
     connect(browse, &QPushButton::clicked, this, &ExportDialog::browse);
     connect(mFormat, &QComboBox::currentIndexChanged, this, &ExportDialog::formatChanged);
+    connect(mPreset, &QComboBox::currentIndexChanged, this, &ExportDialog::updateUnits);
     connect(mPath, &QLineEdit::textChanged, this, &ExportDialog::updateOk);
     connect(mFirst, &QSpinBox::valueChanged, this, &ExportDialog::updateOk);
     connect(mLast, &QSpinBox::valueChanged, this, &ExportDialog::updateOk);
@@ -65,7 +77,48 @@ ExportRequest ExportDialog::request() const
     r.firstFrame = mFirst->value();
     r.lastFrame = mLast->value();
     r.fps = mFps->value();
+    r.units = presetUnits(preset(), mRig);
     return r;
+}
+
+void ExportDialog::setCharacter(const Character &character)
+{
+    mRig.spec = character.spec;
+    mRig.metresPerUnit = character.metresPerUnit;
+    updateUnits();
+}
+
+void ExportDialog::setPreset(ExportPreset preset)
+{
+    mPreset->setCurrentIndex(mPreset->findData(int(preset)));
+}
+
+ExportPreset ExportDialog::preset() const
+{
+    return ExportPreset(mPreset->currentData().toInt());
+}
+
+QString ExportDialog::unitText() const
+{
+    const ExportRequest r = request();
+    const auto units = resolveUnits(mRig, r.format, r.units);
+    if (!units) // the presets never ask for what cannot be written; say so if one ever does
+        return QString::fromStdString(units.message());
+    const double cm = units->metresPerUnit * 100;
+    if (!(cm > 0)) {
+        const QString file = QFileInfo(QString::fromStdString(mRig.spec)).fileName();
+        return tr("1 unit = 1 unit of %1 (its file does not say which)").arg(file);
+    }
+    if (std::abs(cm - 1) < 1e-9)
+        return tr("1 unit = 1 cm");
+    if (std::abs(cm - 100) < 1e-9)
+        return r.format == ExportFormat::Glb ? tr("1 unit = 1 m (glTF is always in metres)") : tr("1 unit = 1 m");
+    return tr("1 unit = %1 cm").arg(cm, 0, 'g', 6);
+}
+
+void ExportDialog::updateUnits()
+{
+    mUnit->setText(unitText());
 }
 
 void ExportDialog::setFormat(ExportFormat format)
@@ -97,6 +150,7 @@ void ExportDialog::formatChanged()
         const QString base = info.suffix().isEmpty() ? text : text.left(text.size() - info.suffix().size() - 1);
         mPath->setText(base + QLatin1Char('.') + suffix);
     }
+    updateUnits();
     updateOk();
 }
 

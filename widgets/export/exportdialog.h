@@ -1,5 +1,5 @@
 #pragma once
-// export/: the Export Animation dialog: format, file, frame range and frame rate.
+// export/: the Export Animation dialog: format, preset (units), file, frame range and frame rate.
 
 #include "export/exportjob.h"
 
@@ -8,6 +8,7 @@
 class QComboBox;
 class QDialogButtonBox;
 class QDoubleSpinBox;
+class QLabel;
 class QLineEdit;
 class QSpinBox;
 
@@ -26,17 +27,28 @@ public:
     void setFormat(ExportFormat format);
     void setPath(const QString &path);
 
+    /** The rig the export writes: its unit decides what the presets write and the unit line says. */
+    void setCharacter(const Character &character);
+    void setPreset(ExportPreset preset);
+    ExportPreset preset() const;
+    /** What the chosen preset makes of one unit of the file: "1 unit = 1 cm". */
+    QString unitText() const;
+
 private:
     void browse();
     void formatChanged();
+    void updateUnits();
     void updateOk();
 
     QComboBox *mFormat;
+    QComboBox *mPreset;
+    QLabel *mUnit;
     QLineEdit *mPath;
     QSpinBox *mFirst;
     QSpinBox *mLast;
     QDoubleSpinBox *mFps;
     QDialogButtonBox *mButtons;
+    Character mRig; ///< only its spec and metresPerUnit are set: all the presets need
 };
 
 } // namespace linea

@@ -28,8 +28,8 @@ QString suggestedExportPath(const Document &document, const Settings &settings)
 }
 } // namespace
 
-bool runExport(const Document &document, const ExportRequest &request, QWidget *parent,
-               const ExportMessageFn &report)
+std::optional<ExportSummary> runExport(const Document &document, const ExportRequest &request, QWidget *parent,
+                                       const ExportMessageFn &report)
 {
     const auto tell = [&](const QString &message) {
         if (report)
@@ -40,7 +40,7 @@ bool runExport(const Document &document, const ExportRequest &request, QWidget *
     };
     if (!document.character()) {
         tell(QCoreApplication::translate("linea::ExportDialog", "There is no character to export."));
-        return false;
+        return std::nullopt;
     }
     QProgressDialog progress(QCoreApplication::translate("linea::ExportDialog", "Exporting %1…")
                                  .arg(QFileInfo(request.path).fileName()),
@@ -48,27 +48,60 @@ bool runExport(const Document &document, const ExportRequest &request, QWidget *
     progress.setWindowModality(Qt::WindowModal);
     progress.setMinimumDuration(400); // short exports finish before it would flash up
     bool cancelled = false;
-    const Status s = exportAnimation(document.project(), *document.character(), request, [&](double f) {
+    const auto s = exportAnimation(document.project(), *document.character(), request, [&](double f) {
         progress.setValue(static_cast<int>(f * 1000));
         QCoreApplication::processEvents();
         cancelled = progress.wasCanceled();
         return !cancelled;
     });
     progress.reset();
-    if (!s && !cancelled)
-        tell(coreMessage(s.message()));
-    return s.ok();
+    if (!s) {
+        if (!cancelled)
+            tell(coreMessage(s.message()));
+        return std::nullopt;
+    }
+    return *s;
+}
+
+QString renamesMessage(const ExportSummary &summary)
+{
+    if (summary.renames.empty())
+        return {};
+    QStringList lines;
+    for (const JointRename &r : summary.renames)
+        lines << QStringLiteral("%1 → %2").arg(QString::fromStdString(r.from), QString::fromStdString(r.to));
+    constexpr int kShown = 12;
+    const int more = static_cast<int>(lines.size()) - kShown;
+    if (more > 0) {
+        lines = lines.mid(0, kShown);
+        lines << QCoreApplication::translate("linea::ExportDialog", "… and %n more", nullptr, more);
+    }
+    const int count = int(summary.renames.size());
+    const QString intro = QCoreApplication::translate(
+        "linea::ExportDialog",
+        "BVH readers (Maya's among them) take joint names of letters, digits and _ only, so the file names "
+        "%n joint(s) differently:",
+        nullptr, count);
+    return intro + QLatin1Char('\n') + lines.join(QLatin1Char('\n'));
 }
 
 bool exportWithDialog(const Document &document, Settings &settings, QWidget *parent)
 {
     const Project &project = document.project();
     ExportDialog dialog(project.length, project.fps, suggestedExportPath(document, settings), parent);
+    if (document.character())
+        dialog.setCharacter(*document.character());
+    dialog.setPreset(presetFromKey(settings.exportPreset().toStdString()).value_or(ExportPreset::MayaMotionBuilder));
     if (dialog.exec() != QDialog::Accepted)
         return false;
     const ExportRequest request = dialog.request();
     settings.setLastFolder(kExportFolderKey, QFileInfo(request.path).absolutePath());
-    return runExport(document, request, parent);
+    settings.setExportPreset(QString::fromLatin1(presetKey(dialog.preset())));
+    const auto summary = runExport(document, request, parent);
+    if (summary && !summary->renames.empty())
+        QMessageBox::information(parent, QCoreApplication::translate("linea::ExportDialog", "Joints Renamed"),
+                                 renamesMessage(*summary));
+    return summary.has_value();
 }
 
 } // namespace linea

@@ -4,6 +4,7 @@
 #include "export/exportjob.h"
 
 #include <functional>
+#include <optional>
 
 class QWidget;
 
@@ -18,12 +19,18 @@ using ExportMessageFn = std::function<void(const QString &message)>;
 /**
  * Exports the document with a QProgressDialog (Cancel stops it; nothing is written then).
  * Errors are shown through `report` (a message box when empty). Never changes the document.
- * Returns true when the file was written.
+ * Returns what was written (frames, units, renamed joints), or nullopt.
  */
-bool runExport(const Document &document, const ExportRequest &request, QWidget *parent,
-               const ExportMessageFn &report = {});
+std::optional<ExportSummary> runExport(const Document &document, const ExportRequest &request, QWidget *parent,
+                                       const ExportMessageFn &report = {});
 
-/** The Export Animation dialog, then runExport; remembers the folder in settings. */
+/** "The BVH file names 2 joints differently: …", or empty when no joint was renamed. */
+QString renamesMessage(const ExportSummary &summary);
+
+/**
+ * The Export Animation dialog, then runExport; remembers the folder and the preset in settings
+ * and tells which joints the file renames.
+ */
 bool exportWithDialog(const Document &document, Settings &settings, QWidget *parent);
 
 } // namespace linea
