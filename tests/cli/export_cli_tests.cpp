@@ -64,9 +64,13 @@ fs::path writeProject(const TempDir &dir, const Project &p)
 }
 
 /** Largest distance of the file's FK at file frame f from our sampled FK at project frame t. */
-double frameError(const BvhClip &clip, int f, const Skeleton &s, const BakedSequence &seq, double t)
+/** Largest distance, in the rig's units, between our frame t and the file's frame f (in cm by default). */
+double frameError(const BvhClip &clip, int f, const Skeleton &s, const BakedSequence &seq, double t,
+                  double fileUnitsPerRigUnit = 100)
 {
-    const auto ours = worldPositions(s, samplePose(seq, t));
+    auto ours = worldPositions(s, samplePose(seq, t));
+    for (Vec3 &p : ours)
+        p *= fileUnitsPerRigUnit;
     const auto theirs = worldPositions(clip.skeleton, clip.frames[f]);
     double worst = 0;
     for (int j = 0; j < s.size(); ++j) {
@@ -76,7 +80,7 @@ double frameError(const BvhClip &clip, int f, const Skeleton &s, const BakedSequ
         REQUIRE(c >= 0);
         worst = std::max(worst, (ours[j] - theirs[c]).norm());
     }
-    return worst;
+    return worst / fileUnitsPerRigUnit;
 }
 
 void checkBadInput(const linea::test::CliRun &run, const std::string &expected)
@@ -94,7 +98,7 @@ TEST_CASE("linea-cli export --help describes the options")
 {
     const auto run = runCli({"export", "--help"});
     CHECK(run.exitCode == 0);
-    for (const char *word : {"-o", "--fps", "--range", ".bvh"})
+    for (const char *word : {"-o", "--fps", "--range", ".bvh", "--units", "cm", "source"})
         CHECK(run.out.find(word) != std::string::npos);
 }
 
@@ -117,9 +121,61 @@ TEST_CASE("linea-cli export writes every frame of the sequence as BVH")
     REQUIRE(seq.ok());
     for (int f = 0; f < 48; ++f)
         CHECK(frameError(*clip, f, m.skeleton, *seq, f) < 1e-6 * m.height);
-    // The keyframes themselves, exactly as stored.
+    // The keyframes themselves, exactly as stored (in centimetres).
     const auto key = worldPositions(m.skeleton, toPose(m.skeleton, *project.keyframes[1].pose));
-    CHECK((worldPositions(clip->skeleton, clip->frames[12])[0] - key[0]).norm() < 1e-6);
+    CHECK((worldPositions(clip->skeleton, clip->frames[12])[0] - 100 * key[0]).norm() < 1e-6);
+}
+
+TEST_CASE("linea-cli export --units writes metres or the rig's own numbers, and refuses what it cannot")
+{
+    TempDir dir;
+    const Project project = posedProject();
+    const fs::path in = writeProject(dir, project);
+    const Character m = makeMannequin();
+    auto seq = bakeProject(m.skeleton, project);
+    REQUIRE(seq.ok());
+    for (const char *units : {"m", "source"}) {
+        const fs::path out = dir.path / (std::string(units) + ".bvh");
+        const auto run = runCli({"export", in.string(), "-o", out.string(), "--units", units});
+        INFO(run.err);
+        REQUIRE(run.exitCode == 0);
+        CHECK(run.out.find("1 unit = 1 m") != std::string::npos);
+        auto clip = readBvh(out);
+        REQUIRE(clip.ok());
+        for (int f : {0, 12, 47})
+            CHECK(frameError(*clip, f, m.skeleton, *seq, f, 1.0) < 1e-6 * m.height);
+    }
+    checkBadInput(runCli({"export", in.string(), "-o", (dir.path / "a.bvh").string(), "--units", "inch"}),
+                  "--units must be m, cm or source");
+    checkBadInput(runCli({"export", in.string(), "-o", (dir.path / "a.glb").string(), "--units", "cm"}),
+                  "metres by definition");
+    // A BVH rig does not say its unit: its own numbers, or an error that says why.
+    Project cmu = project;
+    cmu.character = std::string(LINEA_ASSIMP_MODELS) + "/BVH/01_01.bvh";
+    cmu.keyframes.clear();
+    const fs::path cmuIn = dir.path / "cmu.linea";
+    REQUIRE(saveProject(cmu, cmuIn).ok());
+    const auto own = runCli({"export", cmuIn.string(), "-o", (dir.path / "cmu.bvh").string()});
+    INFO(own.err);
+    CHECK(own.exitCode == 0);
+    CHECK(own.out.find("1 unit = 1 unit of the rig") != std::string::npos);
+    checkBadInput(runCli({"export", cmuIn.string(), "-o", (dir.path / "cmu_cm.bvh").string(), "--units", "cm"}),
+                  "does not say what its unit is");
+    CHECK_FALSE(fs::exists(dir.path / "cmu_cm.bvh"));
+}
+
+TEST_CASE("linea-cli export lists the joints the BVH file renames")
+{
+    TempDir dir;
+    Project p;
+    p.character = std::string(LINEA_ASSIMP_MODELS) + "/FBX/huesitos.fbx";
+    p.length = 3;
+    const fs::path in = dir.path / "bones.linea";
+    REQUIRE(saveProject(p, in).ok());
+    const auto run = runCli({"export", in.string(), "-o", (dir.path / "bones.bvh").string()});
+    INFO(run.err);
+    REQUIRE(run.exitCode == 0);
+    CHECK(run.err.find("note: joint 'Bone.001' is 'Bone_001' in the BVH file") != std::string::npos);
 }
 
 TEST_CASE("linea-cli export --range and --fps pick and resample frames")
