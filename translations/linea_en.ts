@@ -32,6 +32,23 @@
     </message>
 </context>
 <context>
+    <name>linea::ExportDialog</name>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… and %n more</numerusform>
+            <numerusform>… and %n more</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>BVH readers (Maya&apos;s among them) take joint names of letters, digits and _ only, so the file names %n joint(s) differently:</source>
+        <translation>
+            <numerusform>BVH readers (Maya&apos;s among them) take joint names of letters, digits and _ only, so the file names %n joint differently:</numerusform>
+            <numerusform>BVH readers (Maya&apos;s among them) take joint names of letters, digits and _ only, so the file names %n joints differently:</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>linea::ImportCharacterDialog</name>
     <message numerus="yes">
         <source>%n joints; a humanoid: the ten body lines of the paper.</source>
