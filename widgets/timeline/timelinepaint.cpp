@@ -73,7 +73,7 @@ void TimelineView::paintBackground(QPainter &p) const
     p.fillRect(rect(), pal.color(QPalette::Base));
     p.fillRect(QRect(0, 0, width(), kRulerHeight), pal.color(QPalette::Window));
     // Frames past the end of the sequence are greyed: keys cannot go there.
-    const double end = frameX(mDocument->project().length) - mPixelsPerFrame / 2;
+    const double end = sequenceEndX();
     if (end < width())
         p.fillRect(QRectF(end, kRulerHeight, width() - end, height() - kRulerHeight),
                    pal.color(QPalette::AlternateBase).darker(115));
@@ -93,27 +93,27 @@ void TimelineView::paintRuler(QPainter &p) const
     QFont font = p.font();
     font.setPointSizeF(std::max(6.0, font.pointSizeF() * 0.8));
     p.setFont(font);
-    int lastLabel = -1;
+    // The last frame is numbered too, so the ruler ends where the sequence does with the number
+    // the frame label shows; a regular label that would run into it is left out instead.
+    const int end = project.length - 1;
+    const double endX = frameX(end);
+    const QString endText = QString::number(end);
+    const double endLeft = endX - p.fontMetrics().horizontalAdvance(endText) - 4;
+    const bool endShown = endX <= width() && endX >= 0;
     for (int f = first; f <= last; f += tickStep) {
         const double x = frameX(f);
         const bool labelled = f % labelStep == 0;
         const int tick = f % second == 0 ? 10 : labelled ? 7 : 3; // seconds stand out
         p.setPen(text);
         p.drawLine(QPointF(x, kRulerHeight - tick), QPointF(x, kRulerHeight));
-        if (labelled) {
-            p.drawText(QPointF(x + 2, kRulerHeight - 10), QString::number(f));
-            lastLabel = f;
-        }
+        const QString number = QString::number(f);
+        const bool clashes = endShown && f != end && x + 2 + p.fontMetrics().horizontalAdvance(number) + 4 > endLeft;
+        if (labelled && !clashes && f != end)
+            p.drawText(QPointF(x + 2, kRulerHeight - 10), number);
     }
-    // The last frame is numbered too (where it fits), so the ruler ends where the sequence does,
-    // with the number the frame label shows.
-    const int end = project.length - 1;
-    const double endX = frameX(end);
-    const QString endText = QString::number(end);
-    const double endWidth = p.fontMetrics().horizontalAdvance(endText) + 4;
-    if (end != lastLabel && endX <= width() && (lastLabel < 0 || endX - frameX(lastLabel) > 1.6 * endWidth)) {
+    if (endShown) {
         p.drawLine(QPointF(endX, kRulerHeight - 7), QPointF(endX, kRulerHeight));
-        p.drawText(QRectF(endX - endWidth, 0, endWidth, kRulerHeight - 10), Qt::AlignRight | Qt::AlignBottom, endText);
+        p.drawText(QRectF(endLeft, 0, endX - endLeft, kRulerHeight - 10), Qt::AlignRight | Qt::AlignBottom, endText);
     }
 }
 
