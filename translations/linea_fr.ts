@@ -255,6 +255,154 @@
         <source>the pose names joints the character does not have: %1</source>
         <translation>la pose nomme des articulations absentes du personnage : %1</translation>
     </message>
+    <message>
+        <source>%1: format: missing; this is not a Linea project</source>
+        <translation>%1 : format absent ; ce n’est pas un projet Linea</translation>
+    </message>
+    <message>
+        <source>%1: format: expected &quot;linea-project&quot;, got %2; this is not a Linea project</source>
+        <translation>%1 : format « linea-project » attendu, %2 trouvé ; ce n’est pas un projet Linea</translation>
+    </message>
+    <message>
+        <source>%1: version %2 is newer than this Linea understands (%3); update Linea</source>
+        <translation>%1 : la version %2 est plus récente que celle que ce Linea comprend (%3) ; mettez Linea à jour</translation>
+    </message>
+    <message>
+        <source>%1: not saved: %2</source>
+        <translation>%1 : non enregistré : %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot open: %2</source>
+        <translation>%1 : impossible d’ouvrir : %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot read: %2</source>
+        <translation>%1 : impossible de lire : %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot save over a folder: %2</source>
+        <translation>%1 : impossible d’enregistrer à la place d’un dossier : %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot save: %2: %3</source>
+        <translation>%1 : impossible d’enregistrer : %2 : %3</translation>
+    </message>
+    <message>
+        <source>cannot copy the old file&apos;s permissions</source>
+        <translation>impossible de reprendre les permissions de l’ancien fichier</translation>
+    </message>
+    <message>
+        <source>cannot write</source>
+        <translation>impossible d’écrire</translation>
+    </message>
+    <message>
+        <source>cannot flush to disk</source>
+        <translation>impossible de vider sur le disque</translation>
+    </message>
+    <message>
+        <source>cannot close</source>
+        <translation>impossible de fermer</translation>
+    </message>
+    <message>
+        <source>cannot replace the file</source>
+        <translation>impossible de remplacer le fichier</translation>
+    </message>
+    <message>
+        <source>cannot create a file in %1</source>
+        <translation>impossible de créer un fichier dans %1</translation>
+    </message>
+    <message>
+        <source>No such file or directory</source>
+        <translation>aucun fichier ou dossier de ce nom</translation>
+    </message>
+    <message>
+        <source>Permission denied</source>
+        <translation>permission refusée</translation>
+    </message>
+    <message>
+        <source>Is a directory</source>
+        <translation>c’est un dossier</translation>
+    </message>
+    <message>
+        <source>Not a directory</source>
+        <translation>ce n’est pas un dossier</translation>
+    </message>
+    <message>
+        <source>No space left on device</source>
+        <translation>plus de place sur le périphérique</translation>
+    </message>
+    <message>
+        <source>Read-only file system</source>
+        <translation>système de fichiers en lecture seule</translation>
+    </message>
+    <message>
+        <source>Disk quota exceeded</source>
+        <translation>quota de disque dépassé</translation>
+    </message>
+    <message>
+        <source>File name too long</source>
+        <translation>nom de fichier trop long</translation>
+    </message>
+    <message>
+        <source>cannot open &apos;%1&apos;: no such file</source>
+        <translation>impossible d’ouvrir « %1 » : ce fichier n’existe pas</translation>
+    </message>
+    <message>
+        <source>cannot open &apos;%1&apos;: it is a directory, not a rig file</source>
+        <translation>impossible d’ouvrir « %1 » : c’est un dossier, pas un fichier de personnage</translation>
+    </message>
+    <message>
+        <source>cannot open &apos;%1&apos;: permission denied or unreadable</source>
+        <translation>impossible d’ouvrir « %1 » : permission refusée ou fichier illisible</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: the file is empty</source>
+        <translation>impossible d’importer « %1 » : le fichier est vide</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: cancelled</source>
+        <translation>impossible d’importer « %1 » : annulé</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: no data</source>
+        <translation>impossible d’importer « %1 » : aucune donnée</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: cannot start the import process (%2)</source>
+        <translation>impossible d’importer « %1 » : le processus d’import ne démarre pas (%2)</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: Assimp was still reading it after %2 and was stopped; the file is damaged or too large for %3</source>
+        <translation>impossible d’importer « %1 » : Assimp le lisait encore après %2 et a été arrêté ; le fichier est abîmé ou trop gros pour %3</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: Assimp crashed reading it (%2); the file is damaged or uses something %3 cannot read. Nothing else was changed</source>
+        <translation>impossible d’importer « %1 » : Assimp a planté en le lisant (%2) ; le fichier est abîmé ou utilise quelque chose que %3 ne sait pas lire. Rien d’autre n’a changé</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; has no skeleton: no mesh has bones and no node hierarchy holds joints; Linea needs a rigged character (BVH, FBX, glTF, Collada, .x)</source>
+        <translation>« %1 » n’a pas de squelette : aucun maillage n’a d’os et aucune hiérarchie de nœuds ne contient d’articulations ; Linea a besoin d’un personnage riggé (BVH, FBX, glTF, Collada, .x)</translation>
+    </message>
+    <message>
+        <source>%1: the skeleton has no bones to pose (a single joint)</source>
+        <translation>%1 : le squelette n’a aucun os à poser (une seule articulation)</translation>
+    </message>
+    <message>
+        <source>unknown built-in character &apos;%1&apos; (the built-in one is %2)</source>
+        <translation>personnage intégré « %1 » inconnu (le personnage intégré est %2)</translation>
+    </message>
+    <message>
+        <source>the character spec is empty; give builtin:mannequin or a rig file</source>
+        <translation>le personnage n’est pas indiqué ; donnez builtin:mannequin ou un fichier de personnage</translation>
+    </message>
+    <message>
+        <source>the import process&apos;s answer was cut short or malformed</source>
+        <translation>la réponse du processus d’import est tronquée ou mal formée</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: %2</source>
+        <translation>impossible d’importer « %1 » : %2</translation>
+    </message>
 </context>
 <context>
     <name>DuplicateKeyframeCommand</name>

@@ -25,6 +25,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QUndoStack>
 
 using namespace linea;
@@ -138,10 +139,14 @@ QStringList coreErrorLiterals(const QString &file)
 
 TEST_CASE("every core message that reaches the status bar has a French translation", "[i18n]")
 {
-    // The core folders whose refusals the canvas and the timeline show: strokes, the solver,
-    // keyframe and stroke edits. A new message there needs its template in widgets/coremessages.cpp.
+    // The core folders whose refusals the canvas and the timeline show (strokes, the solver,
+    // keyframe and stroke edits) and the file and rig errors the dialogs show. A new message there
+    // needs its template in widgets/coremessages.cpp.
     const QString core = QStringLiteral(LINEA_SOURCE_DIR "/core/");
-    QStringList files = {core + "anim/keyframeops.cpp", core + "anim/strokeops.cpp", core + "anim/posedata.cpp"};
+    QStringList files = {core + "anim/keyframeops.cpp",      core + "anim/strokeops.cpp",
+                         core + "anim/posedata.cpp",         core + "io/atomicfile.cpp",
+                         core + "character/assimpimport.cpp", core + "character/assimpskeleton.cpp",
+                         core + "character/character.cpp",    core + "character/characterwire.cpp"};
     for (const QString &folder : {QStringLiteral("stroke"), QStringLiteral("solve")})
         for (const QString &name : QDir(core + folder).entryList({"*.cpp"}))
             files << core + folder + "/" + name;
@@ -223,5 +228,40 @@ TEST_CASE("refusals reach the French status bar in French, undo entries in prope
     CHECK(text(document.undoStack()->text(2)) == "Move 1 Keyframe");
     REQUIRE(document.removeKeyframes({21, 30}).isEmpty());
     CHECK(text(document.undoStack()->text(3)) == "Remove 2 Keyframes");
+    translations.remove();
+}
+
+TEST_CASE("file errors in the French UI say what is wrong in French", "[i18n]")
+{
+    QStandardPaths::setTestModeEnabled(true);
+    Translations translations;
+    REQUIRE(translations.install(localeFor(Language::French)));
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    {
+        Document document;
+        document.setCharacter(makeMannequin());
+        MainWindow window(&document);
+        QStringList errors;
+        window.files()->setErrorReporter([&](const QString &message) { errors << message; });
+        QFile other(dir.filePath("notes.linea"));
+        REQUIRE(other.open(QIODevice::WriteOnly));
+        other.write(R"({"format": "something-else", "version": 1})");
+        other.close();
+        window.files()->openFile(dir.filePath("notes.linea"));
+        REQUIRE(errors.size() == 1);
+        INFO(errors.join(" | ").toStdString());
+        CHECK(errors[0].contains(QString::fromUtf8("ce n’est pas un projet Linea")));
+        CHECK_FALSE(errors[0].contains(QStringLiteral("this is not")));
+        window.files()->openFile(dir.filePath("missing.linea"));
+        REQUIRE(errors.size() == 2);
+        CHECK(errors[1].contains(QString::fromUtf8("aucun fichier ou dossier de ce nom")));
+        CHECK_FALSE(errors[1].contains(QStringLiteral("No such file")));
+        window.autosave()->finish();
+    }
+    CHECK(text(coreMessage(std::string("cannot open '/tmp/x.fbx': no such file"))) ==
+          "impossible d’ouvrir « /tmp/x.fbx » : ce fichier n’existe pas");
+    CHECK(text(coreMessage(std::string("/tmp/a.linea: cannot save: cannot write: No space left on device"))) ==
+          "/tmp/a.linea : impossible d’enregistrer : impossible d’écrire : plus de place sur le périphérique");
     translations.remove();
 }
