@@ -1,5 +1,6 @@
 #include "io/atomicfile.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -146,7 +147,7 @@ Status writeFileAtomically(const std::filesystem::path &requested, std::string_v
     return {};
 }
 
-Expected<std::string> readFile(const std::filesystem::path &path)
+Expected<std::string> readFile(const std::filesystem::path &path, std::size_t maxBytes)
 {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0)
@@ -159,10 +160,10 @@ Expected<std::string> readFile(const std::filesystem::path &path)
     }
     std::string data;
     if (st.st_size > 0)
-        data.reserve(static_cast<size_t>(st.st_size));
+        data.reserve(std::min(static_cast<size_t>(st.st_size), maxBytes + 1));
     char buffer[1 << 16];
-    for (;;) {
-        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    while (data.size() <= maxBytes) {
+        const ssize_t n = ::read(fd, buffer, std::min(sizeof buffer, maxBytes + 1 - data.size()));
         if (n == 0)
             break;
         if (n < 0) {

@@ -3,7 +3,9 @@
 
 #include "util/expected.h"
 
+#include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <string_view>
 
 namespace linea {
@@ -18,8 +20,13 @@ namespace linea {
  */
 Status writeFileAtomically(const std::filesystem::path &target, std::string_view data);
 
-/** Reads a whole file; the Error names the path and the system's reason. */
-Expected<std::string> readFile(const std::filesystem::path &path);
+/**
+ * Reads a whole file, or its first maxBytes + 1 bytes when it is longer (a pipe or a device
+ * that never ends, such as /dev/zero, cannot exhaust memory); the Error names the path and the
+ * system's reason.
+ */
+Expected<std::string> readFile(const std::filesystem::path &path,
+                               std::size_t maxBytes = std::numeric_limits<std::size_t>::max() - 1);
 
 /** True for the temporary names writeFileAtomically uses, so tests and tools can spot leftovers. */
 bool isAtomicTempName(const std::filesystem::path &path);

@@ -1,7 +1,9 @@
 #include "project/projectdom.h"
 
+#include "project/jsonlimits.h"
 #include "project/jsonpath.h"
 
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -15,26 +17,44 @@ using json = nlohmann::json;
 class Builder : public nlohmann::json_sax<json>
 {
 public:
-    explicit Builder(json &root) : mRoot(root) {}
+    Builder(json &root, long long maxValues) : mRoot(root), mMaxValues(maxValues) {}
     std::string error;
     bool overflowed = false;
+    bool tooDeep = false;  ///< stopped at the nesting limit (no parse_error call then)
+    bool tooLarge = false; ///< stopped at the value limit
 
-    bool null() override { return mPoints ? fallback() && null() : add(json(nullptr)); }
-    bool boolean(bool v) override { return mPoints ? fallback() && boolean(v) : add(json(v)); }
-    bool number_integer(number_integer_t v) override { return number(static_cast<double>(v), json(v)); }
-    bool number_unsigned(number_unsigned_t v) override { return number(static_cast<double>(v), json(v)); }
-    bool number_float(number_float_t v, const string_t &) override { return number(v, json(v)); }
-    bool string(string_t &v) override { return mPoints ? fallback() && string(v) : add(json(std::move(v))); }
+    // Every value counts towards the size limit once, whichever path below it takes.
+    bool null() override { return count() && (mPoints ? fallback() && add(json(nullptr)) : add(json(nullptr))); }
+    bool boolean(bool v) override { return count() && (mPoints ? fallback() && add(json(v)) : add(json(v))); }
+    bool number_integer(number_integer_t v) override
+    {
+        return count() && number(static_cast<double>(v), json(v));
+    }
+    bool number_unsigned(number_unsigned_t v) override
+    {
+        return count() && number(static_cast<double>(v), json(v));
+    }
+    bool number_float(number_float_t v, const string_t &) override { return count() && number(v, json(v)); }
+    bool string(string_t &v) override
+    {
+        return count() && (mPoints ? fallback() && add(json(std::move(v))) : add(json(std::move(v))));
+    }
     bool binary(binary_t &v) override
     {
-        return mPoints ? fallback() && binary(v) : add(json::binary(std::move(v)));
+        return count() && (mPoints ? fallback() && add(json::binary(std::move(v))) : add(json::binary(std::move(v))));
     }
-    bool start_object(std::size_t) override
+    // Every container counts towards the nesting limit, the point lists' pairs included.
+    bool start_object(std::size_t) override { return count() && enter() && startObject(); }
+    bool start_array(std::size_t) override { return count() && enter() && startArray(); }
+    bool end_object() override
     {
-        if (mPoints)
-            return fallback() && start_object(0);
-        mStack.push_back({put(json::object()), {}});
-        return true;
+        --mDepth;
+        return endObject();
+    }
+    bool end_array() override
+    {
+        --mDepth;
+        return endArray();
     }
     bool key(string_t &k) override
     {
@@ -44,18 +64,18 @@ public:
         mStack.back().key = k;
         return true;
     }
-    bool end_object() override
+    bool endObject()
     {
         if (mPoints)
-            return fallback() && end_object();
+            return fallback() && endObject();
         mStack.pop_back();
         return true;
     }
-    bool start_array(std::size_t) override
+    bool startArray()
     {
         if (mPoints) {
             if (mInPoint >= 0)
-                return fallback() && start_array(0);
+                return fallback() && startArray();
             mInPoint = 0;
             return true;
         }
@@ -68,7 +88,7 @@ public:
         mStack.push_back({put(json::array()), {}});
         return true;
     }
-    bool end_array() override
+    bool endArray()
     {
         if (!mPoints) {
             mStack.pop_back();
@@ -79,7 +99,7 @@ public:
             return true;
         }
         if (mInPoint >= 0)
-            return fallback() && end_array();
+            return fallback() && endArray();
         json packed = json::binary(json::binary_t::container_type(mFlat.size() * sizeof(double)));
         if (!mFlat.empty())
             std::memcpy(packed.get_binary().data(), mFlat.data(), mFlat.size() * sizeof(double));
@@ -95,6 +115,28 @@ public:
     }
 
 private:
+    bool count()
+    {
+        if (++mValues <= mMaxValues)
+            return true;
+        tooLarge = true;
+        return false;
+    }
+    bool enter()
+    {
+        if (++mDepth <= jsonlimits::kMaxNesting)
+            return true;
+        tooDeep = true;
+        return false;
+    }
+    bool startObject()
+    {
+        if (mPoints)
+            return fallback() && startObject();
+        mStack.push_back({put(json::object()), {}});
+        return true;
+    }
+
     struct Level {
         json *value;
         std::string key; // objects: the member being read
@@ -167,6 +209,9 @@ private:
     int mInPoint = -1; // in a point list: -1 between points, else numbers read of the current one
     std::vector<double> mFlat;
     json mCurrent[2];
+    int mDepth = 0;
+    long long mValues = 0;
+    const long long mMaxValues;
 };
 
 // nlohmann's messages start with "[json.exception.parse_error.101] "; users need the rest.
@@ -194,14 +239,59 @@ Error overflowError(std::string_view text, const std::string &what)
     return makeError(path + ": expected a finite number" + why);
 }
 
+// Where the first container past the limit opens, as nlohmann words positions.
+Error nestingError(std::string_view text)
+{
+    int depth = 0;
+    size_t line = 1, lineStart = 0;
+    bool inString = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            i += c == '\\'; // an escaped character never ends the string
+            inString = c != '"';
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '\n') {
+            ++line;
+            lineStart = i + 1;
+        } else if (c == '[' || c == '{') {
+            if (++depth > jsonlimits::kMaxNesting)
+                return makeError("parse error at line " + std::to_string(line) + ", column " +
+                                 std::to_string(i - lineStart + 1) + ": arrays and objects nested deeper than " +
+                                 std::to_string(jsonlimits::kMaxNesting) + " levels; a Linea project nests 7");
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return makeError("arrays and objects nested deeper than " + std::to_string(jsonlimits::kMaxNesting) +
+                     " levels");
+}
+
 } // namespace
 
-Expected<json> parse(std::string_view text)
+Status checkSize(std::uint64_t bytes)
 {
+    if (bytes <= static_cast<std::uint64_t>(jsonlimits::kMaxTextBytes))
+        return {};
+    return makeError("too large: " + std::to_string(bytes >> 20) + " MB; Linea reads project files up to " +
+                     std::to_string(jsonlimits::kMaxTextBytes >> 20) + " MB");
+}
+
+Expected<json> parse(std::string_view text, long long maxValues)
+{
+    if (Status size = checkSize(text.size()); !size)
+        return size.error();
     json root;
-    Builder builder(root);
+    Builder builder(root, maxValues);
     if (json::sax_parse(text, &builder, json::input_format_t::json, true))
         return root;
+    if (builder.tooDeep)
+        return nestingError(text);
+    if (builder.tooLarge)
+        return makeError("too large: more than " + std::to_string(maxValues) +
+                         " JSON values (numbers, strings, arrays, objects); Linea reads projects up to that, "
+                         "about 100,000 keyframes with a pose each");
     const std::string what = withoutPrefix(builder.error);
     return builder.overflowed ? overflowError(text, what) : makeError(what);
 }

@@ -2,6 +2,8 @@
 #include "project/projectio.h"
 
 #include "io/atomicfile.h"
+#include "project/jsonlimits.h"
+#include "project/projectdom.h"
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -22,7 +24,12 @@ std::optional<Expected<Project>> parseMapped(const std::filesystem::path &path)
         return std::nullopt;
     struct stat st {};
     void *data = MAP_FAILED;
-    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0)
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode))
+        if (Status size = projectdom::checkSize(static_cast<std::uint64_t>(st.st_size)); !size) {
+            ::close(fd);
+            return Expected<Project>(size.error()); // not mapped, not read
+        }
+    if (S_ISREG(st.st_mode) && st.st_size > 0)
         data = ::mmap(nullptr, static_cast<size_t>(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
     ::close(fd);
     if (data == MAP_FAILED)
@@ -38,7 +45,8 @@ Expected<Project> loadProject(const std::filesystem::path &path)
 {
     std::optional<Expected<Project>> project = parseMapped(path);
     if (!project) {
-        const Expected<std::string> text = readFile(path);
+        // At most one byte past the limit: enough for parseProject to refuse it as too large.
+        const Expected<std::string> text = readFile(path, jsonlimits::kMaxTextBytes);
         if (!text)
             return text.error(); // already starts with the path
         project = parseProject(*text);

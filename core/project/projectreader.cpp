@@ -6,6 +6,7 @@
 #include "project/jsonpath.h"
 #include "project/projectdom.h"
 #include "project/projectreaderjson.h"
+#include "stroke/strokeprep.h"
 
 #include <nlohmann/json.hpp>
 
@@ -24,6 +25,10 @@ using jsonpath::Path;
 
 std::string got(const json &v)
 {
+    // A large container is described, not printed: the message keeps 40 characters of it anyway.
+    if ((v.is_array() || v.is_object()) && v.size() > 16)
+        return ", got " + std::string(v.is_array() ? "an array of " : "an object of ") + std::to_string(v.size()) +
+               (v.is_array() ? " items" : " members");
     std::string text = v.dump(-1, ' ', false, json::error_handler_t::replace);
     if (text.size() > 40)
         text = text.substr(0, 37) + "...";
@@ -131,6 +136,11 @@ StrokeResult readResult(const json &v, const Path &p)
 
 std::vector<Vec2> readPoints(const json &v, const Path &p)
 {
+    // Counted before anything is allocated: a stroke is 16 bytes a point here and in the app.
+    const size_t count = v.is_binary() ? v.get_binary().size() / (2 * sizeof(double)) : v.is_array() ? v.size() : 0;
+    if (count > kMaxStrokePoints)
+        fail(p.str(), std::to_string(count) + " points; Linea reads strokes of up to " +
+                          std::to_string(kMaxStrokePoints));
     if (v.is_binary()) { // packed by projectdom::parse: x0, y0, x1, y1, ...
         const auto &bytes = v.get_binary();
         std::vector<Vec2> points(bytes.size() / (2 * sizeof(double)));

@@ -18,8 +18,6 @@ using json = nlohmann::json;
 // Where a value sits, as far as point packing cares: root{keyframes}[i]{strokes}[j]{points}.
 enum class Where { Other, Root, Keyframes, Keyframe, Strokes, Stroke };
 
-constexpr int kMaxDepth = 200;
-
 bool isDigit(char c)
 {
     return c >= '0' && c <= '9';
@@ -48,7 +46,10 @@ size_t utf8Length(const unsigned char *s, const unsigned char *end)
 class Parser
 {
 public:
-    explicit Parser(std::string_view text) : mP(text.data()), mEnd(text.data() + text.size()) {}
+    Parser(std::string_view text, long long maxValues)
+        : mP(text.data()), mEnd(text.data() + text.size()), mMaxValues(maxValues)
+    {
+    }
 
     bool document(json &out)
     {
@@ -84,11 +85,13 @@ private:
     bool value(json &out, Where where, int depth)
     {
         skipSpace();
-        if (mP == mEnd || depth > kMaxDepth)
+        if (mP == mEnd || !countValue())
             return false;
+        // depth counts the containers around this value: a container here is level depth + 1.
+        const bool roomForOneMore = depth < jsonlimits::kMaxNesting;
         switch (*mP) {
-        case '{': return object(out, where, depth);
-        case '[': return array(out, where, depth);
+        case '{': return roomForOneMore && object(out, where, depth);
+        case '[': return roomForOneMore && array(out, where, depth);
         case '"': {
             std::string s;
             if (!string(s))
@@ -127,7 +130,7 @@ private:
             json &slot = members[key]; // a repeated key keeps the last value, as nlohmann does
             skipSpace();
             if (where == Where::Stroke && key == "points" && mP < mEnd && *mP == '[') {
-                if (!points(slot))
+                if (!countValue() || !points(slot))
                     return false;
             } else if (!value(slot, memberWhere(where, key), depth + 1)) {
                 return false;
@@ -161,7 +164,9 @@ private:
         if (!consume(']')) {
             do {
                 double x = 0, y = 0;
-                if (!consume('[') || !pointNumber(x) || !consume(',') || !pointNumber(y) || !consume(']'))
+                // The pair and its numbers count as the reference parser counts them.
+                if (!countValue() || !consume('[') || !pointNumber(x) || !consume(',') || !pointNumber(y) ||
+                    !consume(']'))
                     return false;
                 mFlat.push_back(x);
                 mFlat.push_back(y);
@@ -178,6 +183,8 @@ private:
     bool pointNumber(double &v)
     {
         skipSpace();
+        if (!countValue())
+            return false;
         json n;
         if (!number(n))
             return false;
@@ -285,18 +292,24 @@ private:
         return true;
     }
 
+    bool countValue() { return ++mValues <= mMaxValues; }
+
     const char *mP;
     const char *mEnd;
     std::vector<double> mFlat;
+    long long mValues = 0;
+    const long long mMaxValues;
 };
 
 } // namespace
 
-std::optional<json> parseFast(std::string_view text)
+std::optional<json> parseFast(std::string_view text, long long maxValues)
 {
+    if (static_cast<long long>(text.size()) > jsonlimits::kMaxTextBytes)
+        return std::nullopt;
     json root;
     try {
-        if (Parser(text).document(root))
+        if (Parser(text, maxValues).document(root))
             return root;
     } catch (const std::exception &) {
         // bad_alloc and the like: let the reference parser decide what to report

@@ -74,6 +74,9 @@ Expected<PreparedStroke> prepareStroke(std::span<const Vec2> points, const Strok
 {
     if (points.empty())
         return makeError("stroke has no points; draw a line");
+    if (points.size() > kMaxStrokePoints)
+        return makeError("stroke has " + std::to_string(points.size()) + " points; Linea takes strokes of up to " +
+                         std::to_string(kMaxStrokePoints));
     for (size_t i = 0; i < points.size(); ++i)
         if (!points[i].allFinite())
             return makeError("stroke point " + std::to_string(i + 1) + " is not a finite number");

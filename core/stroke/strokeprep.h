@@ -4,10 +4,17 @@
 #include "math/types.h"
 #include "util/expected.h"
 
+#include <cstddef>
 #include <span>
 #include <vector>
 
 namespace linea {
+
+/**
+ * The most points a stroke may have (a tablet at 240 Hz gives 144,000 in ten minutes); more is
+ * refused, when read from a project and when prepared. A stroke costs 16 bytes a point.
+ */
+constexpr size_t kMaxStrokePoints = 1'000'000;
 
 /** How a raw stroke is cleaned before fitting (defaults suit a mouse or a tablet at 1x DPI). */
 struct StrokePrepOptions {
@@ -25,8 +32,8 @@ struct PreparedStroke {
 };
 
 /**
- * Cleans and resamples a raw stroke: refuses non-finite coordinates, fewer than two distinct
- * points and strokes shorter than minLengthPx with a message the user can act on; drops
+ * Cleans and resamples a raw stroke: refuses non-finite coordinates, more than
+ * kMaxStrokePoints, fewer than two distinct points and strokes shorter than minLengthPx with a message the user can act on; drops
  * duplicates and jitter; decimates huge inputs; then resamples by arc length. Self-crossing
  * strokes are accepted (their fit is just poorer).
  */
