@@ -104,21 +104,18 @@ run_sanitized_tests() {
   # read-back tests; Blender's start-up alone would add minutes.
   local xvfb=(with_xvfb)
   local ctest=(ctest --test-dir "$SAN_BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 1800)
-  # Also left out, by name: a wall-clock budget (the 2,000-keyframe load/save, meaningless at
-  # ASan speed).
+  # Also left out, by name: a memory budget (the 2,000-keyframe load/save's peak resident
+  # memory, which ASan's shadow memory and quarantine inflate).
   local timing="2,000 keyframes of 5 strokes"
   "${xvfb[@]}" "${ctest[@]}" -E "Blender|^gui:|$timing"
   # GUI tests with Mesa's llvmpipe preloaded: libGL unloads the driver at exit, and its live state
   # would then be reported as leaked with no module to name (tests/sanitizers/lsan.supp).
   local dri
   dri=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -n 1 || true)
-  # Also left out here: GUI tests that import a rig file. The import forks a child, and in a
-  # multi-threaded process (Qt's X11 reader thread, Mesa's) clang 14's ASan allocator is not
-  # fork-safe: the child can deadlock on a lock another thread held (seen once in CI of 61042b0,
-  # a quick BVH import hit the 120 s limit). glibc's malloc is fork-safe, so the normal suite runs
-  # them; the core import tests (single-threaded) fork under ASan here. docs/robustness.md.
-  local forks="import|CMU|humanoid|extremity| rig[ :,]|changing the character|character the strokes"
-  "${xvfb[@]}" env LD_PRELOAD="$dri" "${ctest[@]}" -R "^gui:" -E "Blender|$forks"
+  # GUI tests that import a rig run here too: the import is the linea-import program, started
+  # with posix_spawn (no fork of this multi-threaded process, whose ASan allocator a forked child
+  # could find locked: CI of 61042b0). docs/robustness.md.
+  "${xvfb[@]}" env LD_PRELOAD="$dri" "${ctest[@]}" -R "^gui:" -E "Blender"
 }
 
 # LeakSanitizer over the CLI on an example project: solve it, then export it in every format.
@@ -170,6 +167,8 @@ run_fuzzers() {
     # crash input is then replayed and fails the run only when a frame of ours is above Assimp's
     # on the crashing stack (assimp_only_crash).
     [ "$name" = import ] && extra=(-detect_leaks=0 -fork=1 -ignore_crashes=1)
+    # Dictionaries: the format's words and deep nesting, so mutations reach past the tokenizer.
+    [ -f "tests/fuzz/$name.dict" ] && extra+=(-dict="tests/fuzz/$name.dict")
     echo "setup: fuzzing $name for ${seconds} s"
     local ok=1
     "$SAN_BUILD_DIR/tests/fuzz_$name" -max_total_time="$seconds" -rss_limit_mb=2560 -timeout=30 \

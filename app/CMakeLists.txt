@@ -1,4 +1,10 @@
-# Thin executables: linea-cli (headless) and linea (the GUI).
+# Thin executables: linea-cli (headless), linea (the GUI) and linea-import (reads a rig file
+# with Assimp for both, in its own process: core/character/importprocess.h). linea-import must sit
+# beside the other two, so every target that imports depends on it.
+add_executable(linea-import import/main.cpp)
+target_link_libraries(linea-import PRIVATE linea_core)
+target_compile_options(linea-import PRIVATE -Wall -Wextra)
+
 add_executable(linea-cli
   cli/main.cpp cli/args.cpp cli/args.h cli/commands.h cli/bench.h
   cli/chainscommand.cpp cli/infocommand.cpp cli/solvecommand.cpp cli/exportcommand.cpp
@@ -6,6 +12,7 @@ add_executable(linea-cli
 target_include_directories(linea-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(linea-cli PRIVATE linea_core nlohmann_json::nlohmann_json)
 target_compile_options(linea-cli PRIVATE -Wall -Wextra)
+add_dependencies(linea-cli linea-import)
 
 if(LINEA_BUILD_GUI)
   # The main window's wiring and the translations, in a library so the GUI tests drive the real window.
@@ -44,6 +51,7 @@ if(LINEA_BUILD_GUI)
 
   qt_add_executable(linea gui/main.cpp)
   target_link_libraries(linea PRIVATE linea_app)
+  add_dependencies(linea linea-import)
   target_compile_definitions(linea PRIVATE LINEA_VERSION="${PROJECT_VERSION}")
   target_compile_options(linea PRIVATE -Wall -Wextra)
 endif()

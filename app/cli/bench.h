@@ -16,5 +16,7 @@ void benchSolver(const BenchOptions &options, nlohmann::ordered_json &out);
 void benchAnimation(const BenchOptions &options, nlohmann::ordered_json &out);
 /** project_load_ms_2000, project_save_ms_2000, peak_rss_mb_2000, ... (benchproject.cpp). */
 void benchProject(const BenchOptions &options, nlohmann::ordered_json &out);
+/** The measuring half of benchProject, run as `linea-cli bench --project-figures`: one JSON line. */
+void printProjectFigures(const BenchOptions &options);
 
 } // namespace linea::cli

@@ -20,7 +20,7 @@ generated data and prints median figures. --json prints one JSON object; otherwi
 
 int runBench(const std::vector<std::string> &argv)
 {
-    Args args({"--cases"}, {"--json", "--quick"});
+    Args args({"--cases"}, {"--json", "--quick", "--project-figures"});
     if (!args.parse(argv))
         return badInput(args.error());
     if (args.has("--help") || args.has("-h")) {
@@ -39,6 +39,10 @@ int runBench(const std::vector<std::string> &argv)
         }
         if (options.cases < 1 || options.cases > 100000)
             return badInput("--cases must be a whole number between 1 and 100000");
+    }
+    if (args.has("--project-figures")) { // benchProject's measuring process (not in --help)
+        printProjectFigures(options);
+        return kExitOk;
     }
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
     benchSolver(options, out);

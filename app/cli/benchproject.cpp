@@ -5,17 +5,17 @@
 #include "anim/posedata.h"
 #include "character/character.h"
 #include "project/projectio.h"
+#include "util/childprocess.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <ctime>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <vector>
 
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace linea::cli {
@@ -123,34 +123,33 @@ ProjectFigures measureProject(int runs)
 
 } // namespace
 
+void printProjectFigures(const BenchOptions &options)
+{
+    const ProjectFigures f = measureProject(options.quick ? 1 : 3);
+    nlohmann::ordered_json figures = {{"ok", f.ok},          {"load_ms", f.loadMs},         {"save_ms", f.saveMs},
+                                      {"load_cpu_ms", f.loadCpuMs}, {"save_cpu_ms", f.saveCpuMs}, {"file_mb", f.megabytes}};
+    std::cout << figures.dump() << '\n';
+}
+
+// Measured in another process (this program again, `bench --project-figures`) so that its peak
+// resident memory is the project's alone.
 void benchProject(const BenchOptions &options, nlohmann::ordered_json &out)
 {
-    int pipeFds[2];
-    if (::pipe(pipeFds) != 0)
-        return;
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-        ::close(pipeFds[0]);
-        const ProjectFigures f = measureProject(options.quick ? 1 : 3);
-        const ssize_t written = ::write(pipeFds[1], &f, sizeof f);
-        ::_exit(written == static_cast<ssize_t>(sizeof f) ? 0 : 1);
-    }
-    ::close(pipeFds[1]);
-    ProjectFigures f;
-    const bool got = pid > 0 && ::read(pipeFds[0], &f, sizeof f) == static_cast<ssize_t>(sizeof f);
-    ::close(pipeFds[0]);
-    int status = 0;
-    rusage usage{};
-    if (pid > 0)
-        ::wait4(pid, &status, 0, &usage);
-    if (!got || !f.ok)
+    std::vector<std::string> args{"bench", "--project-figures"};
+    if (options.quick)
+        args.push_back("--quick");
+    const ChildJobResult child = runChildProgram(runningExecutable(), args, {.timeoutSeconds = 600});
+    if (child.outcome != ChildOutcome::Finished)
         return; // the figures are missing from the output, which the bench test notices
-    out["project_load_ms_2000"] = f.loadMs;
-    out["project_save_ms_2000"] = f.saveMs;
-    out["project_load_cpu_ms_2000"] = f.loadCpuMs;
-    out["project_save_cpu_ms_2000"] = f.saveCpuMs;
-    out["peak_rss_mb_2000"] = usage.ru_maxrss / 1024.0;
-    out["project_file_mb_2000"] = f.megabytes;
+    const auto f = nlohmann::json::parse(child.bytes, nullptr, false);
+    if (!f.is_object() || !f.value("ok", false))
+        return;
+    out["project_load_ms_2000"] = f["load_ms"];
+    out["project_save_ms_2000"] = f["save_ms"];
+    out["project_load_cpu_ms_2000"] = f["load_cpu_ms"];
+    out["project_save_cpu_ms_2000"] = f["save_cpu_ms"];
+    out["peak_rss_mb_2000"] = child.peakMemoryMb;
+    out["project_file_mb_2000"] = f["file_mb"];
 }
 
 } // namespace linea::cli

@@ -2,16 +2,13 @@
 #include "character/assimpscene.h"
 #include "character/character.h"
 #include "character/characterwire.h"
-#include "util/childprocess.h"
+#include "character/importprocess.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
-#include <assimp/version.h>
 
 #include <exception>
-#include <fstream>
-#include <system_error>
 
 namespace linea {
 
@@ -60,75 +57,18 @@ Expected<Character> characterFromScene(const aiScene *scene, const std::string &
     return character;
 }
 
-Status checkReadable(const std::filesystem::path &path)
-{
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec))
-        return makeError("cannot open '" + path.string() + "': no such file");
-    if (std::filesystem::is_directory(path, ec))
-        return makeError("cannot open '" + path.string() + "': it is a directory, not a rig file");
-    if (!std::ifstream(path, std::ios::binary).good())
-        return makeError("cannot open '" + path.string() + "': permission denied or unreadable");
-    if (std::filesystem::file_size(path, ec) == 0)
-        return makeError("cannot import '" + path.string() + "': the file is empty");
-    return {};
-}
+} // namespace
 
-/** The child's half: the rig unfinished; the parent derives the rest (twice cost 35 ms on CMU 01_01). */
-Expected<Character> importUnfinished(const std::filesystem::path &path)
+std::string importRigForPipe(const std::filesystem::path &path)
 {
     try {
         Assimp::Importer importer;
         configure(importer);
         const aiScene *scene = importer.ReadFile(path.string(), kPostProcess);
-        return characterFromScene(scene, path.string(), importer.GetErrorString(), false);
+        return encodeImportResult(characterFromScene(scene, path.string(), importer.GetErrorString(), false));
     } catch (const std::exception &e) { // Assimp should not throw out of ReadFile; never let it cross core
-        return makeError("cannot import '" + path.string() + "': " + oneLine(e.what()));
+        return encodeImportResult(makeError("cannot import '" + path.string() + "': " + oneLine(e.what())));
     }
-}
-
-/** What the user reads when the import's child process did not finish. */
-Error importFailure(const std::filesystem::path &path, const ChildJobResult &child)
-{
-    const std::string file = "cannot import '" + path.string() + "': ";
-    const std::string assimp =
-        "Assimp " + std::to_string(aiGetVersionMajor()) + "." + std::to_string(aiGetVersionMinor());
-    switch (child.outcome) {
-    case ChildOutcome::NotStarted:
-        return makeError(file + "cannot start the import process (" + child.detail + ")");
-    case ChildOutcome::TimedOut:
-        return makeError(file + "Assimp was still reading it after " + child.detail +
-                         " and was stopped; the file is damaged or too large for " + assimp);
-    case ChildOutcome::Cancelled:
-        return makeError(file + "cancelled");
-    case ChildOutcome::Crashed:
-    case ChildOutcome::Finished:
-        break;
-    }
-    return makeError(file + "Assimp crashed reading it (" + child.detail + "); the file is damaged or uses " +
-                     "something " + assimp + " cannot read. Nothing else was changed");
-}
-
-} // namespace
-
-// Assimp 5.2.5 reads out of bounds and dereferences null on some damaged files (docs/robustness.md);
-// in the app that would take the user's unsaved work with it. So the import runs in a child
-// process and only its result crosses back: a crash there is an error here.
-Expected<Character> importCharacter(const std::filesystem::path &path, const ImportOptions &options)
-{
-    if (Status readable = checkReadable(path); !readable)
-        return readable.error();
-    const ChildJobResult child =
-        runInChildProcess([&path] { return encodeImportResult(importUnfinished(path)); },
-                          {.timeoutSeconds = options.timeoutSeconds, .cancel = options.cancel});
-    if (child.outcome != ChildOutcome::Finished)
-        return importFailure(path, child);
-    Expected<Character> character = decodeImportResult(child.bytes);
-    if (!character)
-        return makeError("cannot import '" + path.string() + "': " + character.message());
-    if (Status finished = finishCharacter(*character); !finished)
-        return finished.error();
-    return character;
 }
 
 Expected<Character> importCharacterFromMemory(const void *data, size_t size, const std::string &hint)

@@ -156,6 +156,27 @@ SkinnedMesh readMesh(Reader &r)
     return m;
 }
 
+/**
+ * What the app indexes with must be in range: a damaged or foreign answer would otherwise make
+ * the canvas or the skinning read out of bounds.
+ */
+bool meshFits(const SkinnedMesh &m, int jointCount)
+{
+    const size_t n = m.positions.size();
+    auto perVertex = [n](size_t size) { return size == 0 || size == n; };
+    if (!perVertex(m.normals.size()) || !perVertex(m.colors.size()) || !perVertex(m.joints.size()) ||
+        m.weights.size() != m.joints.size() || m.indices.size() % 3 != 0)
+        return false;
+    for (std::uint32_t i : m.indices)
+        if (i >= n)
+            return false;
+    for (const auto &four : m.joints)
+        for (int j : four)
+            if (j < 0 || j >= jointCount)
+                return false;
+    return true;
+}
+
 } // namespace
 
 std::string encodeImportResult(const Expected<Character> &result)
@@ -175,9 +196,10 @@ std::string encodeImportResult(const Expected<Character> &result)
     return w.take();
 }
 
-Expected<Character> decodeImportResult(std::string_view bytes)
+Expected<Character> decodeImportResult(std::string_view bytes, const std::string &file)
 {
-    const Error malformed = makeError("the import process's answer was cut short or malformed");
+    const Error malformed =
+        makeError("cannot import '" + file + "': the import program's answer was cut short or malformed");
     Reader r(bytes);
     const auto magic = r.pod<std::array<char, sizeof kMagic>>();
     if (!r.ok() || std::memcmp(magic.data(), kMagic, sizeof kMagic) != 0)
@@ -195,6 +217,9 @@ Expected<Character> decodeImportResult(std::string_view bytes)
         c.meshes.push_back(readMesh(r));
     if (!r.ok() || !r.atEnd())
         return malformed;
+    for (const SkinnedMesh &mesh : c.meshes)
+        if (!meshFits(mesh, c.skeleton.size()))
+            return malformed;
     return c;
 }
 

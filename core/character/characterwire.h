@@ -15,7 +15,11 @@ namespace linea {
  */
 std::string encodeImportResult(const Expected<Character> &result);
 
-/** Decodes encodeImportResult's bytes; an error when they are cut short or malformed. */
-Expected<Character> decodeImportResult(std::string_view bytes);
+/**
+ * Decodes encodeImportResult's bytes: the rig, or the import's own error message as it was sent.
+ * Bytes cut short or malformed, or meshes indexing past their vertices or joints, are an error
+ * "cannot import 'FILE': ..." naming `file`.
+ */
+Expected<Character> decodeImportResult(std::string_view bytes, const std::string &file = "?");
 
 } // namespace linea

@@ -6,12 +6,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <exception>
 
 #include <fcntl.h>
 #include <poll.h>
+#include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+extern char **environ;
 
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
@@ -23,45 +26,52 @@ namespace linea {
 
 namespace {
 
-void writeAll(int fd, const std::string &bytes)
+/** posix_spawn's attributes and file actions, released on every path out. */
+class SpawnSetup
 {
-    size_t done = 0;
-    while (done < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            return; // the parent gave up on us (timeout): nothing left to tell
-        done += static_cast<size_t>(n);
+public:
+    SpawnSetup(int outputFd)
+    {
+        posix_spawnattr_init(&mAttr);
+        posix_spawn_file_actions_init(&mActions);
+        // Signals at their defaults, none blocked: an ignored SIGPIPE or SIGXFSZ of ours (a
+        // test's, a shell's) must not change how the child ends.
+        sigset_t all, none;
+        sigfillset(&all);
+        sigemptyset(&none);
+        posix_spawnattr_setsigdefault(&mAttr, &all);
+        posix_spawnattr_setsigmask(&mAttr, &none);
+        posix_spawnattr_setflags(&mAttr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+        posix_spawn_file_actions_addopen(&mActions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+        posix_spawn_file_actions_adddup2(&mActions, outputFd, STDOUT_FILENO);
+        // Nothing else of ours stays open there (an X connection, a half-written save).
+        posix_spawn_file_actions_addclosefrom_np(&mActions, STDERR_FILENO + 1);
     }
-}
-
-[[noreturn]] void runChild(int fd, const std::function<std::string()> &job)
-{
-    // The parent's crash handlers (a test framework's, a crash reporter's) must not run here:
-    // a crash of the job is the child's death, which the parent reports.
-    for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP, SIGPIPE})
-        std::signal(sig, SIG_DFL);
-    std::string bytes;
-    try {
-        bytes = job();
-    } catch (...) { // a throwing job is a failed job, as a crash is; exit code 3 says which
-        ::_exit(3);
+    ~SpawnSetup()
+    {
+        posix_spawn_file_actions_destroy(&mActions);
+        posix_spawnattr_destroy(&mAttr);
     }
-    writeAll(fd, bytes);
-    ::close(fd);
-    ::_exit(0);
-}
+    SpawnSetup(const SpawnSetup &) = delete;
+    SpawnSetup &operator=(const SpawnSetup &) = delete;
 
-enum class Reading { Closed, TimedOut, Cancelled };
+    const posix_spawnattr_t *attr() const { return &mAttr; }
+    const posix_spawn_file_actions_t *actions() const { return &mActions; }
 
-/** Reads until end of file, the deadline or the cancel flag, whichever comes first. */
-Reading readUntilClosed(int fd, std::chrono::steady_clock::time_point deadline,
-                        const std::atomic<bool> *cancel, std::string &out)
+private:
+    posix_spawnattr_t mAttr;
+    posix_spawn_file_actions_t mActions;
+};
+
+enum class Reading { Closed, TimedOut, Cancelled, TooLong };
+
+/** Reads until end of file, the deadline, the cancel flag or the size limit, whichever comes first. */
+Reading readUntilClosed(int fd, std::chrono::steady_clock::time_point deadline, const ChildJobOptions &options,
+                        std::string &out)
 {
     char buffer[1 << 16];
     for (;;) {
-        if (cancel && cancel->load())
+        if (options.cancel && options.cancel->load())
             return Reading::Cancelled;
         const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
             deadline - std::chrono::steady_clock::now());
@@ -78,14 +88,16 @@ Reading readUntilClosed(int fd, std::chrono::steady_clock::time_point deadline,
             continue;
         if (n <= 0)
             return Reading::Closed;
+        if (out.size() + static_cast<size_t>(n) > options.maxOutputBytes)
+            return Reading::TooLong;
         out.append(buffer, static_cast<size_t>(n));
     }
 }
 
-int waitFor(pid_t pid)
+int waitFor(pid_t pid, rusage &usage)
 {
     int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    while (::wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
     }
     return status;
 }
@@ -97,58 +109,101 @@ std::string describeDeath(int status)
         const char *name = sigdescr_np(sig);
         return "signal " + std::to_string(sig) + (name ? std::string(", ") + name : "");
     }
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 3)
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (code == 3)
         return "an unexpected exception";
-    return "exit code " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-           ": a memory error caught by a sanitizer, or out of memory";
+    return "exit code " + std::to_string(code);
+}
+
+std::string seconds(double s)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%g s", s);
+    return text;
 }
 
 } // namespace
 
-ChildJobResult runInChildProcess(const std::function<std::string()> &job, const ChildJobOptions &options)
+ChildJobResult runChildProgram(const std::filesystem::path &program, const std::vector<std::string> &args,
+                               const ChildJobOptions &options)
 {
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0)
         return {ChildOutcome::NotStarted, {}, std::strerror(errno)};
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-        const int error = errno;
-        ::close(fds[0]);
-        ::close(fds[1]);
-        return {ChildOutcome::NotStarted, {}, std::strerror(error)};
-    }
-    if (pid == 0) {
-        ::close(fds[0]);
-        runChild(fds[1], job);
+    std::vector<std::string> words{program.string()};
+    words.insert(words.end(), args.begin(), args.end());
+    std::vector<char *> argv;
+    for (std::string &w : words)
+        argv.push_back(w.data());
+    argv.push_back(nullptr);
+    pid_t pid = -1;
+    int error = 0;
+    {
+        const SpawnSetup setup(fds[1]);
+        error = ::posix_spawn(&pid, words[0].c_str(), setup.actions(), setup.attr(), argv.data(), environ);
     }
     ::close(fds[1]);
+    if (error != 0) {
+        ::close(fds[0]);
+        return {ChildOutcome::NotStarted, {}, program.string() + ": " + std::strerror(error)};
+    }
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::milliseconds(static_cast<long long>(options.timeoutSeconds * 1000));
-    std::string bytes;
-    const Reading reading = readUntilClosed(fds[0], deadline, options.cancel, bytes);
+    ChildJobResult result;
+    const Reading reading = readUntilClosed(fds[0], deadline, options, result.bytes);
     ::close(fds[0]);
     if (reading != Reading::Closed)
         ::kill(pid, SIGKILL);
-    const int status = waitFor(pid);
-    if (reading == Reading::Cancelled)
-        return {ChildOutcome::Cancelled, {}, "cancelled"};
-    if (reading == Reading::TimedOut) {
-        char seconds[32];
-        std::snprintf(seconds, sizeof seconds, "%g s", options.timeoutSeconds);
-        return {ChildOutcome::TimedOut, {}, seconds};
+    rusage usage{};
+    const int status = waitFor(pid, usage);
+    result.peakMemoryMb = usage.ru_maxrss / 1024.0;
+    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (reading != Reading::Closed)
+        result.bytes.clear();
+    switch (reading) {
+    case Reading::Cancelled:
+        result.outcome = ChildOutcome::Cancelled;
+        result.detail = "cancelled";
+        return result;
+    case Reading::TimedOut:
+        result.outcome = ChildOutcome::TimedOut;
+        result.detail = seconds(options.timeoutSeconds);
+        return result;
+    case Reading::TooLong:
+        result.outcome = ChildOutcome::Crashed;
+        result.detail = "more than " + std::to_string(options.maxOutputBytes >> 20) + " MB of output";
+        return result;
+    case Reading::Closed: break;
     }
 #ifdef LINEA_SANITIZED_BUILD
-    // A sanitizer's report in the child (its exit code 1) is a bug of ours or Assimp's that the
-    // same code run in-process would have failed on: fail here too, or a sanitized test expecting
-    // an error value would pass over it. Crash signals are the child's own (defaulted), not this.
+    // A sanitizer's report in the child (its exit code 1; the child is built as we are) is a bug
+    // of ours or Assimp's that the same code run in-process would have failed on: fail here too,
+    // or a sanitized test expecting an error value would pass over it.
     if (WIFEXITED(status) && WEXITSTATUS(status) == 1) {
-        std::fprintf(stderr, "linea: a sanitizer reported an error in the child process (above)\n");
+        std::fprintf(stderr, "linea: a sanitizer reported an error in %s (above)\n", program.c_str());
         std::abort();
     }
 #endif
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        return {ChildOutcome::Crashed, {}, describeDeath(status)};
-    return {ChildOutcome::Finished, std::move(bytes), {}};
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        result.outcome = ChildOutcome::Crashed;
+        result.detail = describeDeath(status);
+        result.bytes.clear();
+        return result;
+    }
+    result.outcome = ChildOutcome::Finished;
+    return result;
+}
+
+std::filesystem::path runningExecutable()
+{
+    std::error_code ec;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return ec ? std::filesystem::path() : self;
+}
+
+std::filesystem::path runningExecutableDir()
+{
+    return runningExecutable().parent_path();
 }
 
 } // namespace linea

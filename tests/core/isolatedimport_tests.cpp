@@ -1,19 +1,25 @@
-// The import runs in a child process (core/util/childprocess.h): its answer must cross back
-// unchanged, and its death must come back as an error while this process carries on.
+// The import runs in the linea-import program (core/character/importprocess.h, started by
+// core/util/childprocess.h): its answer must cross back unchanged, and its death must come back
+// as an error while this process carries on.
 #include "character/character.h"
 #include "character/characterwire.h"
+#include "character/importprocess.h"
 #include "util/childprocess.h"
 
 #include "testfiles.h"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
 #include <thread>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 using namespace linea;
 
@@ -100,31 +106,93 @@ TEST_CASE("an answer cut short or altered is an error, never a crash or a huge a
     }
 }
 
-TEST_CASE("a child that crashes, hangs or throws is an error here, and this process carries on", "[import]")
+// Ordinary programs stand in for a linea-import that misbehaves.
+ChildJobResult runShell(const std::string &script, const ChildJobOptions &options = {})
 {
-    const auto fine = runInChildProcess([] { return std::string(10'000'000, 'a'); }); // > any pipe buffer
+    return runChildProgram("/bin/sh", {"-c", script}, options);
+}
+
+TEST_CASE("a child that crashes, hangs or fails is an error here, and this process carries on", "[import]")
+{
+    const auto fine = runShell("head -c 10000000 /dev/zero"); // > any pipe buffer
     REQUIRE(fine.outcome == ChildOutcome::Finished);
-    CHECK(fine.bytes.size() == 10'000'000);
+    CHECK(fine.bytes == std::string(10'000'000, '\0'));
+    CHECK(fine.peakMemoryMb > 0);
 
-    const auto crashed = runInChildProcess([]() -> std::string { std::abort(); });
+    const auto crashed = runShell("kill -SEGV $$");
     CHECK(crashed.outcome == ChildOutcome::Crashed);
-    CHECK(crashed.detail.find("signal 6") == 0);
+    CHECK(crashed.detail == "signal 11, Segmentation fault");
 
-    const auto threw = runInChildProcess([]() -> std::string { throw std::runtime_error("no"); });
+    const auto threw = runShell("echo partial; exit 3");
     CHECK(threw.outcome == ChildOutcome::Crashed);
     CHECK(threw.detail == "an unexpected exception");
+    CHECK(threw.bytes.empty()); // what a failed program wrote is never taken for an answer
 
     const auto start = std::chrono::steady_clock::now();
-    const auto hung = runInChildProcess(
-        [] {
-            std::this_thread::sleep_for(std::chrono::seconds(30));
-            return std::string();
-        },
-        {.timeoutSeconds = 0.5});
+    const auto hung = runShell("exec sleep 60", {.timeoutSeconds = 0.5});
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     CHECK(hung.outcome == ChildOutcome::TimedOut);
     CHECK(hung.detail == "0.5 s");
-    CHECK(seconds < 5);
+    CHECK(seconds < 30); // killed at the limit, not waited for
+
+    const auto flood = runShell("exec cat /dev/zero", {.maxOutputBytes = 1 << 20});
+    CHECK(flood.outcome == ChildOutcome::Crashed);
+    CHECK(flood.detail == "more than 1 MB of output");
+    CHECK(flood.bytes.empty());
+
+    const auto missing = runChildProgram("/no/such/program", {});
+    CHECK(missing.outcome == ChildOutcome::NotStarted);
+    CHECK(missing.detail == "/no/such/program: No such file or directory");
+}
+
+TEST_CASE("the child gets no descriptor of ours but its output, and default signals", "[import]")
+{
+    // A descriptor this process opened without O_CLOEXEC (as a library might) stays out of it.
+    const int opened = ::open("/dev/null", O_RDONLY);
+    const int leaky = ::fcntl(opened, F_DUPFD, 50); // above any the child opens itself
+    ::close(opened);
+    REQUIRE(leaky >= 50);
+    const auto fds = runShell("ls /proc/self/fd");
+    ::close(leaky);
+    REQUIRE(fds.outcome == ChildOutcome::Finished);
+    std::istringstream listed(fds.bytes);
+    std::vector<std::string> open;
+    for (std::string fd; listed >> fd;)
+        open.push_back(fd);
+    INFO(fds.bytes);
+    // 0, 1, 2 and the one ls opened to list the folder.
+    CHECK(open.size() == 4);
+    CHECK(std::find(open.begin(), open.end(), std::to_string(leaky)) == open.end());
+    // An ignored SIGPIPE here does not leave the child ignoring it.
+    const auto old = std::signal(SIGPIPE, SIG_IGN);
+    const auto pipe = runShell("kill -PIPE $$");
+    std::signal(SIGPIPE, old);
+    CHECK(pipe.outcome == ChildOutcome::Crashed);
+    CHECK(pipe.detail.rfind("signal 13", 0) == 0);
+    CHECK(runShell("read line; echo \"[$line]\"").bytes == "[]\n"); // standard input is empty
+}
+
+TEST_CASE("linea-import is found, and a missing one is an error naming it", "[import]")
+{
+    const std::filesystem::path program = importProgram();
+    CHECK(program == LINEA_IMPORT_EXE);
+    CHECK(runChildProgram(program, {"--help"}).bytes.rfind("usage: linea-import", 0) == 0);
+    CHECK(runChildProgram(program, {}).exitCode == 2);
+    // Its answer for a file Assimp refuses is an error message, not a crash.
+    const auto refused = runChildProgram(program, {"--", std::string(LINEA_TEST_DATA_DIR) + "/full.linea"});
+    REQUIRE(refused.outcome == ChildOutcome::Finished);
+    CHECK_FALSE(decodeImportResult(refused.bytes).ok());
+
+    const std::string saved = std::getenv("LINEA_IMPORT");
+    ::setenv("LINEA_IMPORT", "/no/such/linea-import", 1);
+    const std::string file = kModels + "/BVH/01_01.bvh";
+    const auto c = importCharacter(file);
+    ::setenv("LINEA_IMPORT", saved.c_str(), 1);
+    REQUIRE_FALSE(c.ok());
+    CHECK(c.message() == "cannot import '" + file +
+                             "': cannot start the import program /no/such/linea-import (/no/such/linea-import: No "
+                             "such file or directory); it is installed beside Linea, or named by LINEA_IMPORT");
+    CHECK(importCharacter(file).ok());
 }
 
 // Made here after Assimp issue #6608: an embedded image whose mimeType has no '/' makes Assimp
@@ -152,16 +220,11 @@ TEST_CASE("a cancelled import stops at once and says so", "[import]")
         cancel = true;
     });
     const auto start = std::chrono::steady_clock::now();
-    const auto stopped = runInChildProcess(
-        [] {
-            std::this_thread::sleep_for(std::chrono::seconds(30));
-            return std::string();
-        },
-        {.cancel = &cancel});
+    const auto stopped = runShell("exec sleep 60", {.cancel = &cancel});
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     canceller.join();
     CHECK(stopped.outcome == ChildOutcome::Cancelled);
-    CHECK(seconds < 2);
+    CHECK(seconds < 30); // killed when asked, not after the minute the program would take
 
     // Already cancelled: importCharacter names the file and says cancelled, not crashed.
     const std::string file = kModels + "/BVH/01_01.bvh";
