@@ -33,6 +33,25 @@ bool isHelper(const aiNode *node)
     return std::string_view(node->mName.C_Str()).find("$AssimpFbx$") != std::string_view::npos;
 }
 
+// Scene nodes may sit above the joints (the scene root, an armature, a null): a few more levels.
+constexpr int kMaxNodeDepth = kMaxJointDepth + 8;
+
+/** Refuses trees nested deeper than kMaxNodeDepth, with an explicit stack. */
+Status checkNesting(const aiNode &root)
+{
+    std::vector<std::pair<const aiNode *, int>> stack{{&root, 0}};
+    while (!stack.empty()) {
+        const auto [node, depth] = stack.back();
+        stack.pop_back();
+        if (depth > kMaxNodeDepth)
+            return makeError("its nodes nest more than " + std::to_string(kMaxNodeDepth) +
+                             " deep; Linea poses chains of up to " + std::to_string(kMaxJointDepth) + " joints");
+        for (unsigned i = 0; i < node->mNumChildren; ++i)
+            stack.emplace_back(node->mChildren[i], depth + 1);
+    }
+    return {};
+}
+
 void collectWorld(const aiNode *node, const Mat4 &parent, std::map<const aiNode *, Mat4> &world)
 {
     const Mat4 w = parent * toMat4(node->mTransformation);
@@ -257,16 +276,23 @@ void restPose(const aiScene &scene, SceneSkeleton &out)
 
 Expected<SceneSkeleton> sceneSkeleton(const aiScene &scene, const std::string &fileName)
 {
+    // Before anything walks the tree recursively (the walks above): a file of 100,000 nested joints.
+    if (Status nesting = checkNesting(*scene.mRootNode); !nesting)
+        return makeError("cannot import '" + fileName + "': " + nesting.message());
     SceneSkeleton out;
     collectWorld(scene.mRootNode, Mat4::Identity(), out.world);
-    orderJoints(scene.mRootNode, jointNodes(scene), out);
+    const NodeSet joints = jointNodes(scene);
+    if (joints.size() > static_cast<size_t>(kMaxJoints))
+        return makeError("cannot import '" + fileName + "': it has " + std::to_string(joints.size()) +
+                         " joints; Linea poses rigs of up to " + std::to_string(kMaxJoints));
+    orderJoints(scene.mRootNode, joints, out);
     if (out.nodes.size() < 2)
         return makeError("'" + fileName +
                          "' has no skeleton: no mesh has bones and no node hierarchy "
                          "holds joints; Linea needs a rigged character (BVH, FBX, glTF, Collada, .x)");
     restPose(scene, out);
     if (Status valid = out.skeleton.validate(); !valid)
-        return makeError("'" + fileName + "': " + valid.message());
+        return makeError("cannot import '" + fileName + "': " + valid.message());
     return out;
 }
 

@@ -99,7 +99,7 @@ private:
     }
     Status expect(std::string_view wanted);
     Status readOffset(Vec3 &offset);
-    Status readJoint(int parent, const std::string &name);
+    Status readJoint(int parent, const std::string &name, int depth = 0);
     Status readEndSite(int parent);
     Status readMotion();
     Quat rotationOf(const JointChannels &jc, const double *values, Vec3 *position) const;
@@ -147,10 +147,16 @@ Status Parser::readEndSite(int parent)
     return {};
 }
 
-Status Parser::readJoint(int parent, const std::string &name)
+Status Parser::readJoint(int parent, const std::string &name, int depth)
 {
     if (name.empty())
         return error("a joint needs a name");
+    // Checked while reading: this recursion once overflowed the stack on 100,000 nested joints.
+    if (depth > kMaxJointDepth)
+        return error("joints nested more than " + std::to_string(kMaxJointDepth) +
+                     " deep; Linea poses chains of up to that");
+    if (mClip.skeleton.size() >= kMaxJoints)
+        return error("more than " + std::to_string(kMaxJoints) + " joints; Linea poses rigs of up to that");
     if (Status s = expect("{"); !s)
         return s;
     Vec3 offset;
@@ -192,7 +198,7 @@ Status Parser::readJoint(int parent, const std::string &name)
             return {};
         if (token == "JOINT") {
             const std::string child(mLex.restOfLine());
-            if (Status s = readJoint(joint, child); !s)
+            if (Status s = readJoint(joint, child, depth + 1); !s)
                 return s;
         } else if (token == "End") {
             if (Status s = readEndSite(joint); !s)

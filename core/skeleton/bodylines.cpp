@@ -24,6 +24,23 @@ int depth(const Skeleton &skeleton, int joint)
     return d;
 }
 
+/**
+ * Lines join every pair of ends: n ends make n (n - 1) / 2 lines, each a path through the tree.
+ * A rig with 2,000 leaves took 46 s and 2.8 GB, one with 50,000 never finished. Past
+ * kMaxLineEnds, the ends farthest from joint 0 at rest are kept (the limbs' and tails' tips;
+ * ties in joint order), in joint order.
+ */
+void keepFarthestEnds(const Skeleton &skeleton, std::vector<int> &ends)
+{
+    if (ends.size() <= static_cast<size_t>(kMaxLineEnds))
+        return;
+    const auto world = restWorldTransforms(skeleton);
+    auto distance = [&](int j) { return (world[j].translation - world[0].translation).squaredNorm(); };
+    std::stable_sort(ends.begin(), ends.end(), [&](int a, int b) { return distance(a) > distance(b); });
+    ends.resize(kMaxLineEnds);
+    std::sort(ends.begin(), ends.end());
+}
+
 } // namespace
 
 int extremityTip(const Skeleton &skeleton, int joint)
@@ -112,6 +129,7 @@ std::vector<BodyLine> leafBodyLines(const Skeleton &skeleton)
         if (degree == 1)
             ends.push_back(j);
     }
+    keepFarthestEnds(skeleton, ends);
     std::vector<BodyLine> lines;
     for (size_t i = 0; i < ends.size(); ++i) {
         for (size_t k = i + 1; k < ends.size(); ++k) {

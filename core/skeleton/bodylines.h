@@ -24,7 +24,13 @@ int extremityTip(const Skeleton &skeleton, int joint);
 /** The ten humanoid body lines, ids as in docs/conventions.md ("head-left_hand", ...). */
 std::vector<BodyLine> humanoidBodyLines(const Skeleton &skeleton, const HumanoidMap &map);
 
-/** Maximal chains between leaf bones of any rig; ids join the end joints' names with '-'. */
+/** leafBodyLines joins at most this many ends: 496 lines. */
+constexpr int kMaxLineEnds = 32;
+
+/**
+ * Maximal chains between leaf bones of any rig; ids join the end joints' names with '-'. A rig
+ * with more than kMaxLineEnds ends gets the lines between the kMaxLineEnds farthest from joint 0.
+ */
 std::vector<BodyLine> leafBodyLines(const Skeleton &skeleton);
 
 /** Path of joints between two joints through the tree (empty when they are not connected). */

@@ -37,11 +37,19 @@ Status Skeleton::validate() const
         return makeError("the skeleton has no joints");
     if (parents.size() != n || restTranslations.size() != n || restRotations.size() != n)
         return makeError("the skeleton's joint arrays have different sizes");
+    if (n > static_cast<size_t>(kMaxJoints))
+        return makeError("the skeleton has " + std::to_string(n) + " joints; Linea poses rigs of up to " +
+                         std::to_string(kMaxJoints));
     if (parents[0] != -1)
         return makeError("joint 0 (" + names[0] + ") must be a root");
+    std::vector<int> depth(n, 0);
     for (size_t i = 0; i < n; ++i) {
         if (parents[i] >= static_cast<int>(i) || parents[i] < -1)
             return makeError("joint " + names[i] + " comes before its parent");
+        depth[i] = parents[i] < 0 ? 0 : depth[parents[i]] + 1;
+        if (depth[i] > kMaxJointDepth)
+            return makeError("joint " + names[i] + " is more than " + std::to_string(kMaxJointDepth) +
+                             " joints below its root; Linea poses chains of up to that");
         if (!restTranslations[i].allFinite() || !restRotations[i].coeffs().allFinite())
             return makeError("joint " + names[i] + " has a non-finite rest transform");
         if (std::abs(restRotations[i].norm() - 1.0) > 1e-6)

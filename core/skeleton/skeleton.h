@@ -12,6 +12,15 @@
 namespace linea {
 
 /**
+ * The most joints a skeleton may have: film rigs with faces and fingers have about 1,000, and
+ * the work per joint (body lines, skinning, the canvas) stays interactive well past that. Every
+ * rig file, BVH clip and import answer is held to it by validate().
+ */
+constexpr int kMaxJoints = 10000;
+/** The longest chain of joints under a root (a tail or a rope of 1,000 bones). */
+constexpr int kMaxJointDepth = 1000;
+
+/**
  * A joint hierarchy stored as parallel arrays (ozz-style). Joints are in topological order:
  * parents[i] < i, and parents[i] == -1 for a root. Joint 0 is the main root (the pelvis of a
  * humanoid). A rig may have several roots (two separate chains); they move with joint 0's
@@ -28,7 +37,7 @@ struct Skeleton {
     int find(std::string_view name) const;
     /** Children of every joint, in joint order. */
     std::vector<std::vector<int>> children() const;
-    /** Checks sizes, topological order, unit rest rotations and finite values. */
+    /** Checks sizes (kMaxJoints, kMaxJointDepth), topological order, unit rest rotations and finite values. */
     Status validate() const;
     /** Appends a joint and returns its index; parent must already exist (or be -1). */
     int addJoint(std::string name, int parent, const Vec3 &restTranslation,
