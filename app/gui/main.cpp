@@ -10,6 +10,7 @@
 #include "files/projectfile.h"
 #include "framebench.h"
 #include "glformat.h"
+#include "playbackbench.h"
 #include "sketchcanvas.h"
 
 #include <QApplication>
@@ -20,7 +21,8 @@
 
 namespace {
 
-// Hidden --bench-frames N: renders N frames of the mannequin at 1600x1000, prints median times.
+// Hidden --bench-frames N: renders N frames of the mannequin at 1600x1000, prints median times,
+// then plays and scrubs it and prints the rates (figures to report; no test asserts them).
 int runFrameBench(linea::Document &document, int frames)
 {
     linea::SketchCanvas canvas(&document);
@@ -41,6 +43,12 @@ int runFrameBench(linea::Document &document, int frames)
                 r.medianScrubPaintMs, r.medianScrubFrameMs);
     std::printf("    by pass (medians): character %.2f, backdrop %.2f, overlay %.2f ms; setCurrentFrame %.2f ms\n",
                 r.scrubSceneMs, r.scrubBackdropMs, r.scrubOverlayMs, r.medianScrubChangeMs);
+    const linea::PlaybackBenchResult p = linea::benchPlayback(canvas, 2.0);
+    std::printf("playback: canvas alone %.1f repaints/s, document sampling %.0f frames/s\n",
+                p.canvasRepaintsPerSecond, p.documentSamplesPerSecond);
+    std::printf("  playing at %.0f fps for 2 s: %.1f canvas updates/s, %d frames posed, %d shown and %d dropped\n",
+                p.fps, p.playUpdatesPerSecond, p.playFramesPosed, p.playShown, p.playDropped);
+    std::printf("  scrubbing as fast as it paints: %.1f canvas updates/s\n", p.scrubUpdatesPerSecond);
     return 0;
 }
 

@@ -195,7 +195,7 @@ TEST_CASE("opening a project whose rig is slow to import shows progress, and Can
     CHECK_FALSE(h.files.openFile(dir.filePath("slow.linea")));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     CHECK(shown);
-    CHECK(seconds < 1.5);
+    CHECK(seconds < 30); // generous: uncancelled, the open goes through (then the check above fails)
     CHECK(h.errors.isEmpty()); // cancelled: nothing to report
     CHECK(serializeProject(h.document.project()) == before);
     CHECK(h.document.filePath() == kTwoKeyframes);

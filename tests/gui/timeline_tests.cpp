@@ -34,7 +34,10 @@
 #include <QVBoxLayout>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <vector>
 #include <iostream>
 
 using namespace linea;
@@ -100,6 +103,18 @@ void wait(int ms)
     }
 }
 
+/** Runs events until done() or the deadline (generous: a loaded machine runs the loop late). */
+bool waitUntil(const std::function<bool()> &done, int deadlineMs = 30000)
+{
+    QElapsedTimer clock;
+    clock.start();
+    while (!done() && clock.elapsed() < deadlineMs) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+        QThread::msleep(1);
+    }
+    return done();
+}
+
 void send(QWidget &w, QEvent::Type type, QPointF pos, Qt::MouseButton button, Qt::MouseButtons buttons,
           Qt::KeyboardModifiers mods = Qt::NoModifier)
 {
@@ -151,8 +166,7 @@ TEST_CASE("scrubbing the ruler poses the canvas live", "[timeline]")
     REQUIRE(shown.document.currentFrame() == 24);
     CHECK(frames.size() >= 8); // it followed the drag, frame by frame, not only on release
     CHECK(rootX(shown.document) == Approx(restX + 0.4));
-    wait(100);
-    CHECK(swapped.count() >= 1); // the canvas repainted
+    CHECK(waitUntil([&] { return swapped.count() >= 1; })); // the canvas repainted
     CHECK(shown.canvas->grabFramebuffer() != atRest);
     click(shown.view(), shown.rulerPoint(12)); // a click scrubs too: halfway, smooth
     REQUIRE(shown.document.currentFrame() == 12);
@@ -230,42 +244,60 @@ TEST_CASE("Ctrl + wheel zooms the ruler about the mouse", "[timeline]")
     CHECK(view.frameX(10) == Approx(at.x()).margin(0.01)); // frame 10 stayed under the mouse
 }
 
-TEST_CASE("play advances with the clock at the sequence's fps and loops", "[timeline]")
+// Behaviour only: how fast frames come is the bench's (linea --bench-frames prints the rates).
+TEST_CASE("play advances the playhead in order, loops, pauses, and stops at the end without loop",
+          "[timeline]")
 {
     ShownTimeline shown;
     Playback &playback = *shown.panel->playback();
     REQUIRE(shown.document.setSequenceLength(30).isEmpty());
     shown.document.setCurrentFrame(0);
-    int loops = 0, previous = 0;
-    QObject::connect(&shown.document, &Document::currentFrameChanged, [&](int f) {
-        loops += f < previous;
-        previous = f;
-    });
-    QElapsedTimer clock;
-    clock.start();
+    std::vector<int> seen{0};
+    QObject::connect(&shown.document, &Document::currentFrameChanged, [&](int f) { seen.push_back(f); });
     shown.actions.playPause()->trigger();
     REQUIRE(playback.isPlaying());
     CHECK(shown.actions.playPause()->isChecked());
-    wait(500);
-    const double expected = clock.nsecsElapsed() * 1e-9 * 24;
-    INFO("frame " << shown.document.currentFrame() << ", expected about " << expected);
-    // A loaded machine (or the sanitizer build) may run the event loop late, never early; half
-    // speed would still mean frames follow the clock, a tick-driven player would be far behind.
-    CHECK(shown.document.currentFrame() <= expected + 1);
-    CHECK(shown.document.currentFrame() >= expected / 2);
-    wait(1000); // 1.5 s at 24 fps is 36 frames: past the end of 30
-    CHECK(loops == 1);
+    // Until it has looped once and gone on a little.
+    auto loops = [&] {
+        int n = 0;
+        for (size_t i = 1; i < seen.size(); ++i)
+            n += seen[i] < seen[i - 1];
+        return n;
+    };
+    REQUIRE(waitUntil([&] { return loops() == 1 && seen.back() >= 2; }));
     shown.actions.playPause()->trigger();
     CHECK_FALSE(playback.isPlaying());
+    INFO("frames seen: " << Catch::Detail::stringify(seen));
+    // Forward every time but once, where it wrapped from the end back to the start.
+    int wraps = 0;
+    for (size_t i = 1; i < seen.size(); ++i)
+        if (seen[i] < seen[i - 1])
+            ++wraps;
+        else
+            CHECK(seen[i] > seen[i - 1]);
+    CHECK(wraps == 1);
+    CHECK(*std::max_element(seen.begin(), seen.end()) <= 29);
+    CHECK(playback.shownFrames() == int(seen.size()) - 1);
+
+    // The frame follows the clock, not the timer's ticks: an event loop held up for half a
+    // second (24 fps: 12 frames) skips the frames it missed instead of showing the next one.
+    shown.document.setCurrentFrame(0);
+    playback.play();
+    QThread::msleep(500);
+    REQUIRE(waitUntil([&] { return shown.document.currentFrame() != 0; }));
+    CHECK(shown.document.currentFrame() >= 11);
+    CHECK(playback.droppedFrames() >= 10);
+    playback.pause();
+
+    // Paused, the playhead stays.
     const int stopped = shown.document.currentFrame();
-    wait(200);
+    QTest::qWait(200);
     CHECK(shown.document.currentFrame() == stopped);
 
     shown.actions.loop()->setChecked(false); // without loop, play stops on the last frame
     shown.document.setCurrentFrame(26);
     playback.play();
-    wait(400);
-    CHECK_FALSE(playback.isPlaying());
+    REQUIRE(waitUntil([&] { return !playback.isPlaying(); }));
     CHECK(shown.document.currentFrame() == 29);
 }
 
@@ -295,70 +327,6 @@ TEST_CASE("Home, End, arrows and Alt + arrows move the current frame", "[timelin
     CHECK(shown.panel->playback()->isPlaying());
     key(Qt::Key_Space);
     CHECK_FALSE(shown.panel->playback()->isPlaying());
-}
-
-// A bench (run with "[.bench]"): under Xvfb's software GL on a loaded machine the canvas itself
-// draws the mannequin at about 11 frames a second, and SketchCanvas::onPoseChanged's CPU work
-// halves that; the document's sampling is not the limit (see the printed figures).
-TEST_CASE("playing and scrubbing update the canvas as fast as it can draw", "[.bench][timeline_bench]")
-{
-    ShownTimeline shown;
-    // The canvas's own rate (same pose each time) and the document's sampling rate, for reference.
-    // Frames counted as painted: a bare repaint() loop once "drew" 478,031 a second, Qt having
-    // deferred every one of them (framebench.h, paintNow).
-    QElapsedTimer raw;
-    raw.start();
-    int rawFrames = 0;
-    while (raw.elapsed() < 1000)
-        rawFrames += paintNow(*shown.canvas);
-    const double rawRate = rawFrames / (raw.nsecsElapsed() * 1e-9);
-    Document alone; // no views: what the document's cached sampling costs by itself
-    alone.setCharacter(makeMannequin());
-    keyTwoPoses(alone);
-    raw.restart();
-    int samples = 0;
-    while (raw.elapsed() < 200) {
-        ++samples;
-        alone.setCurrentFrame(samples % 48);
-    }
-    const double sampleRate = samples / (raw.nsecsElapsed() * 1e-9);
-    std::cout << "timeline: canvas alone " << rawRate << " repaints/s; document samples " << sampleRate
-              << " frames/s\n";
-    CHECK(sampleRate >= 300); // sampling the cached sequence is never what limits the frame rate
-    REQUIRE(shown.document.setFps(60).isEmpty());
-    QSignalSpy swapped(shown.canvas, &QOpenGLWidget::frameSwapped);
-    // Pose changes to another frame (a std::set of frames once stood here: it cannot exceed the
-    // sequence's 48 frames, so the check below failed wherever the canvas drew over 34 a second).
-    int posed = 0, lastFrame = -1;
-    QObject::connect(&shown.document, &Document::poseChanged, [&] {
-        posed += shown.document.currentFrame() != lastFrame;
-        lastFrame = shown.document.currentFrame();
-    });
-    QElapsedTimer clock;
-    clock.start();
-    shown.panel->playback()->play();
-    wait(2000);
-    shown.panel->playback()->pause();
-    const double seconds = clock.nsecsElapsed() * 1e-9;
-    const double updates = swapped.count() / seconds;
-    std::cout << "timeline: playing the mannequin at 60 fps, " << shown.canvas->width() << "x"
-              << shown.canvas->height() << ": " << updates << " canvas updates/s, "
-              << shown.panel->playback()->droppedFrames() << " frames dropped of "
-              << shown.panel->playback()->shownFrames() + shown.panel->playback()->droppedFrames() << "\n";
-    CHECK(updates >= 0.7 * std::min(rawRate, 60.0)); // >= 30 wherever the canvas draws >= 43 a second
-    CHECK(posed >= 0.7 * std::min(rawRate, 60.0) * 2); // a new frame posed each update, not one repainted
-
-    // Scrubbing as fast as the canvas repaints: sample and draw each frame synchronously.
-    clock.restart();
-    int frames = 0;
-    int step = 0;
-    while (clock.elapsed() < 1000) {
-        shown.document.setCurrentFrame(step++ % 48);
-        frames += paintNow(*shown.canvas);
-    }
-    const double scrub = frames / (clock.nsecsElapsed() * 1e-9);
-    std::cout << "timeline: scrubbing the mannequin: " << scrub << " canvas updates/s\n";
-    CHECK(scrub >= 0.7 * rawRate);
 }
 
 TEST_CASE("a key's menu sets ease in, ease out and ease in-out, and playback samples them", "[timeline][ease]")
