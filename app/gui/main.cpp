@@ -66,12 +66,19 @@ void addOptions(QCommandLineParser &parser, QCommandLineOption &bench, const QCo
                                  QStringLiteral("[FILE.linea]"));
 }
 
-/** Opens the project named on the command line, unless a crashed session's work was recovered. */
+/**
+ * Opens the project named on the command line, unless the user recovers a crashed session's work
+ * on that very file; with no file named, offers the newest crashed session's work.
+ */
 void openStartupFile(linea::MainWindow &window, const QCommandLineParser &parser)
 {
-    if (window.offerRecovery() || parser.positionalArguments().isEmpty())
+    if (parser.positionalArguments().isEmpty()) {
+        window.offerRecovery();
         return;
-    window.files()->openFile(parser.positionalArguments().constFirst());
+    }
+    const QString path = parser.positionalArguments().constFirst();
+    if (!window.offerRecovery(path))
+        window.files()->openFile(path);
 }
 
 bool wantsInfoOnly(int argc, char **argv)

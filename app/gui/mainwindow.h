@@ -42,8 +42,11 @@ public:
 
     /** Restores the saved geometry and dock layout; call once every dock exists. */
     void restoreLayout();
-    /** Offers to recover a crashed session's autosave; true when one was loaded. */
-    bool offerRecovery();
+    /**
+     * Offers to recover a crashed session's autosave: of the file at `path` when given (never
+     * another file's), else the newest; true when one was loaded.
+     */
+    bool offerRecovery(const QString &path = {});
     /** Starts playback (linea --play). */
     void startPlayback();
 

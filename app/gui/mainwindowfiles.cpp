@@ -119,9 +119,9 @@ void MainWindow::restoreLayout()
     restoreState(mSettings->windowState());
 }
 
-bool MainWindow::offerRecovery()
+bool MainWindow::offerRecovery(const QString &path)
 {
-    return linea::offerRecovery(*mFiles, defaultRecoveryDir());
+    return linea::offerRecovery(*mFiles, defaultRecoveryDir(), {}, path);
 }
 
 void MainWindow::startPlayback()

@@ -2,7 +2,7 @@
 
 #include "coremessages.h"
 #include "document.h"
-#include "files/projectfile.h"
+#include "project/projectio.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -13,10 +13,17 @@
 #include <QStandardPaths>
 #include <QTimer>
 #include <QUndoStack>
+#include <QUuid>
+
+#include <algorithm>
+#include <vector>
 
 namespace linea {
 
 namespace {
+/** A recovery record holds one path: PATH_MAX is 4096 bytes. */
+constexpr qint64 kMaxRecordBytes = 8192;
+
 QString companion(const QString &recoveryFile, const char *suffix)
 {
     QString base = recoveryFile;
@@ -35,12 +42,46 @@ bool sessionIsGone(const QString &recoveryFile)
     return true;
 }
 
-QString readOriginalPath(const QString &recoveryFile)
+constexpr auto kUntitledPrefix = "untitled:";
+
+/**
+ * Whom the recovery file belongs to, from its record. A record that is missing, longer than
+ * any path or otherwise unreadable ties it to no file: it is offered as untitled, so that its
+ * work can only go where the user then saves it.
+ */
+void readOwner(RecoveryCandidate &candidate)
 {
-    QFile file(companion(recoveryFile, ".path"));
+    QFile file(companion(candidate.recoveryFile, ".path"));
     if (!file.open(QIODevice::ReadOnly))
-        return {};
-    return QString::fromUtf8(file.readAll()).trimmed();
+        return;
+    const QByteArray record = file.read(kMaxRecordBytes + 1);
+    if (record.size() > kMaxRecordBytes)
+        return;
+    const QString owner = QString::fromUtf8(record).trimmed();
+    if (owner.startsWith(QLatin1String(kUntitledPrefix)))
+        candidate.untitledId = owner.mid(int(qstrlen(kUntitledPrefix)));
+    else if (QFileInfo(owner).isAbsolute())
+        candidate.originalPath = QDir::cleanPath(owner);
+}
+
+QString absoluteClean(const QString &path)
+{
+    return QDir::cleanPath(QFileInfo(path).absoluteFilePath());
+}
+
+std::vector<RecoveryCandidate> gone(const QString &dir)
+{
+    std::vector<RecoveryCandidate> found;
+    const QFileInfoList files =
+        QDir(dir).entryInfoList({QStringLiteral("recovery-*.linea")}, QDir::Files, QDir::Time);
+    for (const QFileInfo &info : files) {
+        if (!sessionIsGone(info.absoluteFilePath()))
+            continue;
+        RecoveryCandidate c{info.absoluteFilePath(), {}, {}, info.lastModified()};
+        readOwner(c);
+        found.push_back(c);
+    }
+    return found; // newest first
 }
 } // namespace
 
@@ -51,16 +92,20 @@ QString defaultRecoveryDir()
 
 std::optional<RecoveryCandidate> findRecovery(const QString &dir)
 {
+    const auto candidates = gone(dir);
+    if (candidates.empty())
+        return std::nullopt;
+    return *std::max_element(candidates.begin(), candidates.end(),
+                             [](const auto &a, const auto &b) { return a.saved < b.saved; });
+}
+
+std::optional<RecoveryCandidate> findRecoveryFor(const QString &dir, const QString &path)
+{
     std::optional<RecoveryCandidate> best;
-    const QFileInfoList files =
-        QDir(dir).entryInfoList({QStringLiteral("recovery-*.linea")}, QDir::Files, QDir::Time);
-    for (const QFileInfo &info : files) {
-        if (!sessionIsGone(info.absoluteFilePath()))
-            continue;
-        if (!best || info.lastModified() > best->saved)
-            best = RecoveryCandidate{info.absoluteFilePath(), readOriginalPath(info.absoluteFilePath()),
-                                     info.lastModified()};
-    }
+    const QString wanted = absoluteClean(path);
+    for (const RecoveryCandidate &c : gone(dir))
+        if (c.originalPath == wanted && (!best || c.saved > best->saved))
+            best = c;
     return best;
 }
 
@@ -80,7 +125,16 @@ Autosave::Autosave(Document *document, const QString &dir, QObject *parent)
     mLock->setStaleLockTime(0);
     mLock->tryLock(0);
     connect(document->undoStack(), &QUndoStack::indexChanged, this, [this] { mDirty = true; });
-    connect(document, &Document::projectReset, this, [this] { mDirty = true; });
+    connect(document, &Document::projectReset, this, [this] {
+        // Another project: the last one's autosave goes (the user saved or discarded its
+        // changes), so that its work is never on disk under the new one's record.
+        removeRecoveryFile();
+        mDirty = true;
+        // Each new untitled project is another project: its autosave must not pass for the last one's.
+        mUntitledId = mDocument->filePath().isEmpty() ? QUuid::createUuid().toString(QUuid::WithoutBraces) : QString();
+    });
+    if (document->filePath().isEmpty())
+        mUntitledId = QUuid::createUuid().toString(QUuid::WithoutBraces);
     connect(document->undoStack(), &QUndoStack::cleanChanged, this, [this](bool clean) {
         if (clean)
             removeRecoveryFile(); // saved: the user's file holds everything
@@ -108,19 +162,20 @@ bool Autosave::writeNow()
 {
     if (!mDirty || mDocument->undoStack()->isClean())
         return true;
-    // A relative character path is made absolute: the recovery file lives in another folder.
-    Project project = mDocument->project();
-    const QString folder = projectFolder(mDocument->filePath());
-    if (!folder.isEmpty() && project.character.rfind("builtin:", 0) != 0)
-        project.character = QDir(folder).absoluteFilePath(QString::fromStdString(project.character)).toStdString();
-    if (Status s = writeProjectFile(std::move(project), mRecoveryFile, QString()); !s) {
-        mLastError = coreMessage(s.message());
+    // The record first: a recovery file is never on disk with another project's record.
+    const QString path = mDocument->filePath();
+    if (path.isEmpty() && mUntitledId.isEmpty()) // a document saved, then made untitled again
+        mUntitledId = QUuid::createUuid().toString(QUuid::WithoutBraces);
+    const QString owner = path.isEmpty() ? QLatin1String(kUntitledPrefix) + mUntitledId : absoluteClean(path);
+    QSaveFile record(companion(mRecoveryFile, ".path"));
+    if (!record.open(QIODevice::WriteOnly) || record.write(owner.toUtf8()) < 0 || !record.commit()) {
+        mLastError = record.errorString();
         return false;
     }
-    QSaveFile pathFile(companion(mRecoveryFile, ".path"));
-    if (pathFile.open(QIODevice::WriteOnly)) {
-        pathFile.write(mDocument->filePath().toUtf8());
-        pathFile.commit();
+    // As it is: recovery reads a relative character path from the original file's folder.
+    if (Status s = saveProject(mDocument->project(), mRecoveryFile.toStdString()); !s) {
+        mLastError = coreMessage(s.message());
+        return false;
     }
     mDirty = false;
     mLastError.clear();

@@ -4,6 +4,7 @@
 #include "files/filecontroller.h"
 #include "files/projectfile.h"
 
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QLocale>
@@ -15,11 +16,7 @@ namespace linea {
 namespace {
 bool askWithMessageBox(QWidget *parent, const RecoveryCandidate &candidate)
 {
-    const QString name = candidate.originalPath.isEmpty() ? FileController::tr("an untitled project")
-                                                          : QFileInfo(candidate.originalPath).fileName();
-    QMessageBox box(QMessageBox::Question, FileController::tr("Recover Unsaved Work"),
-                    FileController::tr("Linea did not close normally. Changes to %1 were autosaved on %2.")
-                        .arg(name, QLocale().toString(candidate.saved, QLocale::ShortFormat)),
+    QMessageBox box(QMessageBox::Question, FileController::tr("Recover Unsaved Work"), recoveryQuestion(candidate),
                     QMessageBox::NoButton, parent);
     box.setInformativeText(FileController::tr("Recover them? If you discard them they are lost."));
     QPushButton *recover = box.addButton(FileController::tr("&Recover"), QMessageBox::AcceptRole);
@@ -30,9 +27,17 @@ bool askWithMessageBox(QWidget *parent, const RecoveryCandidate &candidate)
 }
 } // namespace
 
-bool offerRecovery(FileController &files, const QString &dir, const RecoveryPrompt &ask)
+QString recoveryQuestion(const RecoveryCandidate &candidate)
 {
-    const auto candidate = findRecovery(dir);
+    const QString what = candidate.originalPath.isEmpty() ? FileController::tr("an untitled project")
+                                                          : QDir::toNativeSeparators(candidate.originalPath);
+    return FileController::tr("Linea did not close normally. Changes to %1 were autosaved on %2.")
+        .arg(what, QLocale().toString(candidate.saved, QLocale::ShortFormat));
+}
+
+bool offerRecovery(FileController &files, const QString &dir, const RecoveryPrompt &ask, const QString &path)
+{
+    const auto candidate = path.isEmpty() ? findRecovery(dir) : findRecoveryFor(dir, path);
     if (!candidate)
         return false;
     const bool wanted = ask ? ask(*candidate) : askWithMessageBox(files.window(), *candidate);
@@ -40,8 +45,8 @@ bool offerRecovery(FileController &files, const QString &dir, const RecoveryProm
         discardRecovery(*candidate);
         return false;
     }
-    // Relative character paths in the recovery file were made absolute when it was written.
-    auto loaded = readProjectFile(candidate->recoveryFile);
+    // A relative character path is relative to the original file's folder, as in that file.
+    auto loaded = readProjectFile(candidate->recoveryFile, projectFolder(candidate->originalPath));
     if (!loaded) {
         files.reportError(coreMessage(loaded.message()));
         QFile::rename(candidate->recoveryFile, candidate->recoveryFile + QStringLiteral(".unreadable"));
