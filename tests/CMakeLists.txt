@@ -12,7 +12,10 @@ endfunction()
 
 # Core unit tests: no window, no Qt.
 file(GLOB LINEA_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
-add_executable(core_tests ${LINEA_CORE_TESTS})
+# Helpers shared by the test executables (support/): test characters, external readers.
+set(LINEA_TEST_SUPPORT ${CMAKE_CURRENT_SOURCE_DIR}/support/testcharacter.cpp)
+add_executable(core_tests ${LINEA_CORE_TESTS} ${LINEA_TEST_SUPPORT})
+target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(core_tests PRIVATE linea_core assimp::assimp nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
 linea_test_definitions(core_tests)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
@@ -30,7 +33,8 @@ catch_discover_tests(cli_tests TEST_PREFIX "cli: ")
 if(LINEA_BUILD_GUI)
   find_package(Qt6 REQUIRED COMPONENTS Test)
   file(GLOB LINEA_GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
-  add_executable(gui_tests ${LINEA_GUI_TESTS})
+  add_executable(gui_tests ${LINEA_GUI_TESTS} ${LINEA_TEST_SUPPORT})
+  target_include_directories(gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(gui_tests PRIVATE linea_app linea_widgets Qt6::Test Catch2::Catch2)
   linea_test_definitions(gui_tests)
   # Tests tagged [focus] need the window to hold the X input focus. With no window manager, a

@@ -22,6 +22,7 @@ Actions::Actions(QObject *parent) : QObject(parent)
     mSecondaryLine->setToolTip(tr("Draw secondary lines (arms, legs) that keep the spine and root (S, or Shift + drag)"));
     createTimelineActions();
     createHelpActions();
+    createCanvasActions();
     mViewPresets = {
         {ViewPreset::Front, makeAction(tr("F&ront"), Qt::Key_1)},
         {ViewPreset::Side, makeAction(tr("&Side"), Qt::Key_2)},
@@ -65,6 +66,21 @@ void Actions::createHelpActions()
 QList<QAction *> Actions::all() const
 {
     return findChildren<QAction *>(QString(), Qt::FindDirectChildrenOnly);
+}
+
+void Actions::createCanvasActions()
+{
+    mShowLineOfAction = makeAction(tr("Show &Line of Action"), {});
+    mShowLineOfAction->setCheckable(true);
+    mShowLineOfAction->setChecked(true);
+    mShowStrokeHistory = makeAction(tr("Show Stroke &History"), {});
+    mShowStrokeHistory->setCheckable(true);
+    mOnionSkin = makeAction(tr("&Onion Skin"), {});
+    mOnionSkin->setCheckable(true);
+    mLoadReferenceImage = makeAction(tr("Load &Reference Image…"), {});
+    mLoadFrameReferenceImage = makeAction(tr("Load Reference Image for This &Frame…"), {});
+    mReferenceImageOpacity = makeAction(tr("Reference Image &Opacity…"), {});
+    mRemoveReferenceImage = makeAction(tr("Remove Reference Image"), {});
 }
 
 std::vector<QAction *> Actions::playbackActions() const

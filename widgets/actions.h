@@ -1,7 +1,7 @@
 #pragma once
 // Every menu and toolbar action of the application, created and named in one place.
 
-#include "orbitcamera.h"
+#include "view/orbitcamera.h"
 
 #include <QList>
 #include <QObject>
@@ -58,6 +58,17 @@ public:
     QList<QAction *> all() const;
     /** The playback actions in menu order. */
     std::vector<QAction *> playbackActions() const;
+    // View menu: canvas overlays and the reference image (canvas/canvasactions.h wires them)
+    /** Checkable: the solved body line and its fitted curve over the character. */
+    QAction *showLineOfAction() const { return mShowLineOfAction; }
+    /** Checkable: the keyframe's earlier strokes, faded. */
+    QAction *showStrokeHistory() const { return mShowStrokeHistory; }
+    /** Checkable: ghosts of the neighbouring keyframes. */
+    QAction *onionSkin() const { return mOnionSkin; }
+    QAction *loadReferenceImage() const { return mLoadReferenceImage; }
+    QAction *loadFrameReferenceImage() const { return mLoadFrameReferenceImage; }
+    QAction *referenceImageOpacity() const { return mReferenceImageOpacity; }
+    QAction *removeReferenceImage() const { return mRemoveReferenceImage; }
     /** The view presets in menu order, each with its preset. */
     const std::vector<std::pair<ViewPreset, QAction *>> &viewPresets() const { return mViewPresets; }
 
@@ -65,6 +76,7 @@ private:
     QAction *makeAction(const QString &text, const QKeySequence &shortcut);
     void createTimelineActions();
     void createHelpActions();
+    void createCanvasActions();
 
     QAction *mQuit;
     QAction *mNewProject;
@@ -77,6 +89,13 @@ private:
     QAction *mImportCharacter;
     QAction *mSecondaryLine;
     std::vector<std::pair<ViewPreset, QAction *>> mViewPresets;
+    QAction *mShowLineOfAction;
+    QAction *mShowStrokeHistory;
+    QAction *mOnionSkin;
+    QAction *mLoadReferenceImage;
+    QAction *mLoadFrameReferenceImage;
+    QAction *mReferenceImageOpacity;
+    QAction *mRemoveReferenceImage;
     QAction *mRemoveLastStroke;
     QAction *mInsertKeyframe;
     QAction *mDeleteKeyframes;

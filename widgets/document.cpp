@@ -2,6 +2,7 @@
 
 #include "commands/addkeyframecommand.h"
 #include "commands/addstrokecommand.h"
+#include "commands/changecharactercommand.h"
 #include "commands/duplicatekeyframecommand.h"
 #include "commands/editcommand.h"
 #include "commands/movekeyframescommand.h"
@@ -9,6 +10,7 @@
 #include "commands/removelaststrokecommand.h"
 #include "commands/setfpscommand.h"
 #include "commands/setinterpolationcommand.h"
+#include "commands/setreferenceimagecommand.h"
 #include "commands/setsequencelengthcommand.h"
 
 #include "anim/keyframeops.h"
@@ -155,6 +157,32 @@ QString Document::setSequenceLength(int length)
 QString Document::setFps(double fps)
 {
     return pushEdit(new SetFpsCommand(this, fps));
+}
+
+QString Document::setReferenceImage(ReferenceImage image)
+{
+    return pushEdit(new SetReferenceImageCommand(this, std::move(image)));
+}
+
+QString Document::removeReferenceImage(std::optional<int> frame)
+{
+    return pushEdit(SetReferenceImageCommand::clear(this, frame));
+}
+
+QString Document::changeCharacter(Character character, std::map<std::string, std::string> humanoidOverride)
+{
+    QString error;
+    auto command = ChangeCharacterCommand::create(this, std::move(character), std::move(humanoidOverride), &error);
+    if (!command)
+        return error.isEmpty() ? tr("The character could not be changed.") : error;
+    return pushEdit(command.release());
+}
+
+void Document::markSaved(const QString &filePath, std::string characterSpec)
+{
+    mProject.character = std::move(characterSpec);
+    setFilePath(filePath);
+    mUndoStack->setClean();
 }
 
 int Document::previousKeyframe(int frame) const

@@ -9,6 +9,9 @@
 
 #include <QObject>
 
+#include <map>
+#include <string>
+
 #include <memory>
 #include <optional>
 #include <vector>
@@ -77,6 +80,21 @@ public:
     QString setInterpolation(std::vector<int> frames, Interpolation interpolation);
     QString setSequenceLength(int length);
     QString setFps(double fps);
+    /** Shows an image behind the character, replacing the image of its scope (image.frame or the whole sequence). */
+    QString setReferenceImage(ReferenceImage image);
+    /** Removes the reference image of a scope (a frame, or nullopt: the whole sequence). */
+    QString removeReferenceImage(std::optional<int> frame);
+    /**
+     * Puts another character under the project, every keyframe solved again with its strokes, as
+     * one undo step; the message says which stroke does not pose it (then nothing changes).
+     */
+    QString changeCharacter(Character character, std::map<std::string, std::string> humanoidOverride);
+
+    /**
+     * The project was saved to filePath (absolute): it becomes the document's file, its character
+     * path is now relative to that folder (characterSpec), and the undo stack is clean.
+     */
+    void markSaved(const QString &filePath, std::string characterSpec);
 
     /** The frame of the nearest keyframe strictly before / after frame, or -1. */
     int previousKeyframe(int frame) const;

@@ -6,6 +6,7 @@
 #include <QStandardPaths>
 
 #include <algorithm>
+#include <cmath>
 
 namespace linea {
 
@@ -64,6 +65,17 @@ int Settings::onionAfter() const { return mSettings->value("onion/after", 1).toI
 void Settings::setOnionAfter(int frames) { mSettings->setValue("onion/after", frames); }
 double Settings::onionOpacity() const { return mSettings->value("onion/opacity", 0.35).toDouble(); }
 void Settings::setOnionOpacity(double opacity) { mSettings->setValue("onion/opacity", opacity); }
+
+OnionSkinSettings Settings::onionSkin() const
+{
+    OnionSkinSettings s;
+    s.enabled = onionEnabled();
+    s.before = std::clamp(onionBefore(), 0, OnionSkinSettings::kMaxFrames);
+    s.after = std::clamp(onionAfter(), 0, OnionSkinSettings::kMaxFrames);
+    const double opacity = onionOpacity();
+    s.opacity = std::isfinite(opacity) ? std::clamp(opacity, 0.0, 1.0) : s.opacity;
+    return s;
+}
 
 QStringList Settings::recentFiles() const
 {

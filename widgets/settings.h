@@ -1,6 +1,8 @@
 #pragma once
 // The application's persistent settings (QSettings) behind typed getters and setters.
 
+#include "view/onionskin.h"
+
 #include <QString>
 #include <QStringList>
 
@@ -31,7 +33,9 @@ public:
     int autosaveSeconds() const;
     void setAutosaveSeconds(int seconds);
 
-    // Onion-skin defaults, read by the canvas ("onion/..." keys).
+    /** The onion-skin defaults the canvas starts with; out-of-range values (a hand-edited file) are clamped. */
+    OnionSkinSettings onionSkin() const;
+    // The same, one value each ("onion/..." keys), for the preferences dialog.
     bool onionEnabled() const;
     void setOnionEnabled(bool enabled);
     int onionBefore() const;

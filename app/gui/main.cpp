@@ -8,9 +8,9 @@
 #include "document.h"
 #include "files/filecontroller.h"
 #include "files/projectfile.h"
-#include "framebench.h"
-#include "glformat.h"
-#include "sketchcanvas.h"
+#include "canvas/framebench.h"
+#include "gl/glformat.h"
+#include "canvas/sketchcanvas.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -28,9 +28,9 @@ int runFrameBench(linea::Document &document, int frames)
     canvas.show();
     if (!linea::waitForExposed(canvas))
         return 1;
-    canvas.repaint(); // first frame compiles shaders and uploads the mesh
+    linea::paintNow(canvas); // the first frame compiles shaders and uploads the mesh
     const linea::FrameBenchResult r = linea::benchFrames(canvas, frames);
-    std::printf("frames %d at 1600x1000: median paint %.2f ms (GL to glFinish), median frame %.2f ms\n",
+    std::printf("frames %d at 1600x1000: median paint %.2f ms (GL to glFinish), median frame %.2f ms (change to presented)\n",
                 r.frames, r.medianPaintMs, r.medianFrameMs);
     std::printf("  by pass (medians): character %.2f, backdrop %.2f, antialiasing (%s) %.2f, overlay %.2f ms\n",
                 r.sceneMs, r.backdropMs, r.antialiasing, r.antialiasMs, r.overlayMs);

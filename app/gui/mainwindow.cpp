@@ -5,7 +5,7 @@
 #include "document.h"
 #include "keyboardfocus.h"
 #include "settings.h"
-#include "sketchcanvas.h"
+#include "canvas/sketchcanvas.h"
 
 #include <QAction>
 #include <QApplication>
@@ -20,6 +20,7 @@ MainWindow::MainWindow(Document *document, QWidget *parent)
       mCanvas(new SketchCanvas(document, this)), mSettings(std::make_unique<Settings>())
 {
     setCentralWidget(mCanvas);
+    mCanvas->setOnionSkin(mSettings->onionSkin());
     setupFiles();
     createMenus();
     setupSketching();
@@ -57,7 +58,14 @@ void MainWindow::createMenus()
         view->addAction(entry.second);
     view->addSeparator();
     view->addAction(mActions->frameCharacter());
-    addCanvasActions(view, mCanvas, mDocument, this); // overlays, onion skin, reference image
+    view->addSeparator();
+    for (QAction *action : {mActions->showLineOfAction(), mActions->showStrokeHistory(), mActions->onionSkin()})
+        view->addAction(action);
+    view->addSeparator();
+    for (QAction *action : {mActions->loadReferenceImage(), mActions->loadFrameReferenceImage(),
+                            mActions->referenceImageOpacity(), mActions->removeReferenceImage()})
+        view->addAction(action);
+    connectCanvasActions(*mActions, mCanvas, mDocument, this);
     createTimeline(edit, view);
     createHelpMenu();
 }

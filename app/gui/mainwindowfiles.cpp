@@ -9,7 +9,7 @@
 #include "files/filecontroller.h"
 #include "files/recovery.h"
 #include "settings.h"
-#include "sketchcanvas.h"
+#include "canvas/sketchcanvas.h"
 
 #include <QAction>
 #include <QCloseEvent>
@@ -110,7 +110,8 @@ void MainWindow::showPreferences()
     if (dialog.exec() != QDialog::Accepted)
         return;
     mAutosave->setIntervalSeconds(mSettings->autosaveSeconds());
-    mCanvas->reloadOnionSkinSettings();
+    mCanvas->setOnionSkin(mSettings->onionSkin());
+    mActions->onionSkin()->setChecked(mCanvas->onionSkin().enabled);
 }
 
 void MainWindow::restoreLayout()

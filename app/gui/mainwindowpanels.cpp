@@ -3,14 +3,13 @@
 #include "mainwindow.h"
 
 #include "actions.h"
-#include "commands/changecharactercommand.h"
 #include "dialogs/importcharacterdialog.h"
 #include "dialogs/importprogress.h"
 #include "document.h"
 #include "panels/bodylinepanel.h"
 #include "settings.h"
-#include "sketchcanvas.h"
-#include "sketchtool.h"
+#include "canvas/sketchcanvas.h"
+#include "canvas/sketchtool.h"
 
 #include <QAction>
 #include <QApplication>
@@ -18,7 +17,6 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QToolBar>
-#include <QUndoStack>
 
 namespace linea {
 
@@ -62,18 +60,16 @@ void MainWindow::importCharacterFile(const QString &path)
     ImportCharacterDialog dialog(path, std::move(*imported), this); // a file that does not load is explained there
     if (dialog.exec() != QDialog::Accepted)
         return;
-    QString error;
     QApplication::setOverrideCursor(Qt::WaitCursor); // every keyframe is solved again
-    auto command = ChangeCharacterCommand::create(mDocument, dialog.takeCharacter(), dialog.humanoidOverride(), &error);
+    const QString error = mDocument->changeCharacter(dialog.takeCharacter(), dialog.humanoidOverride());
     QApplication::restoreOverrideCursor();
-    if (!command) {
+    if (!error.isEmpty()) {
         QMessageBox::warning(this, tr("Import Character"),
                              tr("The strokes of this project do not pose that character, so it was not "
                                 "imported:\n%1")
                                  .arg(error));
         return;
     }
-    mDocument->undoStack()->push(command.release());
     mCanvas->frameCharacter();
 }
 

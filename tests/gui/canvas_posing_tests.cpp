@@ -2,7 +2,7 @@
 // lines keep the spine, the pose is shown converging, strokes come from the tool and the tablet.
 #include "canvas_testutil.h"
 
-#include "sketchtool.h"
+#include "canvas/sketchtool.h"
 
 #include <QPointingDevice>
 #include <QTabletEvent>

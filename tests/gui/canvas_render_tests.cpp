@@ -5,7 +5,7 @@
 #include "commands/setreferenceimagecommand.h"
 #include "files/projectfile.h"
 #include "imageanalysis.h"
-#include "sketchtool.h"
+#include "canvas/sketchtool.h"
 
 #include <QDir>
 #include <QTemporaryDir>
@@ -145,7 +145,7 @@ TEST_CASE("a reference image is shown behind the character and its command undoe
 TEST_CASE("frame time of the mannequin at 1600x1000", "[.bench][canvas_bench]")
 {
     CanvasFixture f(makeMannequin(), 1600, 1000);
-    f.canvas.repaint();
+    paintNow(f.canvas);
     const FrameBenchResult r = benchFrames(f.canvas, 60);
     std::cout << "mannequin, 1600x1000, " << r.antialiasing << ": median paint " << r.medianPaintMs
               << " ms (character " << r.sceneMs << ", backdrop " << r.backdropMs << ", aa " << r.antialiasMs
@@ -159,7 +159,7 @@ TEST_CASE("a project opens framed so its whole sequence stays in view, the jump'
     REQUIRE(loaded);
     CanvasFixture f(makeMannequin(), 1100, 700);
     f.document.resetProject(std::move(loaded->project), std::move(loaded->character), {});
-    f.canvas.repaint(); // the first frame after a character change frames the view
+    paintNow(f.canvas); // the first frame after a character change frames the view
     const Viewport vp = f.canvas.viewport();
     const Character &character = *f.document.character();
     int outside = 0;

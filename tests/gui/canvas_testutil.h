@@ -2,9 +2,9 @@
 // Shared by the canvas_*_tests: a shown canvas over a document, and strokes sent as a hand would.
 
 #include "document.h"
-#include "framebench.h"
-#include "scenegeometry.h"
-#include "sketchcanvas.h"
+#include "canvas/framebench.h"
+#include "view/scenegeometry.h"
+#include "canvas/sketchcanvas.h"
 
 #include "skeleton/skeleton.h"
 

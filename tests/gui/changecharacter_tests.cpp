@@ -4,8 +4,8 @@
 #include "../core/projectdiff.h"
 #include "commands/changecharactercommand.h"
 #include "document.h"
-#include "orbitcamera.h"
-#include "scenegeometry.h"
+#include "view/orbitcamera.h"
+#include "view/scenegeometry.h"
 
 #include "math/camera.h"
 

@@ -2,7 +2,7 @@
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
-#include "glformat.h"
+#include "gl/glformat.h"
 
 #include <QApplication>
 

@@ -4,11 +4,11 @@
 #include "commands/changecharactercommand.h"
 #include "dialogs/importcharacterdialog.h"
 #include "document.h"
-#include "orbitcamera.h"
+#include "view/orbitcamera.h"
 #include "panels/bodylinepanel.h"
-#include "scenegeometry.h"
-#include "sketchcanvas.h"
-#include "sketchtool.h"
+#include "view/scenegeometry.h"
+#include "canvas/sketchcanvas.h"
+#include "canvas/sketchtool.h"
 
 #include "math/camera.h"
 

@@ -2,10 +2,10 @@
 #include <catch2/catch.hpp>
 
 #include "document.h"
-#include "framebench.h"
+#include "canvas/framebench.h"
 #include "imageanalysis.h"
-#include "scenegeometry.h"
-#include "sketchcanvas.h"
+#include "view/scenegeometry.h"
+#include "canvas/sketchcanvas.h"
 #include "testcharacter.h"
 
 #include <QCoreApplication>
@@ -211,7 +211,7 @@ TEST_CASE("a view preset glides to its camera and frames the character")
 TEST_CASE("frame time of the canvas at 1600x1000", "[.bench]")
 {
     ShownCanvas shown(test::makeBoxFigure(), 1600, 1000);
-    shown.canvas.repaint();
+    paintNow(shown.canvas);
     const FrameBenchResult r = benchFrames(shown.canvas, 60);
     std::cout << "box figure, 1600x1000: median paint " << r.medianPaintMs << " ms, frame " << r.medianFrameMs
               << " ms\n";

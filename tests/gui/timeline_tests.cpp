@@ -5,10 +5,10 @@
 #include "actions.h"
 #include "commands/setinterpolationcommand.h"
 #include "document.h"
-#include "framebench.h"
+#include "canvas/framebench.h"
 #include "language.h"
 #include "playback.h"
-#include "sketchcanvas.h"
+#include "canvas/sketchcanvas.h"
 #include "timeline/rulerscale.h"
 #include "timeline/timelinepanel.h"
 #include "timeline/timelineview.h"
@@ -83,7 +83,7 @@ struct ShownTimeline {
         window.resize(900, 700);
         window.show();
         REQUIRE(waitForExposed(*canvas));
-        canvas->repaint();
+        paintNow(*canvas);
     }
     TimelineView &view() { return *panel->view(); }
     QPointF rulerPoint(int frame) { return {view().frameX(frame), TimelineView::kRulerHeight / 2.0}; }
@@ -142,7 +142,7 @@ TEST_CASE("ruler labels adapt to zoom and fps", "[timeline]")
 TEST_CASE("scrubbing the ruler poses the canvas live", "[timeline]")
 {
     ShownTimeline shown;
-    QSignalSpy swapped(shown.canvas, &QOpenGLWidget::frameSwapped);
+    QSignalSpy swapped(shown.canvas, &SketchCanvas::framePresented);
     const QImage atRest = shown.canvas->grabFramebuffer();
     const double restX = rootX(shown.document);
     std::vector<int> frames;
@@ -326,7 +326,7 @@ TEST_CASE("playing and scrubbing update the canvas as fast as it can draw", "[.b
               << " frames/s\n";
     CHECK(sampleRate >= 300); // sampling the cached sequence is never what limits the frame rate
     REQUIRE(shown.document.setFps(60).isEmpty());
-    QSignalSpy swapped(shown.canvas, &QOpenGLWidget::frameSwapped);
+    QSignalSpy swapped(shown.canvas, &SketchCanvas::framePresented);
     // Pose changes to another frame (a std::set of frames once stood here: it cannot exceed the
     // sequence's 48 frames, so the check below failed wherever the canvas drew over 34 a second).
     int posed = 0, lastFrame = -1;

@@ -1,9 +1,10 @@
 #include "canvas/canvasactions.h"
 
+#include "actions.h"
+
 #include "canvas/referenceimage.h"
-#include "commands/setreferenceimagecommand.h"
+#include "canvas/sketchcanvas.h"
 #include "document.h"
-#include "sketchcanvas.h"
 
 #include <QAction>
 #include <QCoreApplication>
@@ -12,7 +13,6 @@
 #include <QFileInfo>
 #include <QImageReader>
 #include <QInputDialog>
-#include <QMenu>
 #include <QMessageBox>
 
 namespace linea {
@@ -25,6 +25,12 @@ std::string storedPath(const QString &file, const Document &document)
     if (document.filePath().isEmpty())
         return QFileInfo(file).absoluteFilePath().toStdString();
     return QFileInfo(document.filePath()).absoluteDir().relativeFilePath(file).toStdString();
+}
+
+void showRefusal(QWidget *parent, const QString &message)
+{
+    if (!message.isEmpty())
+        QMessageBox::warning(parent, QCoreApplication::translate("CanvasActions", "Reference Image"), message);
 }
 
 void loadReference(Document *document, QWidget *parent, bool thisFrameOnly)
@@ -43,7 +49,7 @@ void loadReference(Document *document, QWidget *parent, bool thisFrameOnly)
     ReferenceImage image{storedPath(file, *document), 0.5, std::nullopt};
     if (thisFrameOnly)
         image.frame = document->currentFrame();
-    document->pushEdit(new SetReferenceImageCommand(document, image));
+    showRefusal(parent, document->setReferenceImage(image));
 }
 
 void askOpacity(Document *document, QWidget *parent)
@@ -60,44 +66,31 @@ void askOpacity(Document *document, QWidget *parent)
         return;
     ReferenceImage image = *shown;
     image.opacity = percent / 100.0;
-    document->pushEdit(new SetReferenceImageCommand(document, image));
+    showRefusal(parent, document->setReferenceImage(image));
 }
 
 void removeReference(Document *document)
 {
     if (const ReferenceImage *shown = referenceImageFor(document->project(), document->currentFrame()))
-        document->pushEdit(SetReferenceImageCommand::clear(document, shown->frame));
-}
-
-QAction *toggle(QMenu *menu, const QString &text, bool on, QWidget *parent)
-{
-    QAction *action = new QAction(text, parent);
-    action->setCheckable(true);
-    action->setChecked(on);
-    menu->addAction(action);
-    return action;
+        document->removeReferenceImage(shown->frame);
 }
 
 } // namespace
 
-void addCanvasActions(QMenu *menu, SketchCanvas *canvas, Document *document, QWidget *parent)
+void connectCanvasActions(const Actions &actions, SketchCanvas *canvas, Document *document, QWidget *parent)
 {
-    menu->addSeparator();
-    QAction *loa = toggle(menu, QCoreApplication::translate("CanvasActions", "Show &Line of Action"), canvas->showsLineOfAction(), parent);
-    QObject::connect(loa, &QAction::toggled, canvas, &SketchCanvas::setShowLineOfAction);
-    QAction *history = toggle(menu, QCoreApplication::translate("CanvasActions", "Show Stroke &History"), canvas->showsStrokeHistory(), parent);
-    QObject::connect(history, &QAction::toggled, canvas, &SketchCanvas::setShowStrokeHistory);
-    QAction *onion = toggle(menu, QCoreApplication::translate("CanvasActions", "&Onion Skin"), canvas->onionSkin().enabled, parent);
-    QObject::connect(onion, &QAction::toggled, canvas, &SketchCanvas::setOnionSkinEnabled);
-    menu->addSeparator();
-    QAction *load = menu->addAction(QCoreApplication::translate("CanvasActions", "Load &Reference Image…"));
-    QObject::connect(load, &QAction::triggered, parent, [=] { loadReference(document, parent, false); });
-    QAction *loadFrame = menu->addAction(QCoreApplication::translate("CanvasActions", "Load Reference Image for This &Frame…"));
-    QObject::connect(loadFrame, &QAction::triggered, parent, [=] { loadReference(document, parent, true); });
-    QAction *opacity = menu->addAction(QCoreApplication::translate("CanvasActions", "Reference Image &Opacity…"));
-    QObject::connect(opacity, &QAction::triggered, parent, [=] { askOpacity(document, parent); });
-    QAction *remove = menu->addAction(QCoreApplication::translate("CanvasActions", "Remove Reference Image"));
-    QObject::connect(remove, &QAction::triggered, parent, [=] { removeReference(document); });
+    actions.showLineOfAction()->setChecked(canvas->showsLineOfAction());
+    QObject::connect(actions.showLineOfAction(), &QAction::toggled, canvas, &SketchCanvas::setShowLineOfAction);
+    actions.showStrokeHistory()->setChecked(canvas->showsStrokeHistory());
+    QObject::connect(actions.showStrokeHistory(), &QAction::toggled, canvas, &SketchCanvas::setShowStrokeHistory);
+    actions.onionSkin()->setChecked(canvas->onionSkin().enabled);
+    QObject::connect(actions.onionSkin(), &QAction::toggled, canvas, &SketchCanvas::setOnionSkinEnabled);
+    QObject::connect(actions.loadReferenceImage(), &QAction::triggered, parent,
+                     [=] { loadReference(document, parent, false); });
+    QObject::connect(actions.loadFrameReferenceImage(), &QAction::triggered, parent,
+                     [=] { loadReference(document, parent, true); });
+    QObject::connect(actions.referenceImageOpacity(), &QAction::triggered, parent, [=] { askOpacity(document, parent); });
+    QObject::connect(actions.removeReferenceImage(), &QAction::triggered, parent, [=] { removeReference(document); });
 }
 
 } // namespace linea

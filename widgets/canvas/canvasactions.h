@@ -1,15 +1,16 @@
 #pragma once
-// The canvas's View menu entries: overlay toggles and the reference image (load, opacity, remove).
+// The canvas's View menu actions (made in Actions): overlay toggles and the reference image
+// (load, opacity, remove), wired to the canvas and the document.
 
-class QMenu;
 class QWidget;
 
 namespace linea {
 
+class Actions;
 class Document;
 class SketchCanvas;
 
-/** Adds the canvas's toggles and reference-image actions to menu (actions parented to parent). */
-void addCanvasActions(QMenu *menu, SketchCanvas *canvas, Document *document, QWidget *parent);
+/** Connects the canvas's actions; dialogs open over parent. The toggles take the canvas's state. */
+void connectCanvasActions(const Actions &actions, SketchCanvas *canvas, Document *document, QWidget *parent);
 
 } // namespace linea

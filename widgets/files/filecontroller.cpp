@@ -106,10 +106,8 @@ bool FileController::saveTo(const QString &path)
         return false;
     }
     // The saved file's relative character path is relative to its own folder from now on.
-    mDocument->projectForEdit().character =
-        rebaseCharacterSpec(mDocument->project().character, fromDir, projectFolder(path));
-    mDocument->setFilePath(QFileInfo(path).absoluteFilePath());
-    mDocument->undoStack()->setClean();
+    mDocument->markSaved(QFileInfo(path).absoluteFilePath(),
+                         rebaseCharacterSpec(mDocument->project().character, fromDir, projectFolder(path)));
     mSettings->addRecentFile(path);
     mSettings->setLastFolder(kProjectFolderKey, QFileInfo(path).absolutePath());
     emit recentFilesChanged();

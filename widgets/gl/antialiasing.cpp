@@ -1,5 +1,6 @@
 #include "gl/antialiasing.h"
 
+#include "gl/colortarget.h"
 #include "gl/glprogram.h"
 #include "gl/shaders.h"
 
@@ -121,7 +122,7 @@ void FxaaPass::apply(std::span<const QRect> regions, int fbWidth, int fbHeight)
     if (mTexWidth < copy.width() || mTexHeight < copy.height()) {
         mTexWidth = fbWidth;
         mTexHeight = fbHeight;
-        mGl->glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, mTexWidth, mTexHeight, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        allocateLikeWindow(*mGl, mTexWidth, mTexHeight);
     }
     mGl->glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, copy.x(), copy.y(), copy.width(), copy.height());
     // The copy's outer ring would sample texels outside it: filter one pixel inside.

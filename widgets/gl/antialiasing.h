@@ -2,6 +2,8 @@
 // Antialiasing the character's edges: 4x MSAA on GPUs; on software GL (Mesa llvmpipe), where
 // MSAA quadruples the cost of a frame, FXAA over the character's screen rectangle only.
 
+#include "gl/aamode.h"
+
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLShaderProgram>
 #include <QRect>
@@ -10,12 +12,6 @@
 #include <span>
 
 namespace linea {
-
-enum class AaMode { None, Fxaa, Msaa };
-
-/** MSAA on hardware, FXAA on llvmpipe / softpipe; LINEA_AA=none|fxaa|msaa overrides. */
-AaMode chooseAaMode(const char *glRenderer);
-const char *aaModeId(AaMode mode);
 
 /** A 4x multisampled colour + depth framebuffer, resolved into the widget's framebuffer. */
 class MsaaTarget

@@ -1,6 +1,6 @@
 #include "gl/backdroprenderer.h"
 
-#include "canvas/floorgrid.h"
+#include "view/floorgrid.h"
 #include "gl/glprogram.h"
 #include "gl/shaders.h"
 

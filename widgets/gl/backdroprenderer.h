@@ -1,10 +1,10 @@
 #pragma once
 
-#include "canvas/overlaygeometry.h"
+#include "view/overlaygeometry.h"
 #include "gl/colortarget.h"
 #include "gl/overlayrenderer.h"
 #include "gl/renderframe.h"
-#include "scenegeometry.h"
+#include "view/scenegeometry.h"
 
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLShaderProgram>

@@ -2,6 +2,14 @@
 
 namespace linea {
 
+// An unsized GL_RGBA with BGRA data lets Mesa pick B8G8R8A8, the layout of an X window's
+// framebuffer: a copy between the two is then a memcpy. With GL_RGBA8 (R8G8B8A8) llvmpipe
+// converts every pixel of every copy into the window, ~10 ms a frame at 1600x1000.
+void allocateLikeWindow(QOpenGLExtraFunctions &gl, int width, int height)
+{
+    gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, width, height, 0, GL_BGRA, GL_UNSIGNED_BYTE, nullptr);
+}
+
 void ColorTarget::release()
 {
     if (mFbo) {
@@ -26,7 +34,7 @@ bool ColorTarget::ensure(int width, int height, bool *reallocated)
     mGl->glBindTexture(GL_TEXTURE_2D, mTexture);
     mGl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     mGl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    mGl->glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    allocateLikeWindow(*mGl, width, height);
     mGl->glBindTexture(GL_TEXTURE_2D, 0);
     mGl->glGenFramebuffers(1, &mFbo);
     mGl->glBindFramebuffer(GL_FRAMEBUFFER, mFbo);

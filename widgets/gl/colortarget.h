@@ -4,6 +4,9 @@
 
 namespace linea {
 
+/** Allocates the bound 2-D texture in the layout a window's framebuffer has (copies stay cheap). */
+void allocateLikeWindow(QOpenGLExtraFunctions &gl, int width, int height);
+
 /** An RGBA8 texture with its framebuffer, for caching a rendered layer and copying it back. */
 class ColorTarget
 {

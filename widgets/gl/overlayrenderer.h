@@ -1,6 +1,6 @@
 #pragma once
 
-#include "canvas/overlaygeometry.h"
+#include "view/overlaygeometry.h"
 #include "gl/renderframe.h"
 
 #include <QOpenGLExtraFunctions>

@@ -2,7 +2,7 @@
 
 #include "bodylinenames.h"
 #include "document.h"
-#include "sketchtool.h"
+#include "canvas/sketchtool.h"
 
 #include "anim/keyframeops.h"
 

@@ -1,7 +1,7 @@
 // The floor grid built on the CPU (canvas/floorgrid.h): what the canvas draws under the character.
 #include <catch2/catch.hpp>
 
-#include "canvas/floorgrid.h"
+#include "view/floorgrid.h"
 
 #include <cmath>
 

@@ -9,18 +9,19 @@ class SketchCanvas;
 
 /** Processes events until the widget's window is exposed (false after timeoutMs). */
 bool waitForExposed(QWidget &widget, int timeoutMs = 5000);
+/** The same for the canvas, whose GL surface is a window of its own: both are exposed. */
+bool waitForExposed(SketchCanvas &canvas, int timeoutMs = 5000);
 
 /**
- * Repaints the canvas now, or as soon as Qt lets it: while a frame is still being presented,
- * Qt 6 defers a GL widget's repaint() to the window's next update request, and in some runs
- * every repaint() of a tight loop paints nothing. False if no frame came within timeoutMs.
+ * Paints and presents a canvas frame now (SketchCanvas::paintNow), or as soon as Qt lets it.
+ * False if no frame came within timeoutMs.
  */
 bool paintNow(SketchCanvas &canvas, int timeoutMs = 1000);
 
 struct FrameBenchResult {
     int frames = 0; ///< camera-turning frames painted (of the n asked)
     double medianPaintMs = 0; ///< paintGL up to glFinish: the GL work of one frame (camera turning)
-    double medianFrameMs = 0; ///< a whole synchronous repaint, including compositing the window
+    double medianFrameMs = 0; ///< a whole frame from the change to presented on screen (swap included)
     double medianStillPaintMs = 0; ///< paint of a frame after the view stopped (antialiased)
     double stillAntialiasMs = 0;   ///< its antialiasing pass (from separate frames, as below)
     double medianCpuMs = 0;   ///< CPU time of that repaint over all threads (load-independent)

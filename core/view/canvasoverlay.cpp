@@ -1,7 +1,8 @@
-#include "canvas/canvasoverlay.h"
+#include "view/canvasoverlay.h"
 
 #include "stroke/hermitefit.h"
 #include "stroke/strokeprep.h"
+#include "view/orbitcamera.h"
 
 #include <cmath>
 
@@ -13,9 +14,23 @@ constexpr double kBoneWidthPx = 6.0;
 constexpr double kCurveWidthPx = 2.5;
 constexpr double kHistoryWidthPx = 2.0;
 
-bool close(const Vec3 &a, const Vec3 &b)
+/** A stroke's pixels in the overlay's view, or nothing when it was drawn from another camera. */
+std::vector<Vec2> inThisView(const Stroke &s, std::span<const Vec2> points, const CanvasOverlayInput &in)
 {
-    return (a - b).norm() <= 1e-9 * std::max(1.0, a.norm());
+    const auto map = pixelMapping(s.camera, s.viewport, in.camera, in.viewport);
+    if (!map)
+        return {};
+    std::vector<Vec2> out(points.begin(), points.end());
+    for (Vec2 &p : out)
+        p = (*map)(p);
+    return out;
+}
+
+void appendHistory(std::vector<OverlayVertex> &out, const std::vector<Stroke> &strokes, const CanvasOverlayInput &in,
+                   const Rgba &color)
+{
+    for (const Stroke &s : strokes)
+        appendPolyline(out, inThisView(s, s.points, in), kHistoryWidthPx, color);
 }
 
 /** The body line's joints on screen, as a polyline with a disc at every joint. */
@@ -55,8 +70,7 @@ void appendLineOfAction(std::vector<OverlayVertex> &out, const CanvasOverlayInpu
         appendBodyLine(out, in, s.result->bodyLine, overlaycolors::kSolvedBones, kBoneWidthPx);
         // The drawn curve only means something in the view it was drawn in; elsewhere the
         // yellow bones are the line of action, projected from the pose (paper Fig. 9).
-        if (sameView(s.camera, s.viewport, in.camera, in.viewport))
-            appendPolyline(out, fittedCurvePixels(s), kCurveWidthPx, overlaycolors::kCurve);
+        appendPolyline(out, inThisView(s, fittedCurvePixels(s), in), kCurveWidthPx, overlaycolors::kCurve);
     };
     if (loa >= 0)
         draw(loa);
@@ -66,11 +80,11 @@ void appendLineOfAction(std::vector<OverlayVertex> &out, const CanvasOverlayInpu
 
 } // namespace
 
-bool sameView(const Camera &a, const Viewport &va, const Camera &b, const Viewport &vb)
+std::optional<PixelMapping> pixelMapping(const Camera &a, const Viewport &va, const Camera &b, const Viewport &vb)
 {
-    return close(a.eye, b.eye) && close(a.target, b.target) && close(a.up, b.up) &&
-           std::abs(a.fovDeg - b.fovDeg) < 1e-9 && std::abs(va.width - vb.width) < 0.5 &&
-           std::abs(va.height - vb.height) < 0.5;
+    if (!sameCamera(a, b) || !(va.height > 0) || !(vb.height > 0))
+        return std::nullopt;
+    return PixelMapping{Vec2(va.width / 2, va.height / 2), Vec2(vb.width / 2, vb.height / 2), vb.height / va.height};
 }
 
 std::vector<Vec2> fittedCurvePixels(const Stroke &stroke, int samples)
@@ -88,10 +102,9 @@ std::vector<Vec2> fittedCurvePixels(const Stroke &stroke, int samples)
 std::vector<OverlayVertex> buildCanvasOverlay(const CanvasOverlayInput &in)
 {
     std::vector<OverlayVertex> out;
-    if (in.keyframe && in.showHistory)
-        for (const Stroke &s : in.keyframe->strokes)
-            if (sameView(s.camera, s.viewport, in.camera, in.viewport))
-                appendPolyline(out, s.points, kHistoryWidthPx, overlaycolors::kHistory);
+    if (in.keyframe && in.showHistory) {
+        appendHistory(out, in.keyframe->strokes, in, overlaycolors::kHistory);
+    }
     if (in.keyframe && in.showLineOfAction)
         appendLineOfAction(out, in);
     if (!in.hoveredLine.empty())

@@ -1,7 +1,7 @@
 // The CPU-built geometry the canvas draws: contact shadow, bounds, stroke quads.
 #include <catch2/catch.hpp>
 
-#include "scenegeometry.h"
+#include "view/scenegeometry.h"
 #include "testcharacter.h"
 
 using namespace linea;

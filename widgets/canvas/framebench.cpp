@@ -1,7 +1,7 @@
-#include "framebench.h"
+#include "canvas/framebench.h"
 
 #include "document.h"
-#include "sketchcanvas.h"
+#include "canvas/sketchcanvas.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -95,10 +95,23 @@ bool waitForExposed(QWidget &widget, int timeoutMs)
     return false;
 }
 
+bool waitForExposed(SketchCanvas &canvas, int timeoutMs)
+{
+    QElapsedTimer clock;
+    clock.start();
+    if (!waitForExposed(static_cast<QWidget &>(canvas), timeoutMs))
+        return false;
+    while (!canvas.isExposed() && clock.elapsed() < timeoutMs) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        QThread::msleep(5);
+    }
+    return canvas.isExposed();
+}
+
 bool paintNow(SketchCanvas &canvas, int timeoutMs)
 {
     const long before = canvas.paintedFrames();
-    canvas.repaint();
+    canvas.paintNow();
     QElapsedTimer wait;
     wait.start();
     while (canvas.paintedFrames() == before && wait.elapsed() < timeoutMs)

@@ -1,4 +1,4 @@
-#include "canvas/floorgrid.h"
+#include "view/floorgrid.h"
 
 #include <algorithm>
 #include <cmath>

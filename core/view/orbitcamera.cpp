@@ -1,4 +1,4 @@
-#include "orbitcamera.h"
+#include "view/orbitcamera.h"
 
 #include <algorithm>
 #include <cmath>
@@ -118,6 +118,29 @@ void OrbitCamera::setPreset(ViewPreset preset)
     const Angles a = presetAngles(preset);
     yawDeg = a.yaw;
     pitchDeg = a.pitch;
+}
+
+OrbitCamera orbitFromCamera(const Camera &camera)
+{
+    OrbitCamera orbit;
+    orbit.target = camera.target;
+    orbit.fovDeg = camera.fovDeg;
+    const Vec3 back = camera.eye - camera.target;
+    orbit.distance = back.norm();
+    if (!(orbit.distance > 0))
+        return orbit;
+    const Vec3 b = back / orbit.distance;
+    orbit.pitchDeg = std::clamp(std::asin(std::clamp(b.y(), -1.0, 1.0)) * 180.0 / kPi, -OrbitCamera::kMaxPitchDeg,
+                                OrbitCamera::kMaxPitchDeg);
+    orbit.yawDeg = std::atan2(b.x(), b.z()) * 180.0 / kPi;
+    return orbit;
+}
+
+bool sameCamera(const Camera &a, const Camera &b)
+{
+    const auto close = [](const Vec3 &p, const Vec3 &q) { return (p - q).norm() <= 1e-9 * std::max(1.0, p.norm()); };
+    return close(a.eye, b.eye) && close(a.target, b.target) && close(a.up.normalized(), b.up.normalized()) &&
+           std::abs(a.fovDeg - b.fovDeg) < 1e-9;
 }
 
 OrbitCamera interpolate(const OrbitCamera &from, const OrbitCamera &to, double t)

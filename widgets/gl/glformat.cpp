@@ -1,4 +1,4 @@
-#include "glformat.h"
+#include "gl/glformat.h"
 
 #include <QSurfaceFormat>
 

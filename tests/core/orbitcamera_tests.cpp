@@ -1,7 +1,7 @@
 // The orbit camera's math, without a window.
 #include <catch2/catch.hpp>
 
-#include "orbitcamera.h"
+#include "view/orbitcamera.h"
 
 using namespace linea;
 

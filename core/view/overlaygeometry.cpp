@@ -1,4 +1,4 @@
-#include "canvas/overlaygeometry.h"
+#include "view/overlaygeometry.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,6 @@
 #pragma once
-// Orbit camera math for the canvas: plain C++ producing a linea::Camera, testable without a window.
+// view/: orbit camera math for the canvas: plain C++ producing a linea::Camera, testable without
+// a window.
 
 #include "math/camera.h"
 
@@ -37,6 +38,15 @@ struct OrbitCamera {
     /** Sets yaw and pitch of a preset; target and distance stay. */
     void setPreset(ViewPreset preset);
 };
+
+/**
+ * The orbit camera that looks as `camera` does (its target, distance and direction; the pitch
+ * clamped to kMaxPitchDeg, the roll dropped: an orbit camera's up is +Y).
+ */
+OrbitCamera orbitFromCamera(const Camera &camera);
+
+/** True when two cameras are the same to rounding (their views then show the same pixels). */
+bool sameCamera(const Camera &a, const Camera &b);
 
 /** Blends two orbit cameras (smoothstep in t, shortest way round in yaw, distance in log). */
 OrbitCamera interpolate(const OrbitCamera &from, const OrbitCamera &to, double t);

@@ -1,4 +1,4 @@
-#include "scenegeometry.h"
+#include "view/scenegeometry.h"
 
 #include "skeleton/skinning.h"
 

@@ -1,5 +1,6 @@
 #pragma once
-// Onion skin: translucent ghosts of the keyframes before and after the current frame.
+// view/: what the canvas shows, computed without a window or GL (orbit camera, scene and overlay
+// geometry, onion-skin ghosts); the widgets upload and draw it.
 
 #include "project/project.h"
 #include "skeleton/skeleton.h"
@@ -8,14 +9,15 @@
 
 namespace linea {
 
-/** What the preferences store (QSettings keys "onion/enabled", "onion/before", ...). */
+/** Onion skin: translucent ghosts of the keyframes before and after the current frame (the
+ * preferences store it: Settings::onionSkin). */
 struct OnionSkinSettings {
     bool enabled = false;
     int before = 1;        ///< keyframes shown before the current frame
     int after = 1;         ///< and after it
     double opacity = 0.35; ///< of the nearest ghost; farther ones fade
 
-    static OnionSkinSettings fromSettings();
+    static constexpr int kMaxFrames = 10;
 };
 
 struct OnionGhost {

@@ -3,7 +3,7 @@
 // GL a per-pixel grid shader cost ~18 ms a frame at 1600x1000; a few thousand thin quads cost
 // well under one, and only the pixels the lines cover are shaded.
 
-#include "canvas/overlaygeometry.h"
+#include "view/overlaygeometry.h"
 #include "math/camera.h"
 
 #include <vector>

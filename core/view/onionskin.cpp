@@ -1,25 +1,12 @@
-#include "canvas/onionskin.h"
+#include "view/onionskin.h"
 
 #include "skeleton/skinning.h"
 #include "solve/strokehistory.h"
-
-#include <QSettings>
 
 #include <algorithm>
 #include <cmath>
 
 namespace linea {
-
-OnionSkinSettings OnionSkinSettings::fromSettings()
-{
-    const QSettings settings;
-    OnionSkinSettings s;
-    s.enabled = settings.value(QStringLiteral("onion/enabled"), s.enabled).toBool();
-    s.before = std::clamp(settings.value(QStringLiteral("onion/before"), s.before).toInt(), 0, 10);
-    s.after = std::clamp(settings.value(QStringLiteral("onion/after"), s.after).toInt(), 0, 10);
-    s.opacity = std::clamp(settings.value(QStringLiteral("onion/opacity"), s.opacity).toDouble(), 0.0, 1.0);
-    return s;
-}
 
 std::vector<OnionGhost> onionGhosts(const Project &project, const Skeleton &skeleton, int currentFrame,
                                     const OnionSkinSettings &settings)

@@ -1,0 +1,62 @@
+#pragma once
+// view/: what the canvas draws over the scene, in widget pixels: the stroke being drawn (pressure
+// as width), the keyframe's last line of action with its fitted curve and the bones it posed in
+// yellow (paper Fig. 3 and 9), the stroke history faded, the body line hovered in the panel.
+
+#include "character/character.h"
+#include "project/project.h"
+#include "view/overlaygeometry.h"
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace linea {
+
+/**
+ * How pixels of one view map to another's: the same camera seen through another viewport size
+ * (the vertical field of view is kept, so offsets from the centre scale with the height).
+ */
+struct PixelMapping {
+    Vec2 fromCentre = Vec2::Zero(), toCentre = Vec2::Zero();
+    double scale = 1;
+
+    Vec2 operator()(const Vec2 &p) const { return toCentre + scale * (p - fromCentre); }
+};
+
+/**
+ * The mapping from pixels drawn with camera a over viewport va to pixels of camera b over vb,
+ * when a and b are the same camera (view/orbitcamera.h sameCamera); nullopt otherwise (a drawn
+ * stroke only means something in the view it was drawn in).
+ */
+std::optional<PixelMapping> pixelMapping(const Camera &a, const Viewport &va, const Camera &b, const Viewport &vb);
+
+/** The LOA-shaped curve (§2) fitted to a stroke, sampled in pixels; empty if it does not prepare. */
+std::vector<Vec2> fittedCurvePixels(const Stroke &stroke, int samples = 64);
+
+/** Everything the overlay shows; add a field here for a new marker (and draw it in buildCanvasOverlay). */
+struct CanvasOverlayInput {
+    const Character *character = nullptr;
+    std::span<const Vec3> joints; ///< world positions of the pose on screen (animated or previewed)
+    Camera camera;
+    Viewport viewport;
+    const Keyframe *keyframe = nullptr; ///< the current frame's keyframe, if any
+    bool showLineOfAction = true;
+    bool showHistory = false; ///< the keyframe's strokes drawn from this camera
+    std::string hoveredLine;  ///< body line hovered in the panel, or empty
+    std::span<const Vec2> stroke; ///< the stroke being drawn
+    std::span<const double> strokeWidths;
+};
+
+namespace overlaycolors {
+constexpr Rgba kStroke{0.13f, 0.17f, 0.32f, 1.0f};
+constexpr Rgba kCurve{0.80f, 0.18f, 0.10f, 0.95f};
+constexpr Rgba kSolvedBones{1.0f, 0.86f, 0.05f, 0.95f}; ///< the paper's yellow
+constexpr Rgba kHoveredBones{0.15f, 0.80f, 1.0f, 0.95f};
+constexpr Rgba kHistory{0.20f, 0.24f, 0.45f, 0.35f};
+} // namespace overlaycolors
+
+std::vector<OverlayVertex> buildCanvasOverlay(const CanvasOverlayInput &in);
+
+} // namespace linea

@@ -1,0 +1,121 @@
+#include "canvas/cameracontroller.h"
+
+#include "document.h"
+#include "view/scenegeometry.h"
+
+#include <algorithm>
+
+namespace linea {
+
+CameraController::CameraController(const Document *document, QObject *parent) : QObject(parent), mDocument(document)
+{
+    mOrbit.setPreset(ViewPreset::ThreeQuarter);
+    mTransitionTicks.setInterval(15);
+    connect(&mTransitionTicks, &QTimer::timeout, this, &CameraController::advance);
+}
+
+void CameraController::setOrbit(const OrbitCamera &orbit, bool animate)
+{
+    mNeedsFraming = false; // an explicit view wins over the automatic first framing
+    if (animate) {
+        mTransition.start(mOrbit, orbit);
+        mTransitionClock.start();
+        mTransitionTicks.start();
+        emit changed();
+        return;
+    }
+    mTransition.stop();
+    moveTo(orbit);
+}
+
+void CameraController::moveTo(const OrbitCamera &orbit)
+{
+    mOrbit = orbit;
+    emit changed();
+}
+
+void CameraController::turn(double dxPixels, double dyPixels)
+{
+    mTransition.stop();
+    OrbitCamera orbit = mOrbit;
+    orbit.orbit(dxPixels, dyPixels);
+    moveTo(orbit);
+}
+
+void CameraController::pan(const Vec2 &deltaPixels)
+{
+    mTransition.stop();
+    OrbitCamera orbit = mOrbit;
+    orbit.pan(deltaPixels, mViewport);
+    moveTo(orbit);
+}
+
+void CameraController::zoom(const Vec2 &pixel, double steps)
+{
+    mTransition.stop();
+    OrbitCamera orbit = mOrbit;
+    orbit.zoomTowards(pixel, steps, mViewport);
+    moveTo(orbit);
+}
+
+void CameraController::setViewPreset(ViewPreset preset)
+{
+    OrbitCamera to = destination();
+    to.setPreset(preset);
+    setOrbit(framed(to), true);
+}
+
+void CameraController::frameCharacter()
+{
+    setOrbit(framed(destination()), true);
+}
+
+OrbitCamera CameraController::framed(const OrbitCamera &from, bool wholeSequence) const
+{
+    OrbitCamera to = from;
+    const Character *character = mDocument->character();
+    if (!character)
+        return to;
+    Eigen::AlignedBox3d box = characterBounds(*character, mDocument->pose());
+    // An opened project plays in the view it opens with: a jump's apex must not leave it. Every
+    // frame, not only the keys: smooth interpolation can overshoot a key (at most 240 samples).
+    if (wholeSequence && !mDocument->project().keyframes.empty()) {
+        const int length = std::max(mDocument->project().length, 1);
+        const int step = std::max(1, length / 240);
+        for (int frame = 0; frame < length; frame += step)
+            box.extend(characterBounds(*character, mDocument->poseAt(frame)));
+        // A little room: the framing fits the box's outline, and a moving figure near the top
+        // edge reads as cut off even when its mesh is just inside.
+        const Vec3 pad = 0.06 * box.sizes();
+        box.extend(box.min() - pad);
+        box.extend(box.max() + pad);
+    }
+    to.frame(box, mViewport);
+    return to;
+}
+
+void CameraController::requestFraming(bool now)
+{
+    mNeedsFraming = true;
+    if (now)
+        advance();
+}
+
+void CameraController::advance()
+{
+    if (mNeedsFraming && mDocument->character()) {
+        mNeedsFraming = false;
+        mTransition.stop();
+        moveTo(framed(mOrbit, true));
+    }
+    if (!mTransition.isActive()) {
+        mTransitionTicks.stop();
+        return;
+    }
+    mOrbit = mTransition.at(static_cast<double>(mTransitionClock.elapsed()));
+    if (!mTransition.isActive())
+        mTransitionTicks.stop();
+    emit changed();
+}
+
+} // namespace linea

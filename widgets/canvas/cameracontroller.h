@@ -1,0 +1,74 @@
+#pragma once
+// The canvas's camera: turning, panning and zooming from input, eased moves to view presets and
+// framings, and the automatic framing of a newly set character. No GL, no widget: the canvas
+// routes input here and redraws on changed().
+
+#include "view/orbitcamera.h"
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+
+namespace linea {
+
+class Document;
+
+class CameraController : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit CameraController(const Document *document, QObject *parent = nullptr);
+
+    const OrbitCamera &orbit() const { return mOrbit; }
+    Camera camera() const { return mOrbit.camera(); }
+    /** Where a glide ends, or the camera when it is not gliding. */
+    const OrbitCamera &destination() const { return mTransition.isActive() ? mTransition.destination() : mOrbit; }
+    bool isGliding() const { return mTransition.isActive(); }
+
+    /** The view's size in logical pixels: framing fits it, panning and zooming follow it. */
+    void setViewport(const Viewport &viewport) { mViewport = viewport; }
+    const Viewport &viewport() const { return mViewport; }
+
+    /** Moves there now, or glides there; an explicit view replaces the pending first framing. */
+    void setOrbit(const OrbitCamera &orbit, bool animate = false);
+
+    // Input. Each stops a glide.
+    /** A drag by pixels turns the view (right drag turns the scene right). */
+    void turn(double dxPixels, double dyPixels);
+    /** A drag by pixels moves the view so the point under the cursor follows it. */
+    void pan(const Vec2 &deltaPixels);
+    /** Wheel steps at a pixel (> 0 moves in), keeping the point under it fixed. */
+    void zoom(const Vec2 &pixel, double steps);
+    void stop() { mTransition.stop(); }
+
+    void setViewPreset(ViewPreset preset);
+    void frameCharacter();
+    /**
+     * A new character (or project) will be framed, its whole sequence in view: now when the
+     * viewport is final (`now`), else on the next advance().
+     */
+    void requestFraming(bool now);
+
+    /** Brings a glide up to date and does a pending framing; the canvas calls it before each frame. */
+    void advance();
+
+signals:
+    /** The camera moved: input, a step of a glide or a framing. */
+    void changed();
+
+private:
+    /** The camera framing the current pose, or every keyframe's pose too (a project just opened). */
+    OrbitCamera framed(const OrbitCamera &from, bool wholeSequence = false) const;
+    void moveTo(const OrbitCamera &orbit);
+
+    const Document *mDocument;
+    OrbitCamera mOrbit;
+    Viewport mViewport{640, 480};
+    ViewTransition mTransition;
+    QElapsedTimer mTransitionClock;
+    QTimer mTransitionTicks;
+    bool mNeedsFraming = true;
+};
+
+} // namespace linea
