@@ -169,7 +169,8 @@ std::vector<NameWord> nameWords(std::string_view name)
         }
         if (start != std::string_view::npos) {
             const unsigned char prev = name[i - 1];
-            const bool nextLower = i + 1 < name.size() && std::islower(static_cast<unsigned char>(name[i + 1]));
+            const bool nextLower =
+                i + 1 < name.size() && std::islower(static_cast<unsigned char>(name[i + 1]));
             const bool camel = std::isupper(c) && (std::islower(prev) || (std::isupper(prev) && nextLower));
             if (camel || bool(std::isdigit(c)) != bool(std::isdigit(prev)))
                 flush(i);

@@ -26,8 +26,8 @@ std::vector<Vec2> inThisView(const Stroke &s, std::span<const Vec2> points, cons
     return out;
 }
 
-void appendHistory(std::vector<OverlayVertex> &out, const std::vector<Stroke> &strokes, const CanvasOverlayInput &in,
-                   const Rgba &color)
+void appendHistory(std::vector<OverlayVertex> &out, const std::vector<Stroke> &strokes,
+                   const CanvasOverlayInput &in, const Rgba &color)
 {
     for (const Stroke &s : strokes)
         appendPolyline(out, inThisView(s, s.points, in), kHistoryWidthPx, color);
@@ -80,11 +80,13 @@ void appendLineOfAction(std::vector<OverlayVertex> &out, const CanvasOverlayInpu
 
 } // namespace
 
-std::optional<PixelMapping> pixelMapping(const Camera &a, const Viewport &va, const Camera &b, const Viewport &vb)
+std::optional<PixelMapping> pixelMapping(const Camera &a, const Viewport &va, const Camera &b,
+                                         const Viewport &vb)
 {
     if (!sameCamera(a, b) || !(va.height > 0) || !(vb.height > 0))
         return std::nullopt;
-    return PixelMapping{Vec2(va.width / 2, va.height / 2), Vec2(vb.width / 2, vb.height / 2), vb.height / va.height};
+    return PixelMapping{Vec2(va.width / 2, va.height / 2), Vec2(vb.width / 2, vb.height / 2),
+                        vb.height / va.height};
 }
 
 std::vector<Vec2> fittedCurvePixels(const Stroke &stroke, int samples)

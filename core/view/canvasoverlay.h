@@ -30,7 +30,8 @@ struct PixelMapping {
  * when a and b are the same camera (view/orbitcamera.h sameCamera); nullopt otherwise (a drawn
  * stroke only means something in the view it was drawn in).
  */
-std::optional<PixelMapping> pixelMapping(const Camera &a, const Viewport &va, const Camera &b, const Viewport &vb);
+std::optional<PixelMapping> pixelMapping(const Camera &a, const Viewport &va, const Camera &b,
+                                         const Viewport &vb);
 
 /** The LOA-shaped curve (§2) fitted to a stroke, sampled in pixels; empty if it does not prepare. */
 std::vector<Vec2> fittedCurvePixels(const Stroke &stroke, int samples = 64);
@@ -43,8 +44,8 @@ struct CanvasOverlayInput {
     Viewport viewport;
     const Keyframe *keyframe = nullptr; ///< the current frame's keyframe, if any
     bool showLineOfAction = true;
-    bool showHistory = false; ///< the keyframe's strokes drawn from this camera
-    std::string hoveredLine;  ///< body line hovered in the panel, or empty
+    bool showHistory = false;     ///< the keyframe's strokes drawn from this camera
+    std::string hoveredLine;      ///< body line hovered in the panel, or empty
     std::span<const Vec2> stroke; ///< the stroke being drawn
     std::span<const double> strokeWidths;
 };

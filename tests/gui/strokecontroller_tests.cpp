@@ -32,9 +32,9 @@ std::vector<Vec2> bentHeadToFoot(const Document &document, const Camera &camera,
     std::vector<Vec2> pixels;
     for (size_t i = 0; i + 1 < line->joints.size(); ++i)
         for (int k = 0; k < 5; ++k)
-            pixels.push_back(projectToPixels(camera, viewport,
-                                             world[line->joints[i]] +
-                                                 (world[line->joints[i + 1]] - world[line->joints[i]]) * (k / 5.0)));
+            pixels.push_back(projectToPixels(
+                camera, viewport,
+                world[line->joints[i]] + (world[line->joints[i + 1]] - world[line->joints[i]]) * (k / 5.0)));
     return pixels;
 }
 

@@ -7,7 +7,8 @@
 
 namespace linea {
 
-CameraController::CameraController(const Document *document, QObject *parent) : QObject(parent), mDocument(document)
+CameraController::CameraController(const Document *document, QObject *parent)
+    : QObject(parent), mDocument(document)
 {
     mOrbit.setPreset(ViewPreset::ThreeQuarter);
     mTransitionTicks.setInterval(15);

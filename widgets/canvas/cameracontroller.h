@@ -23,7 +23,10 @@ public:
     const OrbitCamera &orbit() const { return mOrbit; }
     Camera camera() const { return mOrbit.camera(); }
     /** Where a glide ends, or the camera when it is not gliding. */
-    const OrbitCamera &destination() const { return mTransition.isActive() ? mTransition.destination() : mOrbit; }
+    const OrbitCamera &destination() const
+    {
+        return mTransition.isActive() ? mTransition.destination() : mOrbit;
+    }
     bool isGliding() const { return mTransition.isActive(); }
 
     /** The view's size in logical pixels: framing fits it, panning and zooming follow it. */

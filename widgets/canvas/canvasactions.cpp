@@ -30,7 +30,8 @@ std::string storedPath(const QString &file, const Document &document)
 void showRefusal(QWidget *parent, const QString &message)
 {
     if (!message.isEmpty())
-        QMessageBox::warning(parent, QCoreApplication::translate("CanvasActions", "Reference Image"), message);
+        QMessageBox::warning(parent, QCoreApplication::translate("CanvasActions", "Reference Image"),
+                             message);
 }
 
 void loadReference(Document *document, QWidget *parent, bool thisFrameOnly)
@@ -38,12 +39,15 @@ void loadReference(Document *document, QWidget *parent, bool thisFrameOnly)
     QStringList patterns;
     for (const QByteArray &format : QImageReader::supportedImageFormats())
         patterns << QStringLiteral("*.") + QString::fromLatin1(format);
-    const QString file = QFileDialog::getOpenFileName(parent, QCoreApplication::translate("CanvasActions", "Load Reference Image"), QString(),
-                                                      QCoreApplication::translate("CanvasActions", "Images (%1)").arg(patterns.join(QLatin1Char(' '))));
+    const QString file = QFileDialog::getOpenFileName(
+        parent, QCoreApplication::translate("CanvasActions", "Load Reference Image"), QString(),
+        QCoreApplication::translate("CanvasActions", "Images (%1)").arg(patterns.join(QLatin1Char(' '))));
     if (file.isEmpty())
         return;
     if (QImageReader(file).size().isEmpty()) {
-        QMessageBox::warning(parent, QCoreApplication::translate("CanvasActions", "Load Reference Image"), QCoreApplication::translate("CanvasActions", "%1 is not an image Linea can read.").arg(file));
+        QMessageBox::warning(
+            parent, QCoreApplication::translate("CanvasActions", "Load Reference Image"),
+            QCoreApplication::translate("CanvasActions", "%1 is not an image Linea can read.").arg(file));
         return;
     }
     ReferenceImage image{storedPath(file, *document), 0.5, std::nullopt};
@@ -56,12 +60,16 @@ void askOpacity(Document *document, QWidget *parent)
 {
     const ReferenceImage *shown = referenceImageFor(document->project(), document->currentFrame());
     if (!shown) {
-        QMessageBox::information(parent, QCoreApplication::translate("CanvasActions", "Reference Image Opacity"), QCoreApplication::translate("CanvasActions", "This frame shows no reference image."));
+        QMessageBox::information(
+            parent, QCoreApplication::translate("CanvasActions", "Reference Image Opacity"),
+            QCoreApplication::translate("CanvasActions", "This frame shows no reference image."));
         return;
     }
     bool ok = false;
-    const int percent = QInputDialog::getInt(parent, QCoreApplication::translate("CanvasActions", "Reference Image Opacity"), QCoreApplication::translate("CanvasActions", "Opacity (%):"),
-                                             int(shown->opacity * 100 + 0.5), 0, 100, 5, &ok);
+    const int percent =
+        QInputDialog::getInt(parent, QCoreApplication::translate("CanvasActions", "Reference Image Opacity"),
+                             QCoreApplication::translate("CanvasActions", "Opacity (%):"),
+                             int(shown->opacity * 100 + 0.5), 0, 100, 5, &ok);
     if (!ok)
         return;
     ReferenceImage image = *shown;
@@ -80,17 +88,21 @@ void removeReference(Document *document)
 void connectCanvasActions(const Actions &actions, SketchCanvas *canvas, Document *document, QWidget *parent)
 {
     actions.showLineOfAction()->setChecked(canvas->showsLineOfAction());
-    QObject::connect(actions.showLineOfAction(), &QAction::toggled, canvas, &SketchCanvas::setShowLineOfAction);
+    QObject::connect(actions.showLineOfAction(), &QAction::toggled, canvas,
+                     &SketchCanvas::setShowLineOfAction);
     actions.showStrokeHistory()->setChecked(canvas->showsStrokeHistory());
-    QObject::connect(actions.showStrokeHistory(), &QAction::toggled, canvas, &SketchCanvas::setShowStrokeHistory);
+    QObject::connect(actions.showStrokeHistory(), &QAction::toggled, canvas,
+                     &SketchCanvas::setShowStrokeHistory);
     actions.onionSkin()->setChecked(canvas->onionSkin().enabled);
     QObject::connect(actions.onionSkin(), &QAction::toggled, canvas, &SketchCanvas::setOnionSkinEnabled);
     QObject::connect(actions.loadReferenceImage(), &QAction::triggered, parent,
                      [=] { loadReference(document, parent, false); });
     QObject::connect(actions.loadFrameReferenceImage(), &QAction::triggered, parent,
                      [=] { loadReference(document, parent, true); });
-    QObject::connect(actions.referenceImageOpacity(), &QAction::triggered, parent, [=] { askOpacity(document, parent); });
-    QObject::connect(actions.removeReferenceImage(), &QAction::triggered, parent, [=] { removeReference(document); });
+    QObject::connect(actions.referenceImageOpacity(), &QAction::triggered, parent,
+                     [=] { askOpacity(document, parent); });
+    QObject::connect(actions.removeReferenceImage(), &QAction::triggered, parent,
+                     [=] { removeReference(document); });
 }
 
 } // namespace linea

@@ -152,9 +152,11 @@ std::vector<QRect> CanvasRenderer::characterTiles(const RenderFrame &frame, cons
     for (size_t j = 0; j < joints.size(); ++j) {
         const size_t p = j < view.parents.size() && view.parents[j] >= 0 ? size_t(view.parents[j]) : j;
         const double pad = std::max(pads[j], pads[p]);
-        const Vec2 lo = screen[j].cwiseMin(screen[p]).array() - pad, hi = screen[j].cwiseMax(screen[p]).array() + pad;
-        boxes.push_back(QRect(QPoint(static_cast<int>(lo.x() * s), static_cast<int>(frame.fbHeight - hi.y() * s)),
-                              QPoint(static_cast<int>(hi.x() * s) + 1, static_cast<int>(frame.fbHeight - lo.y() * s) + 1)));
+        const Vec2 lo = screen[j].cwiseMin(screen[p]).array() - pad,
+                   hi = screen[j].cwiseMax(screen[p]).array() + pad;
+        boxes.push_back(QRect(
+            QPoint(static_cast<int>(lo.x() * s), static_cast<int>(frame.fbHeight - hi.y() * s)),
+            QPoint(static_cast<int>(hi.x() * s) + 1, static_cast<int>(frame.fbHeight - lo.y() * s) + 1)));
     }
     return tileRuns(boxes, QRect(0, 0, frame.fbWidth, frame.fbHeight), 16);
 }
@@ -163,9 +165,9 @@ void CanvasRenderer::updateGrid(const CanvasView &view)
 {
     const Camera &cam = view.camera;
     const Viewport &vp = view.viewport;
-    if (mGridValid && cam.eye == mGridCamera.eye && cam.target == mGridCamera.target && cam.up == mGridCamera.up &&
-        cam.fovDeg == mGridCamera.fovDeg && vp.width == mGridViewport.width && vp.height == mGridViewport.height &&
-        view.unit == mGridUnit)
+    if (mGridValid && cam.eye == mGridCamera.eye && cam.target == mGridCamera.target &&
+        cam.up == mGridCamera.up && cam.fovDeg == mGridCamera.fovDeg && vp.width == mGridViewport.width &&
+        vp.height == mGridViewport.height && view.unit == mGridUnit)
         return;
     FloorGridStyle style;
     style.unit = view.unit;

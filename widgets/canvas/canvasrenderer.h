@@ -24,11 +24,11 @@ namespace linea {
 /** The view one frame is drawn from. */
 struct CanvasView {
     Camera camera;
-    Viewport viewport;     ///< logical pixels, the space of strokes and projectToPixels
-    double pixelRatio = 1; ///< framebuffer pixels per logical pixel
-    double unit = 1;       ///< sceneUnit() of the character
-    bool still = true;     ///< nothing moved lately: software GL antialiases this frame
-    std::span<const Vec3> joints;   ///< the shown pose's joints (FXAA covers their bones)
+    Viewport viewport;            ///< logical pixels, the space of strokes and projectToPixels
+    double pixelRatio = 1;        ///< framebuffer pixels per logical pixel
+    double unit = 1;              ///< sceneUnit() of the character
+    bool still = true;            ///< nothing moved lately: software GL antialiases this frame
+    std::span<const Vec3> joints; ///< the shown pose's joints (FXAA covers their bones)
     std::span<const int> parents;
 };
 

@@ -1,7 +1,7 @@
 #include "canvas/framebench.h"
 
-#include "document.h"
 #include "canvas/sketchcanvas.h"
+#include "document.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>

@@ -19,12 +19,12 @@ bool waitForExposed(SketchCanvas &canvas, int timeoutMs = 5000);
 bool paintNow(SketchCanvas &canvas, int timeoutMs = 1000);
 
 struct FrameBenchResult {
-    int frames = 0; ///< camera-turning frames painted (of the n asked)
-    double medianPaintMs = 0; ///< paintGL up to glFinish: the GL work of one frame (camera turning)
-    double medianFrameMs = 0; ///< a whole frame from the change to presented on screen (swap included)
+    int frames = 0;                ///< camera-turning frames painted (of the n asked)
+    double medianPaintMs = 0;      ///< paintGL up to glFinish: the GL work of one frame (camera turning)
+    double medianFrameMs = 0;      ///< a whole frame from the change to presented on screen (swap included)
     double medianStillPaintMs = 0; ///< paint of a frame after the view stopped (antialiased)
     double stillAntialiasMs = 0;   ///< its antialiasing pass (from separate frames, as below)
-    double medianCpuMs = 0;   ///< CPU time of that repaint over all threads (load-independent)
+    double medianCpuMs = 0;        ///< CPU time of that repaint over all threads (load-independent)
     /// Scrubbing: the camera still, the document's frame advancing one a repaint (the pose, its
     /// shadow and the ghosts change): paint, and the whole step from setCurrentFrame to painted.
     double medianScrubPaintMs = 0, medianScrubFrameMs = 0;

@@ -33,8 +33,8 @@ Vec2 toVec2(const QPointF &p)
 } // namespace
 
 SketchCanvas::SketchCanvas(Document *document, QWidget *parent)
-    : QWidget(parent), mDocument(document), mCamera(document), mStroke(document), mWindow(new CanvasWindow(this)),
-      mRenderer(std::make_unique<CanvasRenderer>())
+    : QWidget(parent), mDocument(document), mCamera(document), mStroke(document),
+      mWindow(new CanvasWindow(this)), mRenderer(std::make_unique<CanvasRenderer>())
 {
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
@@ -223,9 +223,9 @@ void SketchCanvas::onPoseChanged()
 void SketchCanvas::onProjectChanged()
 {
     const Character *character = mDocument->character();
-    mRenderer->setGhosts(character ? onionGhosts(mDocument->project(), character->skeleton,
-                                                 mDocument->currentFrame(), mOnion)
-                                   : std::vector<OnionGhost>{});
+    mRenderer->setGhosts(
+        character ? onionGhosts(mDocument->project(), character->skeleton, mDocument->currentFrame(), mOnion)
+                  : std::vector<OnionGhost>{});
     const ReferenceImage *image = referenceImageFor(mDocument->project(), mDocument->currentFrame());
     mRenderer->setReferenceImage(image ? resolveReferencePath(image->path, mDocument->filePath()) : QString(),
                                  image ? static_cast<float>(image->opacity) : 0.0f);

@@ -107,7 +107,8 @@ void StrokeController::runPreview()
     // One preview a frame at most, and none for a while after one that would drop below 30 fps.
     const double frameMs = mFrameCostMs > 0 ? mFrameCostMs : 10.0;
     const bool slow = mLastPreviewMs + frameMs > kFrameBudgetMs;
-    if (mLastPreviewAt >= 0 && (now - mLastPreviewAt < kFrameBudgetMs || (slow && now - mLastPreviewAt < kSlowRetryMs)))
+    if (mLastPreviewAt >= 0 &&
+        (now - mLastPreviewAt < kFrameBudgetMs || (slow && now - mLastPreviewAt < kSlowRetryMs)))
         return;
     const auto start = std::chrono::steady_clock::now();
     const Stroke stroke = strokeToSolve(QGuiApplication::keyboardModifiers() & Qt::ShiftModifier);
@@ -117,7 +118,8 @@ void StrokeController::runPreview()
         ++mPreviewCount;
         emit shownPoseChanged();
     }
-    mLastPreviewMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    mLastPreviewMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     mLastPreviewAt = mPreviewClock.elapsed();
 }
 
