@@ -5,10 +5,10 @@
 #include "actions.h"
 #include "document.h"
 #include "files/autosave.h"
-#include "framebench.h"
+#include "canvas/framebench.h"
 #include "mainwindow.h"
 #include "playback.h"
-#include "sketchcanvas.h"
+#include "canvas/sketchcanvas.h"
 #include "timeline/timelinepanel.h"
 
 #include <QAction>

@@ -6,10 +6,10 @@
 #include "dialogs/importcharacterdialog.h"
 #include "files/autosave.h"
 #include "files/filecontroller.h"
-#include "framebench.h"
+#include "canvas/framebench.h"
 #include "language.h"
 #include "mainwindow.h"
-#include "sketchcanvas.h"
+#include "canvas/sketchcanvas.h"
 #include "timeline/timelinepanel.h"
 #include "timeline/timelineview.h"
 
