@@ -70,32 +70,8 @@
         <translation>Opacité (%) :</translation>
     </message>
     <message>
-        <source>Show &amp;Line of Action</source>
-        <translation>Afficher la &amp;ligne d’action</translation>
-    </message>
-    <message>
-        <source>Show Stroke &amp;History</source>
-        <translation>Afficher l’&amp;historique des traits</translation>
-    </message>
-    <message>
-        <source>&amp;Onion Skin</source>
-        <translation>Pelure d’&amp;oignon</translation>
-    </message>
-    <message>
-        <source>Load &amp;Reference Image…</source>
-        <translation>Charger une image de &amp;référence…</translation>
-    </message>
-    <message>
-        <source>Load Reference Image for This &amp;Frame…</source>
-        <translation>Charger une image de référence pour cette &amp;image…</translation>
-    </message>
-    <message>
-        <source>Reference Image &amp;Opacity…</source>
-        <translation>&amp;Opacité de l’image de référence…</translation>
-    </message>
-    <message>
-        <source>Remove Reference Image</source>
-        <translation>Retirer l’image de référence</translation>
+        <source>Reference Image</source>
+        <translation>Image de référence</translation>
     </message>
 </context>
 <context>
@@ -533,6 +509,34 @@
         <source>About &amp;Qt</source>
         <translation>À propos de &amp;Qt</translation>
     </message>
+    <message>
+        <source>Show &amp;Line of Action</source>
+        <translation>Afficher la &amp;ligne d’action</translation>
+    </message>
+    <message>
+        <source>Show Stroke &amp;History</source>
+        <translation>Afficher l’&amp;historique des traits</translation>
+    </message>
+    <message>
+        <source>&amp;Onion Skin</source>
+        <translation>Pelure d’&amp;oignon</translation>
+    </message>
+    <message>
+        <source>Load &amp;Reference Image…</source>
+        <translation>Charger une image de &amp;référence…</translation>
+    </message>
+    <message>
+        <source>Load Reference Image for This &amp;Frame…</source>
+        <translation>Charger une image de référence pour cette &amp;image…</translation>
+    </message>
+    <message>
+        <source>Reference Image &amp;Opacity…</source>
+        <translation>&amp;Opacité de l’image de référence…</translation>
+    </message>
+    <message>
+        <source>Remove Reference Image</source>
+        <translation>Retirer l’image de référence</translation>
+    </message>
 </context>
 <context>
     <name>linea::BodyLinePanel</name>
@@ -570,6 +574,10 @@
     <message>
         <source>Select a keyframe first.</source>
         <translation>Sélectionnez d’abord une clé.</translation>
+    </message>
+    <message>
+        <source>The character could not be changed.</source>
+        <translation>Le personnage n’a pas pu être changé.</translation>
     </message>
 </context>
 <context>
