@@ -1,16 +1,14 @@
 // The canvas's stroke controller on its own: points in, a solved stroke and its converging
 // animation out, with no window and no GL (canvas/strokecontroller.h).
 #include "canvas/strokecontroller.h"
+#include "canvas_testutil.h"
 #include "document.h"
 #include "view/orbitcamera.h"
 #include "view/scenegeometry.h"
 
 #include "skeleton/skeleton.h"
 
-#include <QCoreApplication>
-#include <QElapsedTimer>
 #include <QSignalSpy>
-#include <QThread>
 #include <QUndoStack>
 
 #include <catch2/catch.hpp>
@@ -36,16 +34,6 @@ std::vector<Vec2> bentHeadToFoot(const Document &document, const Camera &camera,
                 camera, viewport,
                 world[line->joints[i]] + (world[line->joints[i + 1]] - world[line->joints[i]]) * (k / 5.0)));
     return pixels;
-}
-
-void waitMs(int ms)
-{
-    QElapsedTimer clock;
-    clock.start();
-    while (clock.elapsed() < ms) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-        QThread::msleep(2);
-    }
 }
 
 } // namespace
@@ -83,7 +71,7 @@ TEST_CASE("the stroke controller poses the document from pointer positions alone
     CHECK(solved.viewport.width == viewport.width);
     CHECK(strokes.animationFrames() > 2);
     CHECK(strokes.shownSkinning() != nullptr); // converging, shown instead of the document's pose
-    waitMs(400);
+    test::waitMs(400);
     CHECK(strokes.shownSkinning() == nullptr); // done: the canvas shows the document's pose
 
     QSignalSpy refused(&strokes, &StrokeController::refused);
