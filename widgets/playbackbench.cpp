@@ -1,9 +1,9 @@
 #include "playbackbench.h"
 
 #include "document.h"
-#include "framebench.h"
+#include "canvas/framebench.h"
 #include "playback.h"
-#include "sketchcanvas.h"
+#include "canvas/sketchcanvas.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>

@@ -5,10 +5,10 @@
 #include "actions.h"
 #include "commands/setinterpolationcommand.h"
 #include "document.h"
-#include "framebench.h"
+#include "canvas/framebench.h"
 #include "language.h"
 #include "playback.h"
-#include "sketchcanvas.h"
+#include "canvas/sketchcanvas.h"
 #include "timeline/rulerscale.h"
 #include "timeline/timelinepanel.h"
 #include "timeline/timelineview.h"
@@ -86,7 +86,7 @@ struct ShownTimeline {
         window.resize(900, 700);
         window.show();
         REQUIRE(waitForExposed(*canvas));
-        canvas->repaint();
+        paintNow(*canvas);
     }
     TimelineView &view() { return *panel->view(); }
     QPointF rulerPoint(int frame) { return {view().frameX(frame), TimelineView::kRulerHeight / 2.0}; }
@@ -157,7 +157,7 @@ TEST_CASE("ruler labels adapt to zoom and fps", "[timeline]")
 TEST_CASE("scrubbing the ruler poses the canvas live", "[timeline]")
 {
     ShownTimeline shown;
-    QSignalSpy swapped(shown.canvas, &QOpenGLWidget::frameSwapped);
+    QSignalSpy swapped(shown.canvas, &SketchCanvas::framePresented);
     const QImage atRest = shown.canvas->grabFramebuffer();
     const double restX = rootX(shown.document);
     std::vector<int> frames;
