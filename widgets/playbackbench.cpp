@@ -28,7 +28,7 @@ void runEventsFor(double seconds)
     }
 }
 
-// Frames painted, not repaint() calls: Qt defers a GL widget's repaint while a frame is being
+// Frames painted, not repaint() calls: Qt may defer a GL surface's paint while a frame is being
 // presented, and a bare repaint() loop once "drew" 478,031 frames a second (framebench.h).
 double repaintRate(SketchCanvas &canvas, double seconds)
 {
@@ -65,7 +65,7 @@ PlaybackBenchResult benchPlayback(SketchCanvas &canvas, double seconds)
     document.setFps(60);
     r.fps = document.project().fps;
     int swapped = 0, lastFrame = -1;
-    const auto onSwap = QObject::connect(&canvas, &QOpenGLWidget::frameSwapped, [&] { ++swapped; });
+    const auto onSwap = QObject::connect(&canvas, &SketchCanvas::framePresented, [&] { ++swapped; });
     const auto onPose = QObject::connect(&document, &Document::poseChanged, [&] {
         r.playFramesPosed += document.currentFrame() != lastFrame;
         lastFrame = document.currentFrame();
