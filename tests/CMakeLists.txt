@@ -24,7 +24,9 @@ catch_discover_tests(core_tests TEST_PREFIX "core: ")
 
 # Integration tests that drive linea-cli as a user would.
 file(GLOB LINEA_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(cli_tests ${LINEA_CLI_TESTS})
+# importprogram.cpp: tests that load a rig themselves (CMU 01_01.bvh) need linea-import too.
+add_executable(cli_tests ${LINEA_CLI_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/support/importprogram.cpp)
+add_dependencies(cli_tests linea-import)
 target_link_libraries(cli_tests PRIVATE linea_core assimp::assimp nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
 linea_test_definitions(cli_tests)
 target_compile_definitions(cli_tests PRIVATE LINEA_CLI="$<TARGET_FILE:linea-cli>")

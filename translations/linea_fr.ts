@@ -344,8 +344,32 @@
         <translation>impossible d’importer « %1 » : aucune donnée</translation>
     </message>
     <message>
-        <source>cannot import &apos;%1&apos;: cannot start the import process (%2)</source>
-        <translation>impossible d’importer « %1 » : le processus d’import ne démarre pas (%2)</translation>
+        <source>cannot import &apos;%1&apos;: cannot start the import program %2 (%3); it is installed beside Linea, or named by LINEA_IMPORT</source>
+        <translation>impossible d’importer « %1 » : le programme d’import %2 ne démarre pas (%3) ; il est installé à côté de Linea, ou désigné par LINEA_IMPORT</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: the import program&apos;s answer was cut short or malformed</source>
+        <translation>impossible d’importer « %1 » : la réponse du programme d’import est tronquée ou mal formée</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: its nodes nest more than %2 deep; Linea poses chains of up to %3 joints</source>
+        <translation>impossible d’importer « %1 » : ses nœuds s’imbriquent sur plus de %2 niveaux ; Linea pose des chaînes de %3 articulations au plus</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: it has %2 joints; Linea poses rigs of up to %3</source>
+        <translation>impossible d’importer « %1 » : il a %2 articulations ; Linea pose des rigs de %3 articulations au plus</translation>
+    </message>
+    <message>
+        <source>the skeleton has %1 joints; Linea poses rigs of up to %2</source>
+        <translation>le squelette a %1 articulations ; Linea pose des rigs de %2 articulations au plus</translation>
+    </message>
+    <message>
+        <source>joint %1 is more than %2 joints below its root; Linea poses chains of up to that</source>
+        <translation>l’articulation %1 est à plus de %2 articulations sous sa racine ; Linea pose des chaînes de cette longueur au plus</translation>
+    </message>
+    <message>
+        <source>stroke has %1 points; Linea takes strokes of up to %2</source>
+        <translation>le trait a %1 points ; Linea prend des traits de %2 points au plus</translation>
     </message>
     <message>
         <source>cannot import &apos;%1&apos;: Assimp was still reading it after %2 and was stopped; the file is damaged or too large for %3</source>
@@ -370,10 +394,6 @@
     <message>
         <source>the character spec is empty; give builtin:mannequin or a rig file</source>
         <translation>le personnage n’est pas indiqué ; donnez builtin:mannequin ou un fichier de personnage</translation>
-    </message>
-    <message>
-        <source>the import process&apos;s answer was cut short or malformed</source>
-        <translation>la réponse du processus d’import est tronquée ou mal formée</translation>
     </message>
     <message>
         <source>cannot import &apos;%1&apos;: %2</source>

@@ -21,6 +21,7 @@ const char *const kTemplates[] = {
     QT_TRANSLATE_NOOP("CoreMessage", "stroke point %1 is not a finite number"),
     QT_TRANSLATE_NOOP("CoreMessage", "stroke has 1 point; draw a longer line"),
     QT_TRANSLATE_NOOP("CoreMessage", "stroke has 1 distinct point; draw a longer line"),
+    QT_TRANSLATE_NOOP("CoreMessage", "stroke has %1 points; Linea takes strokes of up to %2"),
     QT_TRANSLATE_NOOP("CoreMessage", "stroke is %1 px long; draw a line of at least %2 px"),
     // core/solve/bodylinechoice.cpp
     QT_TRANSLATE_NOOP("CoreMessage", "the stroke's camera has a non-finite value"),
@@ -95,7 +96,9 @@ const char *const kTemplates[] = {
     QT_TRANSLATE_NOOP("CoreMessage", "cannot import '%1': the file is empty"),
     QT_TRANSLATE_NOOP("CoreMessage", "cannot import '%1': cancelled"),
     QT_TRANSLATE_NOOP("CoreMessage", "cannot import '%1': no data"),
-    QT_TRANSLATE_NOOP("CoreMessage", "cannot import '%1': cannot start the import process (%2)"),
+    QT_TRANSLATE_NOOP("CoreMessage",
+                      "cannot import '%1': cannot start the import program %2 (%3); it is installed "
+                      "beside Linea, or named by LINEA_IMPORT"),
     QT_TRANSLATE_NOOP("CoreMessage",
                       "cannot import '%1': Assimp was still reading it after %2 and was stopped; "
                       "the file is damaged or too large for %3"),
@@ -108,7 +111,16 @@ const char *const kTemplates[] = {
     QT_TRANSLATE_NOOP("CoreMessage", "%1: the skeleton has no bones to pose (a single joint)"),
     QT_TRANSLATE_NOOP("CoreMessage", "unknown built-in character '%1' (the built-in one is %2)"),
     QT_TRANSLATE_NOOP("CoreMessage", "the character spec is empty; give builtin:mannequin or a rig file"),
-    QT_TRANSLATE_NOOP("CoreMessage", "the import process's answer was cut short or malformed"),
+    QT_TRANSLATE_NOOP("CoreMessage",
+                      "cannot import '%1': the import program's answer was cut short or malformed"),
+    // core/character/assimpskeleton.cpp, core/skeleton/skeleton.cpp: the rig limits
+    QT_TRANSLATE_NOOP(
+        "CoreMessage",
+        "cannot import '%1': its nodes nest more than %2 deep; Linea poses chains of up to %3 joints"),
+    QT_TRANSLATE_NOOP("CoreMessage", "cannot import '%1': it has %2 joints; Linea poses rigs of up to %3"),
+    QT_TRANSLATE_NOOP("CoreMessage", "the skeleton has %1 joints; Linea poses rigs of up to %2"),
+    QT_TRANSLATE_NOOP("CoreMessage",
+                      "joint %1 is more than %2 joints below its root; Linea poses chains of up to that"),
     QT_TRANSLATE_NOOP("CoreMessage", "cannot import '%1': %2"),
     // core/anim/posedata.cpp
     QT_TRANSLATE_NOOP("CoreMessage", "the pose names a joint the character does not have: %1"),
