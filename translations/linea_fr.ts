@@ -70,32 +70,8 @@
         <translation>Opacité (%) :</translation>
     </message>
     <message>
-        <source>Show &amp;Line of Action</source>
-        <translation>Afficher la &amp;ligne d’action</translation>
-    </message>
-    <message>
-        <source>Show Stroke &amp;History</source>
-        <translation>Afficher l’&amp;historique des traits</translation>
-    </message>
-    <message>
-        <source>&amp;Onion Skin</source>
-        <translation>Pelure d’&amp;oignon</translation>
-    </message>
-    <message>
-        <source>Load &amp;Reference Image…</source>
-        <translation>Charger une image de &amp;référence…</translation>
-    </message>
-    <message>
-        <source>Load Reference Image for This &amp;Frame…</source>
-        <translation>Charger une image de référence pour cette &amp;image…</translation>
-    </message>
-    <message>
-        <source>Reference Image &amp;Opacity…</source>
-        <translation>&amp;Opacité de l’image de référence…</translation>
-    </message>
-    <message>
-        <source>Remove Reference Image</source>
-        <translation>Retirer l’image de référence</translation>
+        <source>Reference Image</source>
+        <translation>Image de référence</translation>
     </message>
 </context>
 <context>
@@ -254,6 +230,174 @@
     <message>
         <source>the pose names joints the character does not have: %1</source>
         <translation>la pose nomme des articulations absentes du personnage : %1</translation>
+    </message>
+    <message>
+        <source>%1: format: missing; this is not a Linea project</source>
+        <translation>%1 : format absent ; ce n’est pas un projet Linea</translation>
+    </message>
+    <message>
+        <source>%1: format: expected &quot;linea-project&quot;, got %2; this is not a Linea project</source>
+        <translation>%1 : format « linea-project » attendu, %2 trouvé ; ce n’est pas un projet Linea</translation>
+    </message>
+    <message>
+        <source>%1: version %2 is newer than this Linea understands (%3); update Linea</source>
+        <translation>%1 : la version %2 est plus récente que celle que ce Linea comprend (%3) ; mettez Linea à jour</translation>
+    </message>
+    <message>
+        <source>%1: not saved: %2</source>
+        <translation>%1 : non enregistré : %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot open: %2</source>
+        <translation>%1 : impossible d’ouvrir : %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot read: %2</source>
+        <translation>%1 : impossible de lire : %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot save over a folder: %2</source>
+        <translation>%1 : impossible d’enregistrer à la place d’un dossier : %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot save: %2: %3</source>
+        <translation>%1 : impossible d’enregistrer : %2 : %3</translation>
+    </message>
+    <message>
+        <source>cannot copy the old file&apos;s permissions</source>
+        <translation>impossible de reprendre les permissions de l’ancien fichier</translation>
+    </message>
+    <message>
+        <source>cannot write</source>
+        <translation>impossible d’écrire</translation>
+    </message>
+    <message>
+        <source>cannot flush to disk</source>
+        <translation>impossible de vider sur le disque</translation>
+    </message>
+    <message>
+        <source>cannot close</source>
+        <translation>impossible de fermer</translation>
+    </message>
+    <message>
+        <source>cannot replace the file</source>
+        <translation>impossible de remplacer le fichier</translation>
+    </message>
+    <message>
+        <source>cannot create a file in %1</source>
+        <translation>impossible de créer un fichier dans %1</translation>
+    </message>
+    <message>
+        <source>No such file or directory</source>
+        <translation>aucun fichier ou dossier de ce nom</translation>
+    </message>
+    <message>
+        <source>Permission denied</source>
+        <translation>permission refusée</translation>
+    </message>
+    <message>
+        <source>Is a directory</source>
+        <translation>c’est un dossier</translation>
+    </message>
+    <message>
+        <source>Not a directory</source>
+        <translation>ce n’est pas un dossier</translation>
+    </message>
+    <message>
+        <source>No space left on device</source>
+        <translation>plus de place sur le périphérique</translation>
+    </message>
+    <message>
+        <source>Read-only file system</source>
+        <translation>système de fichiers en lecture seule</translation>
+    </message>
+    <message>
+        <source>Disk quota exceeded</source>
+        <translation>quota de disque dépassé</translation>
+    </message>
+    <message>
+        <source>File name too long</source>
+        <translation>nom de fichier trop long</translation>
+    </message>
+    <message>
+        <source>cannot open &apos;%1&apos;: no such file</source>
+        <translation>impossible d’ouvrir « %1 » : ce fichier n’existe pas</translation>
+    </message>
+    <message>
+        <source>cannot open &apos;%1&apos;: it is a directory, not a rig file</source>
+        <translation>impossible d’ouvrir « %1 » : c’est un dossier, pas un fichier de personnage</translation>
+    </message>
+    <message>
+        <source>cannot open &apos;%1&apos;: permission denied or unreadable</source>
+        <translation>impossible d’ouvrir « %1 » : permission refusée ou fichier illisible</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: the file is empty</source>
+        <translation>impossible d’importer « %1 » : le fichier est vide</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: cancelled</source>
+        <translation>impossible d’importer « %1 » : annulé</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: no data</source>
+        <translation>impossible d’importer « %1 » : aucune donnée</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: cannot start the import program %2 (%3); it is installed beside Linea, or named by LINEA_IMPORT</source>
+        <translation>impossible d’importer « %1 » : le programme d’import %2 ne démarre pas (%3) ; il est installé à côté de Linea, ou désigné par LINEA_IMPORT</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: the import program&apos;s answer was cut short or malformed</source>
+        <translation>impossible d’importer « %1 » : la réponse du programme d’import est tronquée ou mal formée</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: its nodes nest more than %2 deep; Linea poses chains of up to %3 joints</source>
+        <translation>impossible d’importer « %1 » : ses nœuds s’imbriquent sur plus de %2 niveaux ; Linea pose des chaînes de %3 articulations au plus</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: it has %2 joints; Linea poses rigs of up to %3</source>
+        <translation>impossible d’importer « %1 » : il a %2 articulations ; Linea pose des rigs de %3 articulations au plus</translation>
+    </message>
+    <message>
+        <source>the skeleton has %1 joints; Linea poses rigs of up to %2</source>
+        <translation>le squelette a %1 articulations ; Linea pose des rigs de %2 articulations au plus</translation>
+    </message>
+    <message>
+        <source>joint %1 is more than %2 joints below its root; Linea poses chains of up to that</source>
+        <translation>l’articulation %1 est à plus de %2 articulations sous sa racine ; Linea pose des chaînes de cette longueur au plus</translation>
+    </message>
+    <message>
+        <source>stroke has %1 points; Linea takes strokes of up to %2</source>
+        <translation>le trait a %1 points ; Linea prend des traits de %2 points au plus</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: Assimp was still reading it after %2 and was stopped; the file is damaged or too large for %3</source>
+        <translation>impossible d’importer « %1 » : Assimp le lisait encore après %2 et a été arrêté ; le fichier est abîmé ou trop gros pour %3</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: Assimp crashed reading it (%2); the file is damaged or uses something %3 cannot read. Nothing else was changed</source>
+        <translation>impossible d’importer « %1 » : Assimp a planté en le lisant (%2) ; le fichier est abîmé ou utilise quelque chose que %3 ne sait pas lire. Rien d’autre n’a changé</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; has no skeleton: no mesh has bones and no node hierarchy holds joints; Linea needs a rigged character (BVH, FBX, glTF, Collada, .x)</source>
+        <translation>« %1 » n’a pas de squelette : aucun maillage n’a d’os et aucune hiérarchie de nœuds ne contient d’articulations ; Linea a besoin d’un personnage riggé (BVH, FBX, glTF, Collada, .x)</translation>
+    </message>
+    <message>
+        <source>%1: the skeleton has no bones to pose (a single joint)</source>
+        <translation>%1 : le squelette n’a aucun os à poser (une seule articulation)</translation>
+    </message>
+    <message>
+        <source>unknown built-in character &apos;%1&apos; (the built-in one is %2)</source>
+        <translation>personnage intégré « %1 » inconnu (le personnage intégré est %2)</translation>
+    </message>
+    <message>
+        <source>the character spec is empty; give builtin:mannequin or a rig file</source>
+        <translation>le personnage n’est pas indiqué ; donnez builtin:mannequin ou un fichier de personnage</translation>
+    </message>
+    <message>
+        <source>cannot import &apos;%1&apos;: %2</source>
+        <translation>impossible d’importer « %1 » : %2</translation>
     </message>
 </context>
 <context>
@@ -533,6 +677,34 @@
         <source>About &amp;Qt</source>
         <translation>À propos de &amp;Qt</translation>
     </message>
+    <message>
+        <source>Show &amp;Line of Action</source>
+        <translation>Afficher la &amp;ligne d’action</translation>
+    </message>
+    <message>
+        <source>Show Stroke &amp;History</source>
+        <translation>Afficher l’&amp;historique des traits</translation>
+    </message>
+    <message>
+        <source>&amp;Onion Skin</source>
+        <translation>Pelure d’&amp;oignon</translation>
+    </message>
+    <message>
+        <source>Load &amp;Reference Image…</source>
+        <translation>Charger une image de &amp;référence…</translation>
+    </message>
+    <message>
+        <source>Load Reference Image for This &amp;Frame…</source>
+        <translation>Charger une image de référence pour cette &amp;image…</translation>
+    </message>
+    <message>
+        <source>Reference Image &amp;Opacity…</source>
+        <translation>&amp;Opacité de l’image de référence…</translation>
+    </message>
+    <message>
+        <source>Remove Reference Image</source>
+        <translation>Retirer l’image de référence</translation>
+    </message>
 </context>
 <context>
     <name>linea::BodyLinePanel</name>
@@ -570,6 +742,10 @@
     <message>
         <source>Select a keyframe first.</source>
         <translation>Sélectionnez d’abord une clé.</translation>
+    </message>
+    <message>
+        <source>The character could not be changed.</source>
+        <translation>Le personnage n’a pas pu être changé.</translation>
     </message>
 </context>
 <context>
@@ -637,6 +813,68 @@
     <message>
         <source>Cancel</source>
         <translation>Annuler</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… et %n autre</numerusform>
+            <numerusform>… et %n autres</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Joints Renamed</source>
+        <translation>Articulations renommées</translation>
+    </message>
+    <message>
+        <source>Maya / MotionBuilder (cm)</source>
+        <translation>Maya / MotionBuilder (cm)</translation>
+    </message>
+    <message>
+        <source>Blender (m)</source>
+        <translation>Blender (m)</translation>
+    </message>
+    <message>
+        <source>Keep the rig&apos;s units</source>
+        <translation>Garder les unités du squelette</translation>
+    </message>
+    <message>
+        <source>The unit of the numbers in the file. Maya and MotionBuilder work in centimetres, Blender in metres; a BVH file does not say which it uses.</source>
+        <translation>L’unité des nombres du fichier. Maya et MotionBuilder travaillent en centimètres, Blender en mètres ; un fichier BVH ne dit pas laquelle il utilise.</translation>
+    </message>
+    <message>
+        <source>&amp;Preset:</source>
+        <translation>&amp;Préréglage :</translation>
+    </message>
+    <message>
+        <source>Units:</source>
+        <translation>Unités :</translation>
+    </message>
+    <message>
+        <source>1 unit = 1 unit of %1 (its file does not say which)</source>
+        <translation>1 unité = 1 unité de %1 (son fichier ne dit pas laquelle)</translation>
+    </message>
+    <message>
+        <source>1 unit = 1 cm</source>
+        <translation>1 unité = 1 cm</translation>
+    </message>
+    <message>
+        <source>1 unit = 1 m (glTF is always in metres)</source>
+        <translation>1 unité = 1 m (le glTF est toujours en mètres)</translation>
+    </message>
+    <message>
+        <source>1 unit = 1 m</source>
+        <translation>1 unité = 1 m</translation>
+    </message>
+    <message>
+        <source>1 unit = %1 cm</source>
+        <translation>1 unité = %1 cm</translation>
+    </message>
+    <message numerus="yes">
+        <source>BVH readers (Maya&apos;s among them) take joint names of letters, digits and _ only, so the file names %n joint(s) differently:</source>
+        <translation>
+            <numerusform>Les lecteurs BVH (dont ceux de Maya) n’acceptent que des noms d’articulation faits de lettres, de chiffres et de _ : le fichier nomme donc %n articulation autrement :</numerusform>
+            <numerusform>Les lecteurs BVH (dont ceux de Maya) n’acceptent que des noms d’articulation faits de lettres, de chiffres et de _ : le fichier nomme donc %n articulations autrement :</numerusform>
+        </translation>
     </message>
 </context>
 <context>

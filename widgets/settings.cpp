@@ -6,6 +6,7 @@
 #include <QStandardPaths>
 
 #include <algorithm>
+#include <cmath>
 
 namespace linea {
 
@@ -65,6 +66,17 @@ void Settings::setOnionAfter(int frames) { mSettings->setValue("onion/after", fr
 double Settings::onionOpacity() const { return mSettings->value("onion/opacity", 0.35).toDouble(); }
 void Settings::setOnionOpacity(double opacity) { mSettings->setValue("onion/opacity", opacity); }
 
+OnionSkinSettings Settings::onionSkin() const
+{
+    OnionSkinSettings s;
+    s.enabled = onionEnabled();
+    s.before = std::clamp(onionBefore(), 0, OnionSkinSettings::kMaxFrames);
+    s.after = std::clamp(onionAfter(), 0, OnionSkinSettings::kMaxFrames);
+    const double opacity = onionOpacity();
+    s.opacity = std::isfinite(opacity) ? std::clamp(opacity, 0.0, 1.0) : s.opacity;
+    return s;
+}
+
 QStringList Settings::recentFiles() const
 {
     return mSettings->value("files/recent").toStringList();
@@ -92,6 +104,16 @@ void Settings::clearRecentFiles() { mSettings->remove("files/recent"); }
 
 // A folder that does not exist (deleted since, or no ~/Documents on this system) would make the
 // file dialog open elsewhere with the folder's name typed in as the file name.
+QString Settings::exportPreset() const
+{
+    return mSettings->value("export/preset", QStringLiteral("maya")).toString();
+}
+
+void Settings::setExportPreset(const QString &key)
+{
+    mSettings->setValue("export/preset", key);
+}
+
 QString Settings::lastFolder(const QString &kind) const
 {
     const QString remembered = mSettings->value("folders/" + kind).toString();

@@ -22,7 +22,7 @@ generated data and prints median figures. --json prints one JSON object; otherwi
 
 int runBench(const std::vector<std::string> &argv)
 {
-    Args args({"--cases", "--only"}, {"--json", "--quick", "--verbose"});
+    Args args({"--cases", "--only"}, {"--json", "--quick", "--verbose", "--project-figures"});
     if (!args.parse(argv))
         return badInput(args.error());
     if (args.has("--help") || args.has("-h")) {
@@ -45,6 +45,10 @@ int runBench(const std::vector<std::string> &argv)
         }
         if (options.cases < 1 || options.cases > 100000)
             return badInput("--cases must be a whole number between 1 and 100000");
+    }
+    if (args.has("--project-figures")) { // benchProject's measuring process (not in --help)
+        printProjectFigures(options);
+        return kExitOk;
     }
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
     auto wanted = [&](const char *section) { return only.empty() || only == section; };

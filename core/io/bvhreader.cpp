@@ -99,7 +99,7 @@ private:
     }
     Status expect(std::string_view wanted);
     Status readOffset(Vec3 &offset);
-    Status readJoint(int parent, const std::string &name);
+    Status readJoint(int parent, const std::string &name, int depth = 0);
     Status readEndSite(int parent);
     Status readMotion();
     Quat rotationOf(const JointChannels &jc, const double *values, Vec3 *position) const;
@@ -147,10 +147,16 @@ Status Parser::readEndSite(int parent)
     return {};
 }
 
-Status Parser::readJoint(int parent, const std::string &name)
+Status Parser::readJoint(int parent, const std::string &name, int depth)
 {
     if (name.empty())
         return error("a joint needs a name");
+    // Checked while reading: this recursion once overflowed the stack on 100,000 nested joints.
+    if (depth > kMaxJointDepth)
+        return error("joints nested more than " + std::to_string(kMaxJointDepth) +
+                     " deep; Linea poses chains of up to that");
+    if (mClip.skeleton.size() >= kMaxJoints)
+        return error("more than " + std::to_string(kMaxJoints) + " joints; Linea poses rigs of up to that");
     if (Status s = expect("{"); !s)
         return s;
     Vec3 offset;
@@ -192,7 +198,7 @@ Status Parser::readJoint(int parent, const std::string &name)
             return {};
         if (token == "JOINT") {
             const std::string child(mLex.restOfLine());
-            if (Status s = readJoint(joint, child); !s)
+            if (Status s = readJoint(joint, child, depth + 1); !s)
                 return s;
         } else if (token == "End") {
             if (Status s = readEndSite(joint); !s)
@@ -259,11 +265,22 @@ Status Parser::readMotion()
         }
         mClip.frames.push_back(std::move(pose));
     }
-    // Real files carry more data than Frames: announces (Boxing_Toes.bvh of the CMU set has one
-    // line more): the announced frames are read, the rest is reported and left out.
-    if (const std::string_view extra = mLex.next(); !extra.empty())
-        mClip.warnings.push_back("data after the " + std::to_string(frameCount) +
-                                 " frames that Frames: announces was left out (from '" + std::string(extra) + "')");
+    // Whole frames of numbers past the count (Boxing_Toes.bvh of assimp-testmodels has one) are
+    // ignored as three.js and Assimp ignore them, with a warning; anything else is an error.
+    size_t surplus = 0;
+    for (std::string_view extra = mLex.next(); !extra.empty(); extra = mLex.next(), ++surplus) {
+        double ignored = 0;
+        if (!parseDouble(extra, ignored))
+            return error("unexpected '" + std::string(extra) + "' after the " + std::to_string(frameCount) +
+                         " frames that Frames: announces");
+    }
+    if (surplus % static_cast<size_t>(std::max(mChannelCount, 1)) != 0)
+        return error("the data after the " + std::to_string(frameCount) + " frames that Frames: announces is " +
+                     std::to_string(surplus) + " numbers, not whole frames of " + std::to_string(mChannelCount));
+    if (surplus > 0)
+        mClip.warnings.push_back(std::to_string(surplus / std::max(mChannelCount, 1)) +
+                                 " frame(s) of data past the " + std::to_string(frameCount) +
+                                 " that Frames: announces were ignored");
     return {};
 }
 
