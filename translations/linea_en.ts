@@ -34,6 +34,13 @@
 <context>
     <name>linea::ExportDialog</name>
     <message numerus="yes">
+        <source>Exported %1: %n frame(s) at %2 fps, %3</source>
+        <translation>
+            <numerusform>Exported %1: %n frame at %2 fps, %3</numerusform>
+            <numerusform>Exported %1: %n frames at %2 fps, %3</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
         <source>… and %n more</source>
         <translation>
             <numerusform>… and %n more</numerusform>

@@ -815,6 +815,13 @@
         <translation>Annuler</translation>
     </message>
     <message numerus="yes">
+        <source>Exported %1: %n frame(s) at %2 fps, %3</source>
+        <translation>
+            <numerusform>Exporté %1 : %n image à %2 i/s, %3</numerusform>
+            <numerusform>Exporté %1 : %n images à %2 i/s, %3</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
         <source>… and %n more</source>
         <translation>
             <numerusform>… et %n autre</numerusform>

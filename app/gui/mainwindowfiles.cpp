@@ -19,6 +19,7 @@
 #include <QMessageBox>
 #include <QMetaMethod>
 #include <QMimeData>
+#include <QStatusBar>
 #include <QUndoStack>
 
 namespace linea {
@@ -51,7 +52,10 @@ void MainWindow::setupFiles()
     connect(mActions->saveProject(), &QAction::triggered, mFiles, &FileController::save);
     connect(mActions->saveProjectAs(), &QAction::triggered, mFiles, &FileController::saveAs);
     connect(mActions->exportAnimation(), &QAction::triggered, this,
-            [this] { exportWithDialog(*mDocument, *mSettings, this); });
+            [this] {
+                exportWithDialog(*mDocument, *mSettings, this,
+                                 [this](const QString &message) { statusBar()->showMessage(message, 10000); });
+            });
     connect(mActions->preferences(), &QAction::triggered, this, &MainWindow::showPreferences);
     connect(mDocument, &Document::filePathChanged, this, &MainWindow::updateTitle);
     connect(mDocument->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);

@@ -6,6 +6,10 @@
 #include "export/exportdialog.h"
 #include "export/exportjob.h"
 #include "export/exportrunner.h"
+#include "actions.h"
+#include "files/autosave.h"
+#include "language.h"
+#include "mainwindow.h"
 #include "files/projectfile.h"
 #include "io/atomicfile.h"
 #include "project/projectio.h"
@@ -18,6 +22,8 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
+#include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -264,4 +270,38 @@ TEST_CASE("renamed joints are listed for the user", "[export]")
     for (int i = 0; i < 20; ++i)
         summary.renames.push_back({"a:" + std::to_string(i), "a_" + std::to_string(i)});
     REQUIRE(renamesMessage(summary).contains(QStringLiteral("and 10 more")));
+}
+
+TEST_CASE("after File > Export the status bar says what was written: file, frames, rate, unit", "[export]")
+{
+    QStandardPaths::setTestModeEnabled(true);
+    Translations translations; // as the app does: English plural forms come from linea_en.ts
+    REQUIRE(translations.install(localeFor(Language::English)));
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    auto loaded = readProjectFile(kTwoKeyframes);
+    REQUIRE(loaded);
+    Document document;
+    document.resetProject(loaded->project, loaded->character, QString());
+    MainWindow window(&document);
+    const QString path = dir.filePath(QStringLiteral("walk.bvh"));
+    bool accepted = false;
+    QTimer::singleShot(100, [&] {
+        if (auto *dialog = qobject_cast<ExportDialog *>(QApplication::activeModalWidget())) {
+            dialog->setFormat(ExportFormat::Bvh);
+            dialog->setPreset(ExportPreset::MayaMotionBuilder);
+            dialog->setPath(path);
+            accepted = true;
+            dialog->accept();
+        }
+    });
+    window.actions()->exportAnimation()->trigger();
+    REQUIRE(accepted);
+    REQUIRE(QFileInfo::exists(path));
+    const Project &p = loaded->project;
+    const QString expected = QStringLiteral("Exported walk.bvh: %1 frames at %2 fps, 1 unit = 1 cm")
+                                 .arg(p.length)
+                                 .arg(p.fps);
+    CHECK(window.statusBar()->currentMessage().toStdString() == expected.toStdString());
+    window.autosave()->finish();
 }

@@ -8,6 +8,7 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QLocale>
 #include <QMessageBox>
 #include <QProgressDialog>
 
@@ -28,8 +29,8 @@ QString suggestedExportPath(const Document &document, const Settings &settings)
 }
 } // namespace
 
-std::optional<ExportSummary> runExport(const Document &document, const ExportRequest &request, QWidget *parent,
-                                       const ExportMessageFn &report)
+std::optional<ExportSummary> runExport(const Document &document, const ExportRequest &request,
+                                       QWidget *parent, const ExportMessageFn &report)
 {
     const auto tell = [&](const QString &message) {
         if (report)
@@ -85,19 +86,31 @@ QString renamesMessage(const ExportSummary &summary)
     return intro + QLatin1Char('\n') + lines.join(QLatin1Char('\n'));
 }
 
-bool exportWithDialog(const Document &document, Settings &settings, QWidget *parent)
+QString exportedMessage(const QString &path, const ExportSummary &summary, double fps,
+                        const QString &unitText)
+{
+    return QCoreApplication::translate("linea::ExportDialog", "Exported %1: %n frame(s) at %2 fps, %3",
+                                       nullptr, summary.frames)
+        .arg(QFileInfo(path).fileName(), QLocale().toString(fps, 'g', 6), unitText);
+}
+
+bool exportWithDialog(const Document &document, Settings &settings, QWidget *parent,
+                      const ExportMessageFn &done)
 {
     const Project &project = document.project();
     ExportDialog dialog(project.length, project.fps, suggestedExportPath(document, settings), parent);
     if (document.character())
         dialog.setCharacter(*document.character());
-    dialog.setPreset(presetFromKey(settings.exportPreset().toStdString()).value_or(ExportPreset::MayaMotionBuilder));
+    dialog.setPreset(
+        presetFromKey(settings.exportPreset().toStdString()).value_or(ExportPreset::MayaMotionBuilder));
     if (dialog.exec() != QDialog::Accepted)
         return false;
     const ExportRequest request = dialog.request();
     settings.setLastFolder(kExportFolderKey, QFileInfo(request.path).absolutePath());
     settings.setExportPreset(QString::fromLatin1(presetKey(dialog.preset())));
     const auto summary = runExport(document, request, parent);
+    if (summary && done)
+        done(exportedMessage(request.path, *summary, request.fps, dialog.unitText()));
     if (summary && !summary->renames.empty())
         QMessageBox::information(parent, QCoreApplication::translate("linea::ExportDialog", "Joints Renamed"),
                                  renamesMessage(*summary));

@@ -21,16 +21,22 @@ using ExportMessageFn = std::function<void(const QString &message)>;
  * Errors are shown through `report` (a message box when empty). Never changes the document.
  * Returns what was written (frames, units, renamed joints), or nullopt.
  */
-std::optional<ExportSummary> runExport(const Document &document, const ExportRequest &request, QWidget *parent,
-                                       const ExportMessageFn &report = {});
+std::optional<ExportSummary> runExport(const Document &document, const ExportRequest &request,
+                                       QWidget *parent, const ExportMessageFn &report = {});
 
 /** "The BVH file names 2 joints differently: …", or empty when no joint was renamed. */
 QString renamesMessage(const ExportSummary &summary);
 
+/** "Exported walk.bvh: 48 frames at 24 fps, 1 unit = 1 cm": what an export wrote, for the status bar. */
+QString exportedMessage(const QString &path, const ExportSummary &summary, double fps,
+                        const QString &unitText);
+
 /**
  * The Export Animation dialog, then runExport; remembers the folder and the preset in settings
- * and tells which joints the file renames.
+ * and tells which joints the file renames. After a successful export `done` gets
+ * exportedMessage's line (the main window shows it in its status bar).
  */
-bool exportWithDialog(const Document &document, Settings &settings, QWidget *parent);
+bool exportWithDialog(const Document &document, Settings &settings, QWidget *parent,
+                      const ExportMessageFn &done = {});
 
 } // namespace linea
