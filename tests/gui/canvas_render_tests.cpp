@@ -175,6 +175,41 @@ TEST_CASE("a project opens framed so its whole sequence stays in view, the jump'
     CHECK(outside == 0);
 }
 
+TEST_CASE("F frames the pose; pressed again, the whole sequence, the jump's apex included")
+{
+    auto loaded = readProjectFile(QStringLiteral(LINEA_SOURCE_DIR "/resources/examples/jump.linea"));
+    REQUIRE(loaded);
+    CanvasFixture f(makeMannequin(), 1100, 700);
+    f.document.resetProject(std::move(loaded->project), std::move(loaded->character), {});
+    paintNow(f.canvas);
+    const Viewport vp = f.canvas.viewport();
+    const Character &character = *f.document.character();
+    const auto jointsOutside = [&](const OrbitCamera &orbit) {
+        int outside = 0;
+        for (int frame = 0; frame < f.document.project().length; ++frame)
+            for (const Vec3 &p : worldPositions(character.skeleton, f.document.poseAt(frame))) {
+                const Vec2 q = projectToPixels(orbit.camera(), vp, p);
+                outside += q.x() < 0 || q.y() < 0 || q.x() > vp.width || q.y() > vp.height;
+            }
+        return outside;
+    };
+    f.document.setCurrentFrame(0); // the crouch before the jump
+    CameraController &camera = f.canvas.cameraController();
+    camera.frameCharacter();
+    const OrbitCamera pose = camera.destination();
+    INFO("pose framing: distance " << pose.distance);
+    REQUIRE(jointsOutside(pose) > 0); // the crouch fills the view and the apex leaves it
+    camera.frameCharacter();
+    const OrbitCamera sequence = camera.destination();
+    INFO("sequence framing: distance " << sequence.distance);
+    CHECK(jointsOutside(sequence) == 0);
+    CHECK(sequence.distance > pose.distance);
+    // Once the view has moved, F frames the pose again.
+    camera.turn(40, 0);
+    camera.frameCharacter();
+    CHECK(jointsOutside(camera.destination()) > 0);
+}
+
 TEST_CASE("a still frame is antialiased along the whole silhouette and nowhere far from it")
 {
     CanvasFixture f(makeMannequin(), 1000, 700);

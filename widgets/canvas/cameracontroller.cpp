@@ -66,9 +66,24 @@ void CameraController::setViewPreset(ViewPreset preset)
     setOrbit(framed(to), true);
 }
 
+namespace {
+bool sameOrbit(const OrbitCamera &a, const OrbitCamera &b)
+{
+    return a.target == b.target && a.yawDeg == b.yawDeg && a.pitchDeg == b.pitchDeg &&
+           a.distance == b.distance && a.fovDeg == b.fovDeg;
+}
+} // namespace
+
 void CameraController::frameCharacter()
 {
-    setOrbit(framed(destination()), true);
+    // Pressed again while the view is still the pose's framing (no turn, pan or zoom since), it
+    // frames the whole sequence: a jump or a walk that leaves the pose's view comes into it.
+    const bool again = mPoseFraming && sameOrbit(*mPoseFraming, destination());
+    const OrbitCamera to = framed(destination(), again);
+    setOrbit(to, true);
+    mPoseFraming.reset();
+    if (!again)
+        mPoseFraming = to;
 }
 
 OrbitCamera CameraController::framed(const OrbitCamera &from, bool wholeSequence) const

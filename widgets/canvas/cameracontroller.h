@@ -9,6 +9,8 @@
 #include <QObject>
 #include <QTimer>
 
+#include <optional>
+
 namespace linea {
 
 class Document;
@@ -46,6 +48,7 @@ public:
     void stop() { mTransition.stop(); }
 
     void setViewPreset(ViewPreset preset);
+    /** Frames the current pose; pressed again with the view unchanged, the whole sequence. */
     void frameCharacter();
     /**
      * A new character (or project) will be framed, its whole sequence in view: now when the
@@ -72,6 +75,7 @@ private:
     QElapsedTimer mTransitionClock;
     QTimer mTransitionTicks;
     bool mNeedsFraming = true;
+    std::optional<OrbitCamera> mPoseFraming; ///< the last frameCharacter()'s view of the pose, if it was one
 };
 
 } // namespace linea
