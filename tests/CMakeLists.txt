@@ -11,6 +11,16 @@ function(linea_test_definitions target)
     LINEA_IMPORT_EXE="$<TARGET_FILE:linea-import>")
 endfunction()
 
+# catch_discover_tests splits a test name at ';' (a CMake list): "a; b" became the CTest tests
+# "a" and " b", each matching no Catch test, so both passed without running anything. Refuse them.
+file(GLOB_RECURSE LINEA_ALL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_tests.cpp)
+foreach(source IN LISTS LINEA_ALL_TEST_SOURCES)
+  file(STRINGS ${source} semicolon_names REGEX "TEST_CASE\\(\"[^\"]*;")
+  if(semicolon_names)
+    message(FATAL_ERROR "${source}: a TEST_CASE name holds ';', which CTest cannot run (use ','): ${semicolon_names}")
+  endif()
+endforeach()
+
 # Core unit tests: no window, no Qt.
 file(GLOB LINEA_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 # Helpers shared by the test executables (support/): test characters, external readers, the import program.

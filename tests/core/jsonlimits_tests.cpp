@@ -156,7 +156,7 @@ Stroke strokeOf(size_t n)
 
 } // namespace
 
-TEST_CASE("a stroke of 1,000,000 points is read and solved; one more point is refused", "[badinput][limits]")
+TEST_CASE("a stroke of 1,000,000 points is read and solved, and one more point is refused", "[badinput][limits]")
 {
     Project project;
     project.keyframes.emplace_back();

@@ -164,7 +164,7 @@ TEST_CASE("the sequence holds before the first and after the last key")
     CHECK(samePose(samplePose(seq, 1e9), t.keys.back().pose, 0));
 }
 
-TEST_CASE("step holds a key until the next; linear is lerp and slerp at midpoints")
+TEST_CASE("step holds a key until the next, and linear is lerp and slerp at midpoints")
 {
     const Skeleton s = chain();
     const AnimationTrack stepTrack = fourKeys(Interpolation::Step);

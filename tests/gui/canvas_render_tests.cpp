@@ -175,7 +175,7 @@ TEST_CASE("a project opens framed so its whole sequence stays in view, the jump'
     CHECK(outside == 0);
 }
 
-TEST_CASE("F frames the pose; pressed again, the whole sequence, the jump's apex included")
+TEST_CASE("F frames the pose, and pressed again the whole sequence, the jump's apex included")
 {
     auto loaded = readProjectFile(QStringLiteral(LINEA_SOURCE_DIR "/resources/examples/jump.linea"));
     REQUIRE(loaded);

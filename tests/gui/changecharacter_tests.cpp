@@ -65,7 +65,7 @@ void drawTwoKeyframes(Document &document)
 
 } // namespace
 
-TEST_CASE("changing the character re-solves every keyframe; undo and redo restore each side exactly", "[panels]")
+TEST_CASE("changing the character re-solves every keyframe, and undo and redo restore each side exactly", "[panels]")
 {
     Document document;
     drawTwoKeyframes(document);

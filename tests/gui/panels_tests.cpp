@@ -175,7 +175,7 @@ TEST_CASE("the panel is rebuilt for an imported rig: CMU 01_01, then a two-chain
     CHECK(panel.list()->count() == 11);
 }
 
-TEST_CASE("clicking a row chooses the line for new strokes; the tool's choice selects the row", "[panels]")
+TEST_CASE("clicking a row chooses the line for new strokes, and the tool's choice selects the row", "[panels]")
 {
     ShownPanel shown;
     QTest::mouseClick(shown.panel.list()->viewport(), Qt::LeftButton, {}, shown.rowCentre("head-right_hand"));
