@@ -4,8 +4,10 @@
 #include "document.h"
 #include "canvas/framebench.h"
 #include "imageanalysis.h"
+#include "view/floorgrid.h"
 #include "view/scenegeometry.h"
 #include "canvas/sketchcanvas.h"
+#include "character/mannequin.h"
 #include "testcharacter.h"
 
 #include <QCoreApplication>
@@ -132,6 +134,28 @@ TEST_CASE("GPU skinning follows the document's pose like core's skinning does")
     shown.document.setPose(pose);
     requireSilhouetteMatchesProjection(shown, 3.0);
     REQUIRE(test::woodSilhouette(shown.grab()).bounds.right() > restBounds.right() + 60);
+}
+
+TEST_CASE("an orbit drag upwards stops with the eye above the floor, the grid still drawn")
+{
+    ShownCanvas shown(makeMannequin());
+    shown.view(ViewPreset::Front);
+    SketchCanvas &canvas = shown.canvas;
+    const FloorGridStyle style;
+    REQUIRE_FALSE(floorGridVertices(canvas.camera(), canvas.viewport(), style).empty());
+    // 60 px up turns the view 24 degrees down: from the front view's eye height, under the floor.
+    const OrbitCamera start = canvas.orbitCamera();
+    REQUIRE(start.target.y() + start.distance * std::sin((start.pitchDeg - 24) * M_PI / 180) < 0);
+    drag(canvas, {400, 300}, {400, 240}, Qt::RightButton);
+    const OrbitCamera stopped = canvas.orbitCamera();
+    INFO("pitch " << start.pitchDeg << " -> " << stopped.pitchDeg << ", eye height " << stopped.eye().y());
+    CHECK(stopped.pitchDeg < start.pitchDeg); // it turned down as far as it could
+    CHECK(stopped.eye().y() == Approx(CameraController::kEyeAboveFloor * stopped.distance).margin(1e-9));
+    CHECK_FALSE(floorGridVertices(canvas.camera(), canvas.viewport(), style).empty());
+    drag(canvas, {400, 300}, {400, 0}, Qt::RightButton); // and further up changes nothing
+    CHECK(canvas.orbitCamera().pitchDeg == Approx(stopped.pitchDeg));
+    drag(canvas, {400, 300}, {400, 400}, Qt::RightButton); // down again turns it up, as before
+    CHECK(canvas.orbitCamera().pitchDeg == Approx(stopped.pitchDeg + 100 * OrbitCamera::kDegreesPerPixel));
 }
 
 TEST_CASE("right drag and Alt + left drag orbit, middle drag pans, the wheel zooms")

@@ -4,6 +4,7 @@
 #include "view/scenegeometry.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace linea {
 
@@ -40,6 +41,13 @@ void CameraController::turn(double dxPixels, double dyPixels)
     mTransition.stop();
     OrbitCamera orbit = mOrbit;
     orbit.orbit(dxPixels, dyPixels);
+    // A turn stops with the eye above the floor (y = 0): below it the grid vanishes and the
+    // character is seen from under the ground. A view already below (a pan) is left as it is.
+    const double lowest = kEyeAboveFloor * orbit.distance;
+    if (mOrbit.eye().y() >= lowest && orbit.eye().y() < lowest && orbit.distance > 0) {
+        const double s = std::clamp((lowest - orbit.target.y()) / orbit.distance, -1.0, 1.0);
+        orbit.pitchDeg = std::max(orbit.pitchDeg, std::asin(s) * 180.0 / 3.14159265358979323846);
+    }
     moveTo(orbit);
 }
 

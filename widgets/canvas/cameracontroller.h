@@ -39,7 +39,9 @@ public:
     void setOrbit(const OrbitCamera &orbit, bool animate = false);
 
     // Input. Each stops a glide.
-    /** A drag by pixels turns the view (right drag turns the scene right). */
+    /** How far above the floor a turn keeps the eye, as a fraction of its distance to the target. */
+    static constexpr double kEyeAboveFloor = 0.02;
+    /** A drag by pixels turns the view (right drag turns the scene right), the eye kept above the floor. */
     void turn(double dxPixels, double dyPixels);
     /** A drag by pixels moves the view so the point under the cursor follows it. */
     void pan(const Vec2 &deltaPixels);
