@@ -4,6 +4,8 @@
 #include "character/bonemesh.h"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 namespace linea {
 
@@ -29,6 +31,50 @@ Eigen::AlignedBox3d restBox(const Character &character)
     return box;
 }
 
+/**
+ * The rest pose's lowest point: its mesh's lowest bind-pose vertex, or its lowest joint (end
+ * sites are joints) when it has no surface of its own. Nullopt for a character with neither.
+ */
+std::optional<double> restLowestPoint(const Character &character)
+{
+    std::optional<double> lowest;
+    auto lower = [&](double y) { lowest = lowest ? std::min(*lowest, y) : y; };
+    for (const SkinnedMesh &mesh : character.meshes)
+        if (!mesh.standIn)
+            for (const Vec3f &p : mesh.positions)
+                lower(p.y());
+    if (lowest)
+        return lowest;
+    for (const Vec3 &p : worldPositions(character.skeleton, Pose::rest(character.skeleton)))
+        lower(p.y());
+    return lowest;
+}
+
+/**
+ * Raises (or lowers) the rest pose so that its lowest point is at y = 0: every root's rest
+ * translation and the bind-pose vertices move by the same height, so skinning
+ * (world_pose * world_rest^-1) deforms the mesh as before.
+ */
+void standOnFloor(Character &character)
+{
+    const std::optional<double> lowest = restLowestPoint(character);
+    if (!lowest || !std::isfinite(*lowest))
+        return;
+    const double offset = -*lowest;
+    // A second finish measures the rounding of the first (1e-16 of the size): leave it.
+    const double size = std::max({1.0, std::abs(*lowest), restBox(character).sizes().maxCoeff()});
+    if (std::abs(offset) <= 1e-9 * size)
+        return;
+    Skeleton &skeleton = character.skeleton;
+    for (int j = 0; j < skeleton.size(); ++j)
+        if (skeleton.parents[j] < 0)
+            skeleton.restTranslations[j].y() += offset;
+    for (SkinnedMesh &mesh : character.meshes)
+        for (Vec3f &p : mesh.positions)
+            p.y() += static_cast<float>(offset);
+    character.floorOffset += offset;
+}
+
 } // namespace
 
 Status finishCharacter(Character &character, const std::map<std::string, std::string> &humanoidOverride)
@@ -48,6 +94,7 @@ Status finishCharacter(Character &character, const std::map<std::string, std::st
     if (character.bodyLines.empty())
         return makeError(character.spec + ": the skeleton has no bones to pose (a single joint)");
     std::erase_if(character.meshes, [](const SkinnedMesh &mesh) { return mesh.standIn; });
+    standOnFloor(character);
     const Eigen::AlignedBox3d box = restBox(character);
     character.height = box.isEmpty() ? 0.0 : box.sizes().y();
     character.restExtent = box.isEmpty() ? 0.0 : box.sizes().maxCoeff();

@@ -28,6 +28,10 @@ struct Character {
      * does not say (BVH, DirectX .x), so exports keep its numbers as they are.
      */
     double metresPerUnit = 0;
+    /// Height added to every root joint's rest translation (and to the bind-pose mesh) so that the
+    /// rest pose stands on the floor: its lowest point at y = 0 (docs/conventions.md, "World").
+    /// 0 for a rig that already stands there; CMU's 01_01.bvh gets about +17 (its units).
+    double floorOffset = 0;
 
     const BodyLine *findBodyLine(std::string_view id) const;
 };
@@ -57,7 +61,11 @@ Expected<Character> loadCharacter(const std::string &spec, const std::filesystem
                                   const std::map<std::string, std::string> &humanoidOverride = {},
                                   const ImportOptions &importOptions = {});
 
-/** Fills humanoid, bodyLines and height from the skeleton (and meshes, for height). */
+/**
+ * Stands the character on the floor (floorOffset), then fills humanoid, bodyLines, height and
+ * restExtent from the skeleton (and meshes). Idempotent: finishing a finished character (import,
+ * then a humanoid override) changes nothing.
+ */
 Status finishCharacter(Character &character, const std::map<std::string, std::string> &humanoidOverride = {});
 
 } // namespace linea

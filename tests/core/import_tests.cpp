@@ -51,7 +51,7 @@ std::string tempFile(const std::string &name, const std::string &content)
 
 } // namespace
 
-TEST_CASE("01_01.bvh imports with its rest pose at the OFFSET sums")
+TEST_CASE("01_01.bvh imports with its rest pose at the OFFSET sums, raised to stand on the floor")
 {
     const std::string path = kModels + "/BVH/01_01.bvh";
     const auto c = importCharacter(path);
@@ -67,11 +67,17 @@ TEST_CASE("01_01.bvh imports with its rest pose at the OFFSET sums")
     REQUIRE(expected.size() == 38);
     CHECK(s.size() == 38);
     const auto rest = worldPositions(s, Pose::rest(s));
+    // The hierarchy hangs its feet below the root at the origin; the whole rest pose is raised by
+    // the lowest end site's depth (docs/conventions.md, "World").
+    double lowest = 0;
+    for (const auto &[name, world] : expected)
+        lowest = std::min(lowest, world.y());
+    CHECK(c->floorOffset == Approx(-lowest).margin(1e-4));
     for (const auto &[name, world] : expected) {
         INFO(name);
         const int j = s.find(name);
         REQUIRE(j >= 0);
-        CHECK((rest[j] - world).norm() < 1e-4);
+        CHECK((rest[j] - world - Vec3(0, c->floorOffset, 0)).norm() < 1e-4);
     }
     CHECK(c->height > 15); // the file's own units, not metres
 }
