@@ -15,13 +15,22 @@ namespace {
 constexpr const char *kUsage = R"(usage: linea-cli info FILE.linea
 
 Validates a project and prints a JSON summary on stdout: format version, character, fps,
-length, keyframe and stroke counts, and per keyframe its frame, interpolation, stroke count,
-whether it has a pose and a base pose, and the body line each stroke was solved to (null for a
-stroke the solver has not resolved yet).
+length, whether the floor is a limit of the solve, keyframe and stroke counts, and per keyframe
+its frame, interpolation, stroke count, whether it has a pose and a base pose, the body line each
+stroke was solved to (null for a stroke the solver has not resolved yet), and the joints pinned
+and planted on the floor (contacts).
 
 Exit status: 0 on success, 2 when the file is missing or not a valid project (one line
 "error: <message>" on stderr).
 )";
+
+nlohmann::ordered_json pinNames(const std::vector<JointPin> &pins)
+{
+    nlohmann::ordered_json names = nlohmann::ordered_json::array();
+    for (const JointPin &pin : pins)
+        names.push_back(pin.joint);
+    return names;
+}
 
 nlohmann::ordered_json keyframeSummary(const Keyframe &k)
 {
@@ -33,7 +42,9 @@ nlohmann::ordered_json keyframeSummary(const Keyframe &k)
             {"strokes", k.strokes.size()},
             {"has_pose", k.pose.has_value()},
             {"has_base_pose", k.basePose.has_value()},
-            {"body_lines", lines}};
+            {"body_lines", lines},
+            {"pins", pinNames(k.pins)},
+            {"contacts", pinNames(k.contacts)}};
 }
 
 nlohmann::ordered_json summary(const Project &p)
@@ -46,7 +57,8 @@ nlohmann::ordered_json summary(const Project &p)
     }
     return {{"format", "linea-project"}, {"version", kProjectFormatVersion},
             {"character", p.character},  {"fps", p.fps},
-            {"length", p.length},        {"keyframe_count", p.keyframes.size()},
+            {"length", p.length},        {"floor", p.floor},
+            {"keyframe_count", p.keyframes.size()},
             {"stroke_count", strokes},   {"keyframes", keys}};
 }
 

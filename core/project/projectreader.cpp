@@ -124,6 +124,17 @@ Camera readCamera(const json &v, const Path &p)
     return c;
 }
 
+// A list of joint names (a stroke result's "contacts").
+std::vector<std::string> readJointNames(const json &v, const Path &p)
+{
+    array(v, p);
+    std::vector<std::string> names;
+    names.reserve(v.size());
+    for (size_t i = 0; i < v.size(); ++i)
+        names.push_back(string(v[i], p[i]));
+    return names;
+}
+
 StrokeResult readResult(const json &v, const Path &p)
 {
     object(v, p);
@@ -131,7 +142,26 @@ StrokeResult readResult(const json &v, const Path &p)
     r.bodyLine = string(required(v, p, "body_line"), p["body_line"]);
     r.reversed = boolean(required(v, p, "reversed"), p["reversed"]);
     r.energy = number(required(v, p, "energy"), p["energy"]);
+    if (const json *c = optional(v, "contacts"))
+        r.contacts = readJointNames(*c, p["contacts"]);
     return r;
+}
+
+// Pins and contacts: [{"joint": name, "position": [x, y, z]}, ...].
+std::vector<JointPin> readJointPins(const json &v, const Path &p)
+{
+    array(v, p);
+    std::vector<JointPin> pins;
+    pins.reserve(v.size());
+    for (size_t i = 0; i < v.size(); ++i) {
+        const Path at = p[i];
+        object(v[i], at);
+        JointPin pin;
+        pin.joint = string(required(v[i], at, "joint"), at["joint"]);
+        pin.position = vector<3>(required(v[i], at, "position"), at["position"], "a number triple [x, y, z]");
+        pins.push_back(std::move(pin));
+    }
+    return pins;
 }
 
 std::vector<Vec2> readPoints(const json &v, const Path &p)
@@ -171,6 +201,8 @@ Stroke readStroke(const json &v, const Path &p)
     s.viewport = {viewport.x(), viewport.y()};
     s.camera = readCamera(required(v, p, "camera"), p["camera"]);
     s.points = readPoints(required(v, p, "points"), p["points"]);
+    if (const json *pins = optional(v, "pins"))
+        s.pins = readJointPins(*pins, p["pins"]);
     if (const json *r = optional(v, "result"))
         s.result = readResult(*r, p["result"]);
     return s;
@@ -217,6 +249,10 @@ Keyframe readKeyframe(const json &v, const Path &p)
         k.basePose = readPose(*b, p["base_pose"]);
     if (const json *q = optional(v, "pose"))
         k.pose = readPose(*q, p["pose"]);
+    if (const json *pins = optional(v, "pins"))
+        k.pins = readJointPins(*pins, p["pins"]);
+    if (const json *c = optional(v, "contacts"))
+        k.contacts = readJointPins(*c, p["contacts"]);
     return k;
 }
 
@@ -261,6 +297,8 @@ Project readProject(const json &doc)
             p.humanoid[key] = string(joint, root["humanoid"][key]);
     p.fps = number(required(doc, root, "fps"), root["fps"]);
     p.length = integer(required(doc, root, "length"), root["length"]);
+    if (const json *f = optional(doc, "floor"))
+        p.floor = boolean(*f, root["floor"]);
     const json &keys = array(required(doc, root, "keyframes"), root["keyframes"]);
     p.keyframes.reserve(keys.size());
     for (size_t i = 0; i < keys.size(); ++i)

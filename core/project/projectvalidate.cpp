@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <string_view>
 
 namespace linea {
 
@@ -50,6 +51,22 @@ void checkCamera(const Camera &c, const std::string &path)
         fail(path + ".up", "parallel to the viewing direction (or zero); the camera has no 'up'");
 }
 
+// A joint is held at one place at a time: a list naming it twice is ambiguous.
+void checkJointPins(const std::vector<JointPin> &pins, const std::string &path)
+{
+    std::map<std::string_view, size_t> firstUse;
+    for (size_t i = 0; i < pins.size(); ++i) {
+        const std::string at = path + jsonpath::index(i);
+        if (pins[i].joint.empty())
+            fail(at + ".joint", "expected a joint name");
+        if (!pins[i].position.allFinite())
+            fail(at + ".position", "expected finite numbers");
+        const auto [it, fresh] = firstUse.emplace(pins[i].joint, i);
+        if (!fresh)
+            fail(at + ".joint", "\"" + pins[i].joint + "\" is already held by " + path + jsonpath::index(it->second));
+    }
+}
+
 void checkStroke(const Stroke &s, const std::string &path)
 {
     if (s.bodyLine.empty())
@@ -67,7 +84,11 @@ void checkStroke(const Stroke &s, const std::string &path)
             fail(path + ".result.body_line", "expected a body-line id");
         if (!std::isfinite(s.result->energy))
             fail(path + ".result.energy", "expected a finite number");
+        for (size_t i = 0; i < s.result->contacts.size(); ++i)
+            if (s.result->contacts[i].empty())
+                fail(path + ".result.contacts" + jsonpath::index(i), "expected a joint name");
     }
+    checkJointPins(s.pins, path + ".pins");
 }
 
 void checkPose(const PoseData &pose, const std::string &path)
@@ -97,6 +118,8 @@ void checkKeyframe(const Keyframe &k, const std::string &path, int length)
         checkPose(*k.basePose, path + ".base_pose");
     if (k.pose)
         checkPose(*k.pose, path + ".pose");
+    checkJointPins(k.pins, path + ".pins");
+    checkJointPins(k.contacts, path + ".contacts");
 }
 
 void checkReferenceImage(const ReferenceImage &r, const std::string &path, int length)

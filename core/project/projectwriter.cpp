@@ -81,6 +81,45 @@ void writePoints(Writer &w, const std::vector<Vec2> &points, int depth)
     w.raw("]");
 }
 
+// One pin a line: [{"joint": name, "position": [x, y, z]}, ...], after `"key": `.
+void writeJointPins(Writer &w, const char *key, const std::vector<JointPin> &pins, int depth)
+{
+    w.raw(",");
+    w.newline(depth);
+    w.key(key);
+    w.raw("[");
+    for (size_t i = 0; i < pins.size(); ++i) {
+        w.raw(i ? "," : "");
+        w.newline(depth + 1);
+        w.raw("{\"joint\": ");
+        w.string(pins[i].joint);
+        w.raw(", \"position\": ");
+        w.vector(pins[i].position);
+        w.raw("}");
+    }
+    w.newline(depth);
+    w.raw("]");
+}
+
+void writeResult(Writer &w, const StrokeResult &r)
+{
+    w.raw("{\"body_line\": ");
+    w.string(r.bodyLine);
+    w.raw(", \"reversed\": ");
+    w.boolean(r.reversed);
+    w.raw(", \"energy\": ");
+    w.number(r.energy);
+    if (!r.contacts.empty()) {
+        w.raw(", \"contacts\": [");
+        for (size_t i = 0; i < r.contacts.size(); ++i) {
+            w.raw(i ? ", " : "");
+            w.string(r.contacts[i]);
+        }
+        w.raw("]");
+    }
+    w.raw("}");
+}
+
 void writeStroke(Writer &w, const Stroke &s, int depth)
 {
     w.raw("{");
@@ -103,16 +142,13 @@ void writeStroke(Writer &w, const Stroke &s, int depth)
     w.newline(depth + 1);
     w.raw("\"points\": ");
     writePoints(w, s.points, depth + 1);
+    if (!s.pins.empty())
+        writeJointPins(w, "pins", s.pins, depth + 1);
     if (s.result) {
         w.raw(",");
         w.newline(depth + 1);
-        w.raw("\"result\": {\"body_line\": ");
-        w.string(s.result->bodyLine);
-        w.raw(", \"reversed\": ");
-        w.boolean(s.result->reversed);
-        w.raw(", \"energy\": ");
-        w.number(s.result->energy);
-        w.raw("}");
+        w.raw("\"result\": ");
+        writeResult(w, *s.result);
     }
     w.newline(depth);
     w.raw("}");
@@ -181,6 +217,10 @@ void writeKeyframe(Writer &w, const Keyframe &k, int depth)
         w.raw("\"pose\": ");
         writePose(w, *k.pose, depth + 1);
     }
+    if (!k.pins.empty())
+        writeJointPins(w, "pins", k.pins, depth + 1);
+    if (!k.contacts.empty())
+        writeJointPins(w, "contacts", k.contacts, depth + 1);
     w.newline(depth);
     w.raw("}");
 }
@@ -262,6 +302,10 @@ std::string serializeProject(const Project &project)
     w.integer(project.length);
     w.raw(",");
     w.newline(1);
+    if (!project.floor) { // the default (on) is not written
+        w.raw("\"floor\": false,");
+        w.newline(1);
+    }
     if (!project.referenceImages.empty())
         writeReferenceImages(w, project.referenceImages);
     w.raw("\"keyframes\": [");

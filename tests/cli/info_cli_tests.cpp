@@ -30,6 +30,7 @@ TEST_CASE("info prints a JSON summary of the two-keyframe example")
     CHECK(j["character"] == "builtin:mannequin");
     CHECK(j["fps"] == 24);
     CHECK(j["length"] == 48);
+    CHECK(j["floor"] == true); // the default, for a file written before the field existed
     CHECK(j["keyframe_count"] == 2);
     CHECK(j["stroke_count"] == 2);
     REQUIRE(j["keyframes"].size() == 2);
@@ -59,6 +60,10 @@ TEST_CASE("info reports poses, base poses and the solved body lines")
     CHECK(j["keyframes"][1]["has_pose"] == true);
     CHECK(j["keyframes"][1]["has_base_pose"] == false);
     CHECK(j["keyframes"][2]["strokes"] == 0);
+    CHECK(j["floor"] == false);
+    CHECK(k0["pins"] == nlohmann::json::array({"LeftHand"}));
+    CHECK(k0["contacts"] == nlohmann::json::array({"LeftFoot", "RightFoot"}));
+    CHECK(j["keyframes"][1]["contacts"].empty());
 }
 
 TEST_CASE("info --help prints usage and exits 0")

@@ -47,6 +47,16 @@ inline std::string diffOptionalPose(const std::optional<PoseData> &a, const std:
     return a ? diffPose(*a, *b, at) : std::string();
 }
 
+inline std::string diffPins(const std::vector<JointPin> &a, const std::vector<JointPin> &b, const std::string &at)
+{
+    if (a.size() != b.size())
+        return at + " (count)";
+    for (size_t i = 0; i < a.size(); ++i)
+        if (a[i].joint != b[i].joint || !sameBits(a[i].position, b[i].position))
+            return at + "[" + std::to_string(i) + "]";
+    return {};
+}
+
 inline std::string diffStroke(const Stroke &a, const Stroke &b, const std::string &at)
 {
     if (a.kind != b.kind)
@@ -63,10 +73,12 @@ inline std::string diffStroke(const Stroke &a, const Stroke &b, const std::strin
     for (size_t i = 0; i < a.points.size(); ++i)
         if (!sameBits(a.points[i], b.points[i]))
             return at + ".points[" + std::to_string(i) + "]";
+    if (auto d = diffPins(a.pins, b.pins, at + ".pins"); !d.empty())
+        return d;
     if (a.result.has_value() != b.result.has_value())
         return at + ".result (presence)";
     if (a.result && (a.result->bodyLine != b.result->bodyLine || a.result->reversed != b.result->reversed ||
-                     !sameBits(a.result->energy, b.result->energy)))
+                     !sameBits(a.result->energy, b.result->energy) || a.result->contacts != b.result->contacts))
         return at + ".result";
     return {};
 }
@@ -85,7 +97,11 @@ inline std::string diffKeyframe(const Keyframe &a, const Keyframe &b, const std:
             return d;
     if (auto d = diffOptionalPose(a.basePose, b.basePose, at + ".base_pose"); !d.empty())
         return d;
-    return diffOptionalPose(a.pose, b.pose, at + ".pose");
+    if (auto d = diffOptionalPose(a.pose, b.pose, at + ".pose"); !d.empty())
+        return d;
+    if (auto d = diffPins(a.pins, b.pins, at + ".pins"); !d.empty())
+        return d;
+    return diffPins(a.contacts, b.contacts, at + ".contacts");
 }
 
 /** "" when a and b are equal field by field (doubles compared bit for bit), else the first difference. */
@@ -99,6 +115,8 @@ inline std::string diffProjects(const Project &a, const Project &b)
         return "fps";
     if (a.length != b.length)
         return "length";
+    if (a.floor != b.floor)
+        return "floor";
     if (a.keyframes.size() != b.keyframes.size())
         return "keyframes (count)";
     for (size_t i = 0; i < a.keyframes.size(); ++i)

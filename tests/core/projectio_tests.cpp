@@ -46,6 +46,7 @@ Project everyField()
     p.humanoid = {{"head", "Head"}, {"left_hand", "mixamorig:LeftHand"}, {"root", "Hips"}};
     p.fps = 29.97;
     p.length = 300;
+    p.floor = false;
     Keyframe a;
     a.frame = 0;
     a.interpolation = Interpolation::Linear;
@@ -53,7 +54,8 @@ Project everyField()
     loa.points.push_back({1.0 / 3.0, -0.0});
     loa.points.push_back({5e-324, 1.7976931348623157e308});
     loa.points.push_back({1e20, 123456789012345678.0});
-    loa.result = StrokeResult{"head-left_foot", false, 0.0123456789};
+    loa.result = StrokeResult{"head-left_foot", false, 0.0123456789, {"RightFoot", "RightToeBase"}};
+    loa.pins = {{"mixamorig:LeftHand", Vec3(0.25, 1.0 / 3.0, -0.0)}, {"Head", Vec3(0, 1.7, 1e-300)}};
     Stroke secondary;
     secondary.kind = StrokeKind::Secondary;
     secondary.bodyLine = "left_hand-right_hand";
@@ -71,6 +73,8 @@ Project everyField()
                        {"Spine", turn(-0.7, Vec3(1, 0.2, 0))},
                        {"mixamorig:LeftHand", turn(2.5, Vec3(0.3, 0.3, 0.9))},
                        {"Tête", Quat::Identity()}}};
+    a.pins = {{"LeftFoot", Vec3(0.1, 0.08, 0.02)}};
+    a.contacts = {{"LeftFoot", Vec3(0.1, 0.08, 0.02)}, {"RightToeBase", Vec3(-0.1, 0.01, 0.15)}};
     Keyframe b;
     b.frame = 150;
     b.interpolation = Interpolation::Step;
@@ -120,9 +124,10 @@ TEST_CASE("the file lists fields in the documented order, one point per line")
 {
     const std::string text = serializeProject(everyField());
     const char *order[] = {"\"format\"", "\"version\"",   "\"character\"", "\"humanoid\"",      "\"fps\"",
-                           "\"length\"", "\"keyframes\"", "\"frame\"",     "\"interpolation\"", "\"strokes\"",
-                           "\"kind\"",   "\"body_line\"", "\"viewport\"",  "\"camera\"",        "\"points\"",
-                           "\"result\"", "\"base_pose\"", "\"pose\""};
+                           "\"length\"", "\"floor\"",     "\"keyframes\"", "\"frame\"",    "\"interpolation\"",
+                           "\"strokes\"", "\"kind\"",     "\"body_line\"", "\"viewport\"", "\"camera\"",
+                           "\"points\"", "\"pins\"",      "\"result\"",    "\"contacts\"", "\"base_pose\"",
+                           "\"pose\"",   "\"pins\"",      "\"contacts\""};
     size_t at = 0;
     for (const char *key : order) {
         INFO(key);
@@ -132,6 +137,10 @@ TEST_CASE("the file lists fields in the documented order, one point per line")
     }
     CHECK(text.find("\n            [640, 150],\n") != std::string::npos);
     CHECK(text.find("\"viewport\": [1280, 720]") != std::string::npos);
+    CHECK(text.find("\n      \"pins\": [\n        {\"joint\": \"LeftFoot\", \"position\": [0.1, 0.08, 0.02]}\n      ],\n") !=
+          std::string::npos);
+    CHECK(text.find("\"energy\": 0.0123456789, \"contacts\": [\"RightFoot\", \"RightToeBase\"]}") !=
+          std::string::npos);
     CHECK(text.find("人物") != std::string::npos); // UTF-8 as is, not \u escapes
 }
 
@@ -168,11 +177,15 @@ TEST_CASE("optional fields take their defaults and unknown fields are ignored")
     const auto p = parseProject(text);
     REQUIRE(p.ok());
     CHECK(p->humanoid.empty());
+    CHECK(p->floor);
     REQUIRE(p->keyframes.size() == 2);
     const Keyframe &k = p->keyframes[0];
     CHECK(k.interpolation == Interpolation::Smooth);
     CHECK_FALSE(k.basePose);
     CHECK_FALSE(k.pose);
+    CHECK(k.pins.empty());
+    CHECK(k.contacts.empty());
+    CHECK(k.strokes[0].pins.empty());
     REQUIRE(k.strokes.size() == 1);
     CHECK(k.strokes[0].bodyLine == "auto");
     CHECK_FALSE(k.strokes[0].result);
@@ -255,6 +268,8 @@ TEST_CASE("every bad example file is refused with a message naming the field")
         {"bad_stroke_kind", "keyframes[0].strokes[0].kind: expected one of line_of_action, secondary"},
         {"keyframes_not_array", "keyframes: expected an array"},
         {"top_level_array", "expected a JSON object at the top level"},
+        {"pin_twice", "keyframes[0].pins[2].joint: \"LeftHand\" is already held by keyframes[0].pins[0]"},
+        {"pin_position_not_finite", "keyframes[0].contacts[0].position: expected a finite number"},
     };
     size_t checked = 0;
     for (const Case &c : cases) {
@@ -339,6 +354,31 @@ TEST_CASE("other wrong types and missing fields name their field")
          "fps: expected a finite number (1e400 does not fit"},
         {R"("fps": 24, "length": 4, "keyframes": [{"frame": 0, "pose": {"root": [0, -1e999, 0]}}]})",
          "keyframes[0].pose.root: expected a finite number at [1]"},
+        {R"("fps": 24, "length": 4, "floor": "yes", "keyframes": [])", "floor: expected true or false"},
+        {R"("fps": 24, "length": 4, "keyframes": [{"frame": 0, "pins": {"joint": "Head"}}])",
+         "keyframes[0].pins: expected an array"},
+        {R"("fps": 24, "length": 4, "keyframes": [{"frame": 0, "pins": [{"position": [0, 1, 0]}]}])",
+         "keyframes[0].pins[0].joint: missing"},
+        {R"("fps": 24, "length": 4, "keyframes": [{"frame": 0, "pins": [{"joint": "Head", "position": [0, 1]}]}])",
+         "keyframes[0].pins[0].position: expected a number triple [x, y, z], got [0,1]"},
+        {R"("fps": 24, "length": 4, "keyframes": [{"frame": 0, "pins": [{"joint": "", "position": [0, 1, 0]}]}])",
+         "keyframes[0].pins[0].joint: expected a joint name"},
+        {R"("fps": 24, "length": 4, "keyframes": [{"frame": 0, "contacts": [{"joint": "LeftFoot",
+             "position": [0, 0, 0]}, {"joint": "LeftFoot", "position": [0, 0.1, 0]}]}])",
+         "keyframes[0].contacts[1].joint: \"LeftFoot\" is already held by keyframes[0].contacts[0]"},
+        {R"("fps": 24, "length": 4, "keyframes": [{"frame": 0, "contacts": [{"joint": 7, "position": [0, 0, 0]}]}])",
+         "keyframes[0].contacts[0].joint: expected a string, got 7"},
+        {R"("fps": 24, "length": 4, "keyframes": [{"frame": 0, "strokes": [{)" + stroke +
+             R"(, "points": [], "pins": [{"joint": "Head", "position": [0, "up", 0]}]}]}])",
+         "keyframes[0].strokes[0].pins[0].position: expected a number at [1], got \"up\""},
+        {R"("fps": 24, "length": 4, "keyframes": [{"frame": 0, "strokes": [{)" + stroke +
+             R"(, "points": [], "result": {"body_line": "head-left_foot", "reversed": false, "energy": 1,
+             "contacts": "RightFoot"}}]}])",
+         "keyframes[0].strokes[0].result.contacts: expected an array, got \"RightFoot\""},
+        {R"("fps": 24, "length": 4, "keyframes": [{"frame": 0, "strokes": [{)" + stroke +
+             R"(, "points": [], "result": {"body_line": "head-left_foot", "reversed": false, "energy": 1,
+             "contacts": ["RightFoot", ""]}}]}])",
+         "keyframes[0].strokes[0].result.contacts[1]: expected a joint name"},
     };
     for (const Case &c : cases) {
         const std::string text = c.body.rfind("\"format\"", 0) == 0 ? c.body : head + c.body + "}";
