@@ -205,7 +205,7 @@ int Document::nextKeyframe(int frame) const
 const BakedSequence *Document::bakedSequence() const
 {
     if (!mBakedValid && mCharacter) {
-        auto baked = bakeProject(mCharacter->skeleton, mProject, nullptr);
+        auto baked = bakeProject(*mCharacter, mProject, nullptr);
         mBaked = baked ? std::optional<BakedSequence>(std::move(*baked)) : std::nullopt;
         mBakedValid = true;
     }

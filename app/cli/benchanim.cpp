@@ -1,6 +1,8 @@
 // linea-cli bench, animation section: pose sampling and BVH / FBX export speed (medians).
 #include "cli/bench.h"
 
+#include "anim/contacts.h"
+#include "anim/footlock.h"
 #include "anim/sampler.h"
 #include "character/character.h"
 #include "io/bvhwriter.h"
@@ -48,6 +50,60 @@ double elapsedMs(Clock::time_point start)
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+/**
+ * Four smooth mannequin keys over 48 frames standing on planted feet: the hips move and turn, the
+ * spine and arms bend, the legs are put back on the rest footprints; both feet lock in all three
+ * segments.
+ */
+Expected<BakedSequence> lockedSequence(const Character &character)
+{
+    const Skeleton &skeleton = character.skeleton;
+    const Pose rest = Pose::rest(skeleton);
+    const auto restWorld = worldTransforms(skeleton, rest);
+    std::mt19937 rng(2025);
+    std::uniform_real_distribution<double> u(-1, 1);
+    AnimationTrack track;
+    std::vector<std::vector<JointPin>> contacts;
+    for (int k = 0; k < 4; ++k) {
+        SequenceKey key;
+        key.frame = 16.0 * k;
+        key.pose = rest;
+        if (k > 0) {
+            key.pose.root += Vec3(0.1 * u(rng), -0.05 - 0.05 * std::abs(u(rng)), 0.1 * u(rng));
+            for (const char *name : {"Hips", "Spine", "Spine1", "Neck", "LeftArm", "RightArm", "LeftForeArm"})
+                if (const int j = skeleton.find(name); j >= 0)
+                    key.pose.rotations[j] = Quat(Eigen::AngleAxisd(0.4 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()));
+            for (const Limb &limb : humanoidLimbs(character))
+                if (limb.extremity == Extremity::LeftFoot || limb.extremity == Extremity::RightFoot)
+                    plantLimb(skeleton, limb, restWorld[limb.end], key.pose);
+        }
+        contacts.push_back(plantedContacts(character, key.pose, kContactTolerance));
+        track.keys.push_back(std::move(key));
+    }
+    auto baked = BakedSequence::bake(skeleton, track);
+    if (baked)
+        baked->setLimbLocks(skeleton, findLimbLocks(character, track.keys, contacts));
+    return baked;
+}
+
+/** Median microseconds of one SamplingJob::run() at a random time of the sequence. */
+double sampleMicroseconds(const BakedSequence &sequence, const Skeleton &skeleton, double length, int samples)
+{
+    Pose pose = Pose::rest(skeleton);
+    SamplingJob job{&sequence, 0.0, &pose};
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> time(0, length);
+    std::vector<double> us;
+    us.reserve(samples);
+    for (int i = 0; i < samples; ++i) {
+        job.frame = time(rng);
+        const auto start = Clock::now();
+        job.run();
+        us.push_back(elapsedMs(start) * 1000.0);
+    }
+    return median(us);
+}
+
 /** fbx_export_ms_10k: sample 10,000 frames and write them, with the skinned mesh, as binary FBX. */
 void benchFbxExport(const Character &character, const BvhFrameSource &source, int frames, int runs,
                     nlohmann::ordered_json &out)
@@ -82,21 +138,14 @@ void benchAnimation(const BenchOptions &options, nlohmann::ordered_json &out)
     auto sequence = BakedSequence::bake(skeleton, benchTrack(skeleton, 47));
     if (!sequence)
         return;
-    Pose pose = Pose::rest(skeleton);
-    SamplingJob job{&*sequence, 0.0, &pose};
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<double> time(0, 47);
     const int samples = std::max(1000, options.cases * 10);
-    std::vector<double> us;
-    us.reserve(samples);
-    for (int i = 0; i < samples; ++i) {
-        job.frame = time(rng);
-        const auto start = Clock::now();
-        job.run();
-        us.push_back(elapsedMs(start) * 1000.0);
-    }
-    out["sample_us"] = median(us);
+    out["sample_us"] = sampleMicroseconds(*sequence, skeleton, 47, samples);
     out["sample_joints"] = skeleton.size();
+    // sample_lock_us: the same with both feet locked between every pair of keys (issue 13: <= 20).
+    if (auto locked = lockedSequence(mannequin); locked) {
+        out["sample_lock_us"] = sampleMicroseconds(*locked, skeleton, 48, samples);
+        out["sample_lock_limbs"] = locked->limbLocks().size();
+    }
 
     // bvh_export_ms_10k: sample and write 10,000 frames of the mannequin to a temporary file.
     const int frames = 10000;

@@ -102,6 +102,14 @@ Expected<BakedSequence> BakedSequence::bake(const Skeleton &skeleton, const Anim
     return baked;
 }
 
+void BakedSequence::setLimbLocks(const Skeleton &skeleton, std::vector<LimbLock> locks)
+{
+    std::stable_sort(locks.begin(), locks.end(),
+                     [](const LimbLock &a, const LimbLock &b) { return a.segment < b.segment; });
+    mLocks = std::move(locks);
+    mLockSkeleton = mLocks.empty() ? Skeleton{} : skeleton;
+}
+
 bool SamplingJob::validate() const
 {
     return sequence && output && std::isfinite(frame) &&
@@ -142,6 +150,10 @@ bool SamplingJob::run() const
     const CubicSegment *segment = seq.mRotationSegments.data() + s * n;
     for (int j = 0; j < n; ++j)
         out.rotations[j] = key[j] * rotationExp(segment[j].evaluate(u));
+    const auto first = std::lower_bound(seq.mLocks.begin(), seq.mLocks.end(), static_cast<int>(s),
+                                        [](const LimbLock &lock, int segment) { return lock.segment < segment; });
+    for (auto lock = first; lock != seq.mLocks.end() && lock->segment == static_cast<int>(s); ++lock)
+        applyLimbLock(seq.mLockSkeleton, *lock, u, out);
     return true;
 }
 
@@ -169,6 +181,20 @@ AnimationTrack trackFromProject(const Skeleton &skeleton, const Project &project
 Expected<BakedSequence> bakeProject(const Skeleton &skeleton, const Project &project, int *missingPoses)
 {
     return BakedSequence::bake(skeleton, trackFromProject(skeleton, project, missingPoses));
+}
+
+Expected<BakedSequence> bakeProject(const Character &character, const Project &project, int *missingPoses)
+{
+    const AnimationTrack track = trackFromProject(character.skeleton, project, missingPoses);
+    auto baked = BakedSequence::bake(character.skeleton, track);
+    if (!baked)
+        return baked;
+    std::vector<std::vector<JointPin>> contacts;
+    contacts.reserve(project.keyframes.size());
+    for (const Keyframe &keyframe : project.keyframes)
+        contacts.push_back(keyframe.contacts);
+    baked->setLimbLocks(character.skeleton, findLimbLocks(character, track.keys, contacts));
+    return baked;
 }
 
 Pose samplePose(const BakedSequence &sequence, double frame)

@@ -1,6 +1,7 @@
 #pragma once
 // anim/: keyframes, sampling a pose at any time, and converting the poses a project stores.
 
+#include "anim/footlock.h"
 #include "anim/interpolation.h"
 #include "project/project.h"
 #include "skeleton/skeleton.h"
@@ -56,6 +57,13 @@ public:
     double firstFrame() const { return mFrames.empty() ? 0.0 : mFrames.front(); }
     double lastFrame() const { return mFrames.empty() ? 0.0 : mFrames.back(); }
 
+    /**
+     * Limbs held planted between keys (anim/footlock.h): SamplingJob applies them at every frame
+     * inside their segment. `skeleton` is the one the sequence was baked for.
+     */
+    void setLimbLocks(const Skeleton &skeleton, std::vector<LimbLock> locks);
+    const std::vector<LimbLock> &limbLocks() const { return mLocks; }
+
 private:
     friend struct SamplingJob;
 
@@ -66,6 +74,8 @@ private:
     std::vector<Quat> mRotations;                ///< key-major: key * joints + joint
     std::vector<CubicSegment> mRootSegments;     ///< per segment (keys - 1)
     std::vector<CubicSegment> mRotationSegments; ///< segment-major: segment * joints + joint
+    std::vector<LimbLock> mLocks;                ///< sorted by segment
+    Skeleton mLockSkeleton;                      ///< for the locks' IK; empty without locks
 };
 
 /**
@@ -91,6 +101,13 @@ AnimationTrack trackFromProject(const Skeleton &skeleton, const Project &project
                                 int *missingPoses = nullptr);
 /** trackFromProject, then BakedSequence::bake. */
 Expected<BakedSequence> bakeProject(const Skeleton &skeleton, const Project &project,
+                                    int *missingPoses = nullptr);
+/**
+ * The same for a character, with the foot lock: limbs that neighbouring keyframes plant at the
+ * same place (Keyframe::contacts) stay there at every frame between (findLimbLocks). What the
+ * canvas, playback and every export sample.
+ */
+Expected<BakedSequence> bakeProject(const Character &character, const Project &project,
                                     int *missingPoses = nullptr);
 
 /** Convenience for tests and tools: allocates the pose and samples once. */

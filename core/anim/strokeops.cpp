@@ -1,5 +1,6 @@
 #include "anim/strokeops.h"
 
+#include "anim/contacts.h"
 #include "anim/keyframeops.h"
 #include "anim/posedata.h"
 #include "solve/strokehistory.h"
@@ -29,6 +30,8 @@ Expected<StrokeSolveSummary> appendStroke(Project &project, const Character &cha
     const Skeleton &sk = character.skeleton;
     const Pose start = keyframeFinalPose(project, sk, index);
     const std::string primary = stroke.kind == StrokeKind::Secondary ? lastLineOfAction(key) : std::string();
+    if (stroke.pins.empty()) // a new stroke; one appended again by undo keeps the pins it had
+        stroke.pins = key.pins;
     Pose solved;
     auto summary = solver.solve(character, stroke, start, primary, solved, callback);
     if (!summary)
@@ -38,6 +41,7 @@ Expected<StrokeSolveSummary> appendStroke(Project &project, const Character &cha
     stroke.result = summary->result;
     key.strokes.push_back(std::move(stroke));
     key.pose = toPoseData(sk, solved);
+    key.contacts = plantedContacts(character, solved, kContactTolerance);
     return summary;
 }
 

@@ -18,7 +18,8 @@ namespace linea {
 /**
  * Appends a stroke to the keyframe at `frame` and solves it from the keyframe's current pose, so
  * redrawing a stroke refines the pose. The first stroke also records base_pose, so later edits of
- * earlier keyframes never move this one. Writes the stroke's result and the keyframe's pose.
+ * earlier keyframes never move this one. A stroke without pins takes the keyframe's (held by its
+ * solve and every replay). Writes the stroke's result, the keyframe's pose and its contacts.
  */
 Expected<StrokeSolveSummary> appendStroke(Project &project, const Character &character, int frame, Stroke stroke,
                                           StrokeSolver &solver, const IterationCallback &callback = {});

@@ -80,7 +80,7 @@ Expected<ExportSummary> exportAnimation(const Project &input, const Character &c
         return s.error();
     ExportSummary summary;
     summary.units = *units;
-    auto sequence = bakeProject(character.skeleton, project, &summary.keyframesAtRest);
+    auto sequence = bakeProject(character, project, &summary.keyframesAtRest);
     if (!sequence)
         return sequence.error();
     summary.frames = exportFrameCount(project, settings);

@@ -1,5 +1,6 @@
 #include "solve/strokehistory.h"
 
+#include "anim/contacts.h"
 #include "anim/posedata.h"
 
 #include <string>
@@ -90,6 +91,7 @@ Status solveKeyframe(Project &project, const Character &character, int k, Stroke
         key.pose = toPoseData(sk, current);
     if (!key.basePose && key.strokes.empty())
         key.basePose = toPoseData(sk, current);
+    key.contacts = plantedContacts(character, current, kContactTolerance); // for the foot lock
     return {};
 }
 
@@ -114,8 +116,10 @@ Status solveMissingPoses(Project &project, const Character &character)
     if (Status s = solveKeyframes(solved, character); !s)
         return s;
     for (size_t i = 0; i < project.keyframes.size(); ++i)
-        if (!project.keyframes[i].pose)
+        if (!project.keyframes[i].pose) {
             project.keyframes[i].pose = solved.keyframes[i].pose;
+            project.keyframes[i].contacts = solved.keyframes[i].contacts;
+        }
     return {};
 }
 

@@ -2,6 +2,7 @@
 // linea-cli to BVH, FBX and GLB, then opened by readers we did not write (Blender, Assimp).
 #include "clirunner.h"
 #include "../support/externaltools.h"
+#include "../support/stancepose.h"
 
 #include "anim/posedata.h"
 #include "anim/sampler.h"
@@ -103,7 +104,7 @@ fs::path solvedProject(const TempDir &dir, const std::string &characterSpec, con
  */
 fs::path expectedPositions(const TempDir &dir, const Character &c, const Project &solved, bool forBvh)
 {
-    auto sequence = bakeProject(c.skeleton, solved, nullptr);
+    auto sequence = bakeProject(c, solved, nullptr); // what Linea shows: feet locked between keys
     REQUIRE(sequence.ok());
     nlohmann::json j;
     j["height"] = c.height;
@@ -148,10 +149,19 @@ void checkWithAssimp(const fs::path &file, const Character &c, unsigned frames)
         CHECK(anim->mChannels[i]->mNumRotationKeys == frames);
 }
 
-void exportAndCheck(const std::string &spec, const Character &c)
+/** Solves a project with linea-cli; returns the solved project's path. */
+fs::path solved(const TempDir &dir, const Project &p)
 {
-    TempDir dir;
-    const fs::path solvedPath = solvedProject(dir, spec, c);
+    const fs::path in = dir.path / "keys.linea", out = dir.path / "solved.linea";
+    REQUIRE(saveProject(p, in).ok());
+    const auto run = runCli({"solve", in.string(), "-o", out.string()});
+    INFO(run.err);
+    REQUIRE(run.exitCode == 0);
+    return out;
+}
+
+void exportAndCheck(const TempDir &dir, const fs::path &solvedPath, const Character &c)
+{
     auto solved = loadProject(solvedPath);
     REQUIRE(solved.ok());
     const fs::path expected = expectedPositions(dir, c, *solved, false);
@@ -176,11 +186,54 @@ void exportAndCheck(const std::string &spec, const Character &c)
     }
 }
 
+void exportAndCheck(const std::string &spec, const Character &c)
+{
+    TempDir dir;
+    exportAndCheck(dir, solvedProject(dir, spec, c), c);
+}
+
+/** The largest distance of either foot, over frames 0..24, from where it is at frame 0. */
+double footDrift(const Character &c, const BakedSequence &sequence)
+{
+    const auto start = worldPositions(c.skeleton, samplePose(sequence, 0));
+    double worst = 0;
+    for (int f = 0; f <= 24; ++f) {
+        const auto now = worldPositions(c.skeleton, samplePose(sequence, f));
+        for (Extremity e : {Extremity::LeftFoot, Extremity::RightFoot})
+            worst = std::max(worst, (now[c.humanoid->joint(e)] - start[c.humanoid->joint(e)]).norm());
+    }
+    return worst;
+}
+
 } // namespace
 
 TEST_CASE("a stroke-made mannequin sequence opens in Blender and Assimp as BVH, FBX and GLB")
 {
     exportAndCheck(kMannequinSpec, makeMannequin());
+}
+
+TEST_CASE("feet planted in two keys stay planted between them in BVH, FBX and GLB, read by Blender and Assimp")
+{
+    // Key 0 at rest, key 24 with the hips moved over the same footprints; linea-cli solve plants
+    // the feet (contacts), export locks them. Blender must find the feet where Linea holds them.
+    for (const std::string spec : {std::string(kMannequinSpec), std::string(LINEA_ASSIMP_MODELS) + "/BVH/01_01.bvh"}) {
+        INFO(spec);
+        auto c = loadCharacter(spec, ".");
+        REQUIRE(c.ok());
+        TempDir dir;
+        const fs::path path = solved(dir, linea::test::restThenStance(*c, spec));
+        auto project = loadProject(path);
+        REQUIRE(project.ok());
+        CHECK(project->keyframes[1].contacts.size() >= 2);
+        auto locked = bakeProject(*c, *project), plain = bakeProject(c->skeleton, *project);
+        REQUIRE(locked.ok());
+        REQUIRE(plain.ok());
+        INFO("foot drift over frames 0-24: " << 100 * footDrift(*c, *plain) / c->height << " % of the height unlocked, "
+                                              << 100 * footDrift(*c, *locked) / c->height << " % locked");
+        CHECK(footDrift(*c, *plain) > 0.015 * c->height);
+        CHECK(footDrift(*c, *locked) <= 0.01 * c->height);
+        exportAndCheck(dir, path, *c);
+    }
 }
 
 TEST_CASE("a stroke-made sequence on CMU 01_01.bvh opens in Blender and Assimp as BVH, FBX and GLB")

@@ -1,0 +1,177 @@
+// The foot lock between keys: which limbs two neighbouring keys plant at the same place, and the
+// two-bone IK that keeps them there at the frames between (docs/export.md, "Contacts and the foot lock").
+#include "anim/footlock.h"
+
+#include "anim/sampler.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace linea {
+
+namespace {
+
+const JointPin *findPin(const std::vector<JointPin> &pins, const std::string &joint)
+{
+    for (const JointPin &pin : pins)
+        if (pin.joint == joint)
+            return &pin;
+    return nullptr;
+}
+
+/** upper->middle x middle->end, or zero when the limb is straight. */
+Vec3 bendNormal(const std::vector<RigidTransform> &world, const LimbLock &lock)
+{
+    const Vec3 thigh = world[lock.middle].translation - world[lock.upper].translation;
+    const Vec3 shin = world[lock.end].translation - world[lock.middle].translation;
+    const Vec3 n = thigh.cross(shin);
+    return n.norm() > 1e-3 * thigh.norm() * shin.norm() ? Vec3(n.normalized()) : Vec3::Zero();
+}
+
+/** The bend axis in upper's frame: from whichever key bends the limb, else the world's X (knees forward). */
+Vec3 bendAxis(const std::vector<RigidTransform> &a, const std::vector<RigidTransform> &b,
+              const LimbLock &lock)
+{
+    if (const Vec3 n = bendNormal(a, lock); !n.isZero())
+        return a[lock.upper].rotation.conjugate() * n;
+    if (const Vec3 n = bendNormal(b, lock); !n.isZero())
+        return b[lock.upper].rotation.conjugate() * n;
+    return a[lock.upper].rotation.conjugate() * Vec3::UnitX();
+}
+
+RigidTransform localOf(const Skeleton &s, const Pose &pose, int j)
+{
+    RigidTransform local{s.restRotations[j] * pose.rotations[j], s.restTranslations[j]};
+    if (s.parents[j] < 0)
+        local.translation += pose.root - s.restTranslations[0];
+    return local;
+}
+
+/** World transform of joint j by walking up its ancestors; false past 64 of them. */
+bool worldOf(const Skeleton &s, const Pose &pose, int j, RigidTransform &out)
+{
+    std::array<int, 64> chain;
+    int n = 0;
+    for (int i = j; i >= 0; i = s.parents[i]) {
+        if (n == static_cast<int>(chain.size()))
+            return false;
+        chain[n++] = i;
+    }
+    out = RigidTransform{};
+    for (int c = n - 1; c >= 0; --c)
+        out = out * localOf(s, pose, chain[c]);
+    return true;
+}
+
+} // namespace
+
+std::vector<LimbLock> findLimbLocks(const Character &character, const std::vector<SequenceKey> &keys,
+                                    const std::vector<std::vector<JointPin>> &contacts,
+                                    const LimbLockOptions &options)
+{
+    std::vector<LimbLock> locks;
+    const std::vector<Limb> limbs = humanoidLimbs(character);
+    if (limbs.empty() || keys.size() < 2 || contacts.size() != keys.size())
+        return locks;
+    const Skeleton &s = character.skeleton;
+    const double tolerance = options.tolerance * character.height;
+    std::vector<RigidTransform> a, b = worldTransforms(s, keys[0].pose);
+    for (size_t k = 0; k + 1 < keys.size(); ++k) {
+        a = std::move(b);
+        b = worldTransforms(s, keys[k + 1].pose);
+        if (keys[k].interpolation == Interpolation::Step)
+            continue; // the segment holds key k, planted feet and all
+        for (const Limb &limb : limbs) {
+            LimbLock lock;
+            for (int j : limb.joints) {
+                const JointPin *pa = findPin(contacts[k], s.names[j]);
+                const JointPin *pb = findPin(contacts[k + 1], s.names[j]);
+                if (pa && pb && (pa->position - pb->position).norm() <= tolerance) {
+                    lock.anchor = j;
+                    break;
+                }
+            }
+            if (lock.anchor < 0)
+                continue;
+            lock.segment = static_cast<int>(k);
+            lock.extremity = limb.extremity;
+            lock.upper = limb.upper;
+            lock.middle = limb.middle;
+            lock.end = limb.end;
+            lock.anchorA = a[lock.anchor].translation;
+            lock.anchorB = b[lock.anchor].translation;
+            lock.endA = a[lock.end].rotation;
+            lock.endB = b[lock.end].rotation;
+            lock.offsetA = lock.endA.conjugate() * (lock.anchorA - a[lock.end].translation);
+            lock.offsetB = lock.endB.conjugate() * (lock.anchorB - b[lock.end].translation);
+            lock.bendAxis = bendAxis(a, b, lock);
+            locks.push_back(lock);
+        }
+    }
+    return locks;
+}
+
+void applyLimbLock(const Skeleton &s, const LimbLock &lock, double u, Pose &pose)
+{
+    RigidTransform wParent;
+    if (s.parents[lock.upper] >= 0 && !worldOf(s, pose, s.parents[lock.upper], wParent))
+        return;
+    const RigidTransform wUpper = wParent * localOf(s, pose, lock.upper);
+    const RigidTransform wMiddle = wUpper * localOf(s, pose, lock.middle);
+    const RigidTransform wEnd = wMiddle * localOf(s, pose, lock.end);
+
+    // Where the end joint must be for the anchor to sit on its planted line, turned as planted.
+    const Quat endRotation = lock.endA.slerp(u, lock.endB).normalized();
+    const Vec3 anchor = (1 - u) * lock.anchorA + u * lock.anchorB;
+    const Vec3 target = anchor - endRotation * ((1 - u) * lock.offsetA + u * lock.offsetB);
+
+    const Vec3 h = wUpper.translation, k = wMiddle.translation, a = wEnd.translation;
+    const double l1 = (k - h).norm(), l2 = (a - k).norm();
+    if (l1 == 0 || l2 == 0)
+        return;
+    Vec3 n = (k - h).cross(a - k);
+    if (n.norm() <= 1e-6 * l1 * l2) { // straight: bend where the keys bend it, across the limb
+        const Vec3 along = (a - h).normalized();
+        n = wUpper.rotation * lock.bendAxis;
+        n -= n.dot(along) * along;
+        if (n.norm() <= 1e-6)
+            return;
+    }
+    n.normalize();
+    // The knee's interior angle that puts the end at the target's distance from the hip (law of
+    // cosines), reached by turning the lower bone about the bend normal; then the hip swings it on.
+    const double reach = std::clamp((target - h).norm(), std::abs(l1 - l2) * (1 + 1e-9), (l1 + l2) * (1 - 1e-9));
+    const double cosWanted = std::clamp((l1 * l1 + l2 * l2 - reach * reach) / (2 * l1 * l2), -1.0, 1.0);
+    const double cosNow = std::clamp((h - k).dot(a - k) / (l1 * l2), -1.0, 1.0);
+    const Quat knee(Eigen::AngleAxisd(std::acos(cosNow) - std::acos(cosWanted), n));
+    const Vec3 bentEnd = k + knee * (a - k);
+    const Quat hip = Quat::FromTwoVectors(bentEnd - h, target - h);
+
+    // World changes back to rotations relative to rest: local = rest · rotation.
+    pose.rotations[lock.upper] =
+        (s.restRotations[lock.upper].conjugate() * wParent.rotation.conjugate() * hip * wUpper.rotation).normalized();
+    pose.rotations[lock.middle] =
+        (s.restRotations[lock.middle].conjugate() * wUpper.rotation.conjugate() * knee * wMiddle.rotation)
+            .normalized();
+    const Quat middleNow = hip * knee * wMiddle.rotation;
+    pose.rotations[lock.end] =
+        (s.restRotations[lock.end].conjugate() * middleNow.conjugate() * endRotation).normalized();
+}
+
+void plantLimb(const Skeleton &skeleton, const Limb &limb, const RigidTransform &end, Pose &pose)
+{
+    LimbLock hold;
+    hold.upper = limb.upper;
+    hold.middle = limb.middle;
+    hold.end = hold.anchor = limb.end;
+    hold.anchorA = hold.anchorB = end.translation;
+    hold.endA = hold.endB = end.rotation;
+    RigidTransform upper;
+    if (!worldOf(skeleton, pose, limb.upper, upper))
+        return;
+    hold.bendAxis = upper.rotation.conjugate() * Vec3::UnitX();
+    applyLimbLock(skeleton, hold, 0, pose);
+}
+
+} // namespace linea

@@ -1,0 +1,58 @@
+#pragma once
+// anim/: keyframes, sampling a pose at any time, and converting the poses a project stores.
+
+#include "anim/contacts.h"
+#include "skeleton/skeleton.h"
+
+#include <vector>
+
+namespace linea {
+
+struct SequenceKey;
+
+/**
+ * A limb held planted over one segment of a sequence (issue 13, "Foot lock between keys"): its
+ * two keys plant the same joint at the same place, so every frame between keeps that joint
+ * there and the extremity turned as planted, by two-bone IK on upper-middle-end.
+ */
+struct LimbLock {
+    int segment = 0; ///< between keys segment and segment + 1
+    Extremity extremity = Extremity::LeftFoot;
+    int upper = -1, middle = -1, end = -1;
+    int anchor = -1;                               ///< the planted joint that stays put
+    Vec3 anchorA = Vec3::Zero(), anchorB = Vec3::Zero(); ///< its world position at both keys
+    Vec3 offsetA = Vec3::Zero(), offsetB = Vec3::Zero(); ///< anchor from `end`, in end's world frame
+    Quat endA = Quat::Identity(), endB = Quat::Identity(); ///< end's world rotation at both keys
+    /// The bend-plane normal (upper->middle x middle->end) in upper's world frame, from a key
+    /// where the limb is bent: used when the sampled limb is straight and has no plane of its own.
+    Vec3 bendAxis = Vec3::UnitX();
+};
+
+/** When two keys plant a limb at "the same place". */
+struct LimbLockOptions {
+    double tolerance = 0.01; ///< × the character's height, between the two keys' contact positions
+};
+
+/**
+ * The locks of a sequence: for every segment that moves (not a step) and every limb, the first
+ * joint of the limb that both keys list among their contacts within tolerance of each other.
+ * `contacts[k]` belongs to `keys[k]` (Keyframe::contacts); key poses give the positions held.
+ */
+std::vector<LimbLock> findLimbLocks(const Character &character, const std::vector<SequenceKey> &keys,
+                                    const std::vector<std::vector<JointPin>> &contacts,
+                                    const LimbLockOptions &options = {});
+
+/**
+ * Applies a lock at fraction u of its segment to an interpolated pose: the anchor goes to the
+ * straight line between its two key positions, the end joint to the slerp of its key rotations,
+ * the knee bends in the pose's own bend plane. Allocation-free (sampling calls it every frame).
+ */
+void applyLimbLock(const Skeleton &skeleton, const LimbLock &lock, double u, Pose &pose);
+
+/**
+ * Puts a limb's end joint (ankle, wrist) at `end` (world position and rotation) by the same IK,
+ * bending in the pose's plane, or about the world's X axis (a knee forward) when the limb is straight.
+ */
+void plantLimb(const Skeleton &skeleton, const Limb &limb, const RigidTransform &end, Pose &pose);
+
+} // namespace linea
