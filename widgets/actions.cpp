@@ -20,6 +20,14 @@ Actions::Actions(QObject *parent) : QObject(parent)
     mSecondaryLine->setCheckable(true);
     mSecondaryLine->setIconText(tr("Secondary"));
     mSecondaryLine->setToolTip(tr("Draw secondary lines (arms, legs) that keep the spine and root (S, or Shift + drag)"));
+    mFloorLimit = makeAction(tr("Floor &Limits the Pose"), QKeySequence(Qt::CTRL | Qt::Key_G));
+    mFloorLimit->setCheckable(true);
+    mFloorLimit->setChecked(true);
+    mFloorLimit->setToolTip(tr("No joint goes below the floor when a stroke is solved; turn it off for a "
+                               "character on a ledge or a rig that does not stand (Ctrl+G)"));
+    mPinJoint = makeAction(tr("&Pin Joint Under Cursor"), Qt::Key_P);
+    mPinJoint->setToolTip(tr("Pin or unpin the joint under the cursor on this keyframe: the next strokes hold it "
+                             "where it is (P, or Ctrl + click the joint)"));
     createTimelineActions();
     createHelpActions();
     createCanvasActions();

@@ -33,6 +33,10 @@ public:
     QAction *importCharacter() const { return mImportCharacter; }
     /** Checkable: new strokes are secondary lines (SketchTool::setSecondary). */
     QAction *secondaryLine() const { return mSecondaryLine; }
+    /** Checkable: no joint goes below the floor when a stroke is solved (Project::floor). */
+    QAction *floorLimit() const { return mFloorLimit; }
+    /** P: pins or unpins the joint under the cursor on the current keyframe (SketchCanvas). */
+    QAction *pinJoint() const { return mPinJoint; }
     // Edit menu: keyframes and strokes (the timeline acts on its selection, else the current frame)
     QAction *removeLastStroke() const { return mRemoveLastStroke; }
     QAction *insertKeyframe() const { return mInsertKeyframe; }
@@ -88,6 +92,8 @@ private:
     QAction *mFrameCharacter;
     QAction *mImportCharacter;
     QAction *mSecondaryLine;
+    QAction *mFloorLimit;
+    QAction *mPinJoint;
     std::vector<std::pair<ViewPreset, QAction *>> mViewPresets;
     QAction *mShowLineOfAction;
     QAction *mShowStrokeHistory;

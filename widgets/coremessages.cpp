@@ -122,6 +122,9 @@ const char *const kTemplates[] = {
     QT_TRANSLATE_NOOP("CoreMessage",
                       "joint %1 is more than %2 joints below its root; Linea poses chains of up to that"),
     QT_TRANSLATE_NOOP("CoreMessage", "cannot import '%1': %2"),
+    // core/anim/pinops.cpp
+    QT_TRANSLATE_NOOP("CoreMessage", "a pin needs a joint and a finite position"),
+    QT_TRANSLATE_NOOP("CoreMessage", "the keyframe at frame %1 has no pin on %2"),
     // core/anim/posedata.cpp
     QT_TRANSLATE_NOOP("CoreMessage", "the pose names a joint the character does not have: %1"),
     QT_TRANSLATE_NOOP("CoreMessage", "the pose names joints the character does not have: %1"),

@@ -9,11 +9,15 @@
 #include "commands/removekeyframescommand.h"
 #include "commands/removelaststrokecommand.h"
 #include "commands/setfpscommand.h"
+#include "commands/pinjointcommand.h"
+#include "commands/setfloorcommand.h"
 #include "commands/setinterpolationcommand.h"
 #include "commands/setreferenceimagecommand.h"
 #include "commands/setsequencelengthcommand.h"
 
+#include "anim/contacts.h"
 #include "anim/keyframeops.h"
+#include "anim/pinops.h"
 #include "anim/posedata.h"
 #include "anim/sampler.h"
 #include "anim/strokeops.h"
@@ -114,13 +118,21 @@ QString Document::removeLastStroke()
     return pushEdit(new RemoveLastStrokeCommand(this, mCurrentFrame));
 }
 
-QString Document::addKeyframe(int frame)
+Keyframe Document::keyframeFor(int frame) const
 {
     Keyframe key;
     key.frame = frame;
-    if (mCharacter)
-        key.pose = toPoseData(mCharacter->skeleton, poseAt(frame));
-    return pushEdit(new AddKeyframeCommand(this, std::move(key)));
+    if (mCharacter) {
+        const Pose pose = poseAt(frame);
+        key.pose = toPoseData(mCharacter->skeleton, pose);
+        key.contacts = plantedContacts(*mCharacter, pose, kContactTolerance); // for the foot lock
+    }
+    return key;
+}
+
+QString Document::addKeyframe(int frame)
+{
+    return pushEdit(new AddKeyframeCommand(this, keyframeFor(frame)));
 }
 
 QString Document::removeKeyframes(std::vector<int> frames)
@@ -183,6 +195,37 @@ void Document::markSaved(const QString &filePath, std::string characterSpec)
     mProject.character = std::move(characterSpec);
     setFilePath(filePath);
     mUndoStack->setClean();
+}
+
+QString Document::togglePin(const std::string &joint)
+{
+    if (!mCharacter)
+        return tr("There is no character to pose.");
+    const int j = mCharacter->skeleton.find(joint);
+    if (j < 0)
+        return tr("The character has no joint %1.").arg(QString::fromStdString(joint));
+    const Keyframe *key = keyframeAt(mProject, mCurrentFrame);
+    if (key && findPin(key->pins, joint))
+        return pushEdit(PinJointCommand::unpin(this, mCurrentFrame, joint));
+    const JointPin pin{joint, worldPositions(mCharacter->skeleton, poseAt(mCurrentFrame))[j]};
+    return pushEdit(PinJointCommand::pin(this, keyframeFor(mCurrentFrame), pin));
+}
+
+QString Document::setFloorLimit(bool floor)
+{
+    return pushEdit(new SetFloorCommand(this, floor));
+}
+
+std::vector<JointPin> Document::currentPins() const
+{
+    const Keyframe *key = keyframeAt(mProject, mCurrentFrame);
+    return key ? key->pins : std::vector<JointPin>();
+}
+
+std::vector<LimbLock> Document::limbLocks() const
+{
+    const BakedSequence *sequence = bakedSequence();
+    return sequence ? sequence->limbLocks() : std::vector<LimbLock>();
 }
 
 int Document::previousKeyframe(int frame) const

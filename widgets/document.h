@@ -96,6 +96,20 @@ public:
      */
     void markSaved(const QString &filePath, std::string characterSpec);
 
+    /**
+     * Pins `joint` where it is in the current pose, on the current frame's keyframe (added at the
+     * pose the sequence has there when the frame has none), or unpins it when it is pinned there.
+     * The next strokes drawn on that key hold it (issue 13, "Pins").
+     */
+    QString togglePin(const std::string &joint);
+    /** Turns the floor limit of the solve on or off (Project::floor). */
+    QString setFloorLimit(bool floor);
+
+    /** The pins of the current frame's keyframe; none between keys. */
+    std::vector<JointPin> currentPins() const;
+    /** The limbs held planted between keys (the foot lock), for the timeline. */
+    std::vector<LimbLock> limbLocks() const;
+
     /** The frame of the nearest keyframe strictly before / after frame, or -1. */
     int previousKeyframe(int frame) const;
     int nextKeyframe(int frame) const;
@@ -139,6 +153,8 @@ signals:
     /** After resetProject: everything may have changed. */
     void projectReset();
     void filePathChanged(const QString &filePath);
+    /** Project::floor changed (SetFloorCommand). */
+    void floorChanged(bool floor);
 
 private:
     Project mProject;
@@ -153,6 +169,8 @@ private:
     /** The baked sequence, baked on first use after an edit; nullptr when it does not bake. */
     const BakedSequence *bakedSequence() const;
     void updatePose();
+    /** A keyframe at frame holding the pose the sequence has there (what an edit that adds one adds). */
+    Keyframe keyframeFor(int frame) const;
 
     mutable std::optional<BakedSequence> mBaked; ///< cache: scrubbing samples, edits rebake
     mutable bool mBakedValid = false;

@@ -27,6 +27,7 @@ MainWindow::MainWindow(Document *document, QWidget *parent)
     // close(), not quit(): the window asks about unsaved changes first.
     connect(mActions->quit(), &QAction::triggered, this, &QWidget::close);
     connect(mActions->frameCharacter(), &QAction::triggered, mCanvas, &SketchCanvas::frameCharacter);
+    connect(mActions->pinJoint(), &QAction::triggered, mCanvas, &SketchCanvas::togglePinUnderCursor);
     for (const auto &[preset, action] : mActions->viewPresets())
         connect(action, &QAction::triggered, mCanvas,
                 [this, preset = preset] { mCanvas->setViewPreset(preset); });
@@ -67,6 +68,9 @@ void MainWindow::createMenus()
         view->addAction(action);
     connectCanvasActions(*mActions, mCanvas, mDocument, this);
     createTimeline(edit, view);
+    edit->addSeparator(); // grounding: pins on the current key, the floor as a limit of the solve
+    edit->addAction(mActions->pinJoint());
+    edit->addAction(mActions->floorLimit());
     createHelpMenu();
 }
 

@@ -1,5 +1,5 @@
 // The main window's sketching wiring: the sketch tool shared by the canvas and the body-line
-// panel, the main toolbar, and File > Import Character.
+// panel, the main toolbar, File > Import Character and Edit > Floor Limits the Pose.
 #include "mainwindow.h"
 
 #include "actions.h"
@@ -16,6 +16,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
+#include <QStatusBar>
 #include <QToolBar>
 
 namespace linea {
@@ -38,6 +39,14 @@ void MainWindow::setupSketching()
     connect(mActions->secondaryLine(), &QAction::toggled, mTool, &SketchTool::setSecondary);
     connect(mTool, &SketchTool::secondaryChanged, mActions->secondaryLine(), &QAction::setChecked);
     connect(mActions->importCharacter(), &QAction::triggered, this, &MainWindow::chooseCharacterFile);
+    // The floor option is the project's: the action edits it (undoable) and shows it.
+    connect(mActions->floorLimit(), &QAction::triggered, this, [this](bool on) {
+        if (const QString refused = mDocument->setFloorLimit(on); !refused.isEmpty())
+            statusBar()->showMessage(refused, 6000);
+    });
+    const auto showFloor = [this] { mActions->floorLimit()->setChecked(mDocument->project().floor); };
+    connect(mDocument, &Document::floorChanged, this, showFloor);
+    connect(mDocument, &Document::projectReset, this, showFloor);
     connect(this, &MainWindow::characterFileDropped, this, &MainWindow::importCharacterFile);
 }
 

@@ -2,6 +2,7 @@
 // two-bone IK that keeps them there at the frames between (docs/export.md, "Contacts and the foot lock").
 #include "anim/footlock.h"
 
+#include "anim/pinops.h"
 #include "anim/sampler.h"
 
 #include <algorithm>
@@ -11,14 +12,6 @@
 namespace linea {
 
 namespace {
-
-const JointPin *findPin(const std::vector<JointPin> &pins, const std::string &joint)
-{
-    for (const JointPin &pin : pins)
-        if (pin.joint == joint)
-            return &pin;
-    return nullptr;
-}
 
 /** upper->middle x middle->end, or zero when the limb is straight. */
 Vec3 bendNormal(const std::vector<RigidTransform> &world, const LimbLock &lock)

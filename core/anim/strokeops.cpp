@@ -26,6 +26,7 @@ Expected<StrokeSolveSummary> appendStroke(Project &project, const Character &cha
     const int index = findKeyframe(project, frame);
     if (index < 0)
         return makeError("there is no keyframe at frame " + std::to_string(frame) + "; add one first");
+    followProject(solver, project);
     Keyframe &key = project.keyframes[index];
     const Skeleton &sk = character.skeleton;
     const Pose start = keyframeFinalPose(project, sk, index);
@@ -41,7 +42,7 @@ Expected<StrokeSolveSummary> appendStroke(Project &project, const Character &cha
     stroke.result = summary->result;
     key.strokes.push_back(std::move(stroke));
     key.pose = toPoseData(sk, solved);
-    key.contacts = plantedContacts(character, solved, kContactTolerance);
+    key.contacts = solvedContacts(character, solved, summary->result.contacts);
     return summary;
 }
 
@@ -87,8 +88,11 @@ Status changeCharacter(Project &project, const Character &character, const std::
         key.basePose.reset(); // a pose of the old rig: its joints and proportions are not the new one's
         if (!key.strokes.empty())
             key.pose.reset();
-        for (Stroke &stroke : key.strokes)
+        key.pins.clear(); // the old rig's joints, at its size; contacts are found again
+        for (Stroke &stroke : key.strokes) {
             stroke.result.reset();
+            stroke.pins.clear();
+        }
     }
     if (Status s = solveKeyframes(changed, character, options); !s)
         return s;

@@ -19,7 +19,8 @@ namespace linea {
  * Appends a stroke to the keyframe at `frame` and solves it from the keyframe's current pose, so
  * redrawing a stroke refines the pose. The first stroke also records base_pose, so later edits of
  * earlier keyframes never move this one. A stroke without pins takes the keyframe's (held by its
- * solve and every replay). Writes the stroke's result, the keyframe's pose and its contacts.
+ * solve and every replay), and the project's floor option. Writes the stroke's result, the
+ * keyframe's pose and its contacts (solvedContacts).
  */
 Expected<StrokeSolveSummary> appendStroke(Project &project, const Character &character, int frame, Stroke stroke,
                                           StrokeSolver &solver, const IterationCallback &callback = {});
@@ -38,7 +39,7 @@ Status replayKeyframe(Project &project, const Character &character, int index, S
 
 /**
  * Poses another character with the same strokes: sets project.character to `spec`, forgets the
- * old rig's base poses, poses, results and humanoid override, and re-solves every keyframe in order. Keyframes
+ * old rig's base poses, poses, results, pins and humanoid override, and re-solves every keyframe in order. Keyframes
  * without strokes keep their stored pose (joints are matched by name). Changes nothing on error.
  */
 Status changeCharacter(Project &project, const Character &character, const std::string &spec,

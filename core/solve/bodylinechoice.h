@@ -33,6 +33,7 @@ struct SolveOptions {
     double pruneRatio = 2.5;      ///< drop lines whose in-plane length differs from the stroke's by more
     int minFreeSlots = 2;         ///< secondary strokes: a candidate keeps at least this many free joints
     double minFreeFraction = 0.5; ///< ... and this fraction of its rotating joints
+    bool floor = true; ///< no joint below y = 0 (Project::floor)
 };
 
 /** What a stroke solve decided and how it went. */

@@ -3,6 +3,7 @@
 #include "anim/contacts.h"
 #include "anim/posedata.h"
 
+#include <algorithm>
 #include <string>
 
 namespace linea {
@@ -19,6 +20,36 @@ Expected<Pose> storedPose(const Skeleton &sk, const PoseData &data, const std::s
 }
 
 } // namespace
+
+SolveOptions projectSolveOptions(const Project &project, SolveOptions base)
+{
+    base.floor = project.floor;
+    return base;
+}
+
+void followProject(StrokeSolver &solver, const Project &project)
+{
+    if (solver.options().floor != project.floor)
+        solver = StrokeSolver(projectSolveOptions(project, solver.options()));
+}
+
+std::vector<JointPin> solvedContacts(const Character &character, const Pose &pose,
+                                     const std::vector<std::string> &planted)
+{
+    std::vector<JointPin> contacts = plantedContacts(character, pose, kContactTolerance);
+    if (planted.empty())
+        return contacts;
+    const Skeleton &sk = character.skeleton;
+    const std::vector<Vec3> world = worldPositions(sk, pose);
+    for (const std::string &name : planted) {
+        const int j = sk.find(name);
+        const bool listed = std::any_of(contacts.begin(), contacts.end(),
+                                        [&](const JointPin &c) { return c.joint == name; });
+        if (j >= 0 && !listed)
+            contacts.push_back({name, world[j]});
+    }
+    return contacts;
+}
 
 Pose keyframeStartPose(const Project &project, const Skeleton &skeleton, int index)
 {
@@ -40,6 +71,7 @@ Pose keyframeFinalPose(const Project &project, const Skeleton &skeleton, int ind
 Status solveKeyframe(Project &project, const Character &character, int k, StrokeSolver &solver,
                      const ProgressFn &progress)
 {
+    followProject(solver, project);
     const Skeleton &sk = character.skeleton;
     Keyframe &key = project.keyframes[k];
     const std::string where = "keyframes[" + std::to_string(k) + "]";
@@ -59,6 +91,7 @@ Status solveKeyframe(Project &project, const Character &character, int k, Stroke
         current = std::move(pose.value());
     }
     std::string lastLineOfAction;
+    std::vector<std::string> planted; // by the last stroke's solve
     Pose next;
     for (size_t s = 0; s < key.strokes.size(); ++s) {
         Stroke &stroke = key.strokes[s];
@@ -78,6 +111,7 @@ Status solveKeyframe(Project &project, const Character &character, int k, Stroke
         if (!summary)
             return makeError(where + ".strokes[" + std::to_string(s) + "]: " + summary.message());
         stroke.result = summary->result;
+        planted = summary->result.contacts;
         if (stroke.kind == StrokeKind::LineOfAction)
             lastLineOfAction = summary->result.bodyLine;
         current = next;
@@ -91,14 +125,14 @@ Status solveKeyframe(Project &project, const Character &character, int k, Stroke
         key.pose = toPoseData(sk, current);
     if (!key.basePose && key.strokes.empty())
         key.basePose = toPoseData(sk, current);
-    key.contacts = plantedContacts(character, current, kContactTolerance); // for the foot lock
+    key.contacts = solvedContacts(character, current, planted); // for the foot lock
     return {};
 }
 
 Status solveKeyframes(Project &project, const Character &character, const SolveOptions &options,
                       const ProgressFn &progress)
 {
-    StrokeSolver solver(options);
+    StrokeSolver solver(projectSolveOptions(project, options));
     for (size_t k = 0; k < project.keyframes.size(); ++k)
         if (Status s = solveKeyframe(project, character, int(k), solver, progress); !s)
             return s;

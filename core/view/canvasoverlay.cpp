@@ -13,6 +13,7 @@ namespace {
 constexpr double kBoneWidthPx = 6.0;
 constexpr double kCurveWidthPx = 2.5;
 constexpr double kHistoryWidthPx = 2.0;
+constexpr double kPinDotPx = 3.0, kPinRingPx = 8.0, kContactRadiusPx = 3.0;
 
 /** A stroke's pixels in the overlay's view, or nothing when it was drawn from another camera. */
 std::vector<Vec2> inThisView(const Stroke &s, std::span<const Vec2> points, const CanvasOverlayInput &in)
@@ -78,6 +79,33 @@ void appendLineOfAction(std::vector<OverlayVertex> &out, const CanvasOverlayInpu
         draw(last);
 }
 
+/** A circle outline of `width` pixels (a closed polyline). */
+void appendRing(std::vector<OverlayVertex> &out, const Vec2 &centre, double radius, double width, const Rgba &color)
+{
+    constexpr int kSides = 24;
+    std::vector<Vec2> ring;
+    for (int k = 0; k <= kSides + 1; ++k) { // one side past closing, so the join is mitred too
+        const double a = 2 * M_PI * k / kSides;
+        ring.push_back(centre + radius * Vec2(std::cos(a), std::sin(a)));
+    }
+    appendPolyline(out, ring, width, color);
+}
+
+/** Pins as a ring around a dot, contacts as a small square-ish dot; the hovered joint as a thin ring. */
+void appendGrounding(std::vector<OverlayVertex> &out, const CanvasOverlayInput &in)
+{
+    for (const Vec3 &c : in.contacts)
+        appendDisc(out, projectToPixels(in.camera, in.viewport, c), kContactRadiusPx, overlaycolors::kContact);
+    for (const Vec3 &pin : in.pins) {
+        const Vec2 at = projectToPixels(in.camera, in.viewport, pin);
+        appendDisc(out, at, kPinDotPx, overlaycolors::kPin);
+        appendRing(out, at, kPinRingPx, 2.0, overlaycolors::kPin);
+    }
+    if (in.hoveredJoint >= 0 && in.hoveredJoint < static_cast<int>(in.joints.size()))
+        appendRing(out, projectToPixels(in.camera, in.viewport, in.joints[in.hoveredJoint]), kPinRingPx + 3, 1.5,
+                   overlaycolors::kHoveredJoint);
+}
+
 } // namespace
 
 std::optional<PixelMapping> pixelMapping(const Camera &a, const Viewport &va, const Camera &b,
@@ -111,6 +139,7 @@ std::vector<OverlayVertex> buildCanvasOverlay(const CanvasOverlayInput &in)
         appendLineOfAction(out, in);
     if (!in.hoveredLine.empty())
         appendBodyLine(out, in, in.hoveredLine, overlaycolors::kHoveredBones, kBoneWidthPx + 2);
+    appendGrounding(out, in);
     if (in.stroke.size() > 1)
         appendPolyline(out, in.stroke, in.strokeWidths, overlaycolors::kStroke);
     return out;

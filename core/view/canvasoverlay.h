@@ -1,7 +1,8 @@
 #pragma once
 // view/: what the canvas draws over the scene, in widget pixels: the stroke being drawn (pressure
 // as width), the keyframe's last line of action with its fitted curve and the bones it posed in
-// yellow (paper Fig. 3 and 9), the stroke history faded, the body line hovered in the panel.
+// yellow (paper Fig. 3 and 9), the stroke history faded, the body line hovered in the panel, the
+// keyframe's pins and contacts, and the joint under the cursor.
 
 #include "character/character.h"
 #include "project/project.h"
@@ -46,6 +47,9 @@ struct CanvasOverlayInput {
     bool showLineOfAction = true;
     bool showHistory = false;     ///< the keyframe's strokes drawn from this camera
     std::string hoveredLine;      ///< body line hovered in the panel, or empty
+    std::span<const Vec3> pins;     ///< where the keyframe's pins hold their joints (world)
+    std::span<const Vec3> contacts; ///< the keyframe's planted extremities (world)
+    int hoveredJoint = -1;          ///< the joint under the cursor (what P or Ctrl + click pins)
     std::span<const Vec2> stroke; ///< the stroke being drawn
     std::span<const double> strokeWidths;
 };
@@ -56,6 +60,9 @@ constexpr Rgba kCurve{0.80f, 0.18f, 0.10f, 0.95f};
 constexpr Rgba kSolvedBones{1.0f, 0.86f, 0.05f, 0.95f}; ///< the paper's yellow
 constexpr Rgba kHoveredBones{0.15f, 0.80f, 1.0f, 0.95f};
 constexpr Rgba kHistory{0.20f, 0.24f, 0.45f, 0.35f};
+constexpr Rgba kPin{0.86f, 0.10f, 0.40f, 1.0f};      ///< a pinned joint: a ring around a dot
+constexpr Rgba kContact{0.59f, 0.43f, 0.24f, 0.85f}; ///< a planted extremity (timeline's brown)
+constexpr Rgba kHoveredJoint{0.86f, 0.10f, 0.40f, 0.55f};
 } // namespace overlaycolors
 
 std::vector<OverlayVertex> buildCanvasOverlay(const CanvasOverlayInput &in);

@@ -40,6 +40,7 @@ bool CanvasWindow::event(QEvent *event)
     case QEvent::MouseButtonDblClick:
     case QEvent::MouseMove:
     case QEvent::Wheel:
+    case QEvent::Leave: // the canvas forgets the joint under the cursor
     case QEvent::TabletPress:
     case QEvent::TabletMove:
     case QEvent::TabletRelease:

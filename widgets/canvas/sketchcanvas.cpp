@@ -39,6 +39,7 @@ SketchCanvas::SketchCanvas(Document *document, QWidget *parent)
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
     setAttribute(Qt::WA_TabletTracking, false);
+    setMouseTracking(true); // the joint under the cursor is what P pins
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     QWidget *container = QWidget::createWindowContainer(mWindow, this); // owns the window
@@ -252,6 +253,16 @@ void SketchCanvas::rebuildOverlay(std::span<const Vec3> joints)
     in.showHistory = mShowHistory;
     if (mTool)
         in.hoveredLine = mTool->hoveredBodyLine().toStdString();
+    std::vector<Vec3> pins, contacts;
+    if (in.keyframe && !mStroke.isDrawing()) {
+        for (const JointPin &pin : in.keyframe->pins)
+            pins.push_back(pin.position);
+        for (const JointPin &contact : in.keyframe->contacts)
+            contacts.push_back(contact.position);
+    }
+    in.pins = pins;
+    in.contacts = contacts;
+    in.hoveredJoint = mDrag == Drag::None ? mHoveredJoint : -1;
     in.stroke = mStroke.points();
     in.strokeWidths = mStroke.widths();
     mRenderer->setOverlay(buildCanvasOverlay(in));
@@ -277,11 +288,16 @@ void SketchCanvas::releaseGl()
     mWindow->doneCurrent();
 }
 
+const std::vector<RigidTransform> &SketchCanvas::shownSkinning() const
+{
+    const std::vector<RigidTransform> *preview = mStroke.shownSkinning();
+    return preview ? *preview : mSkinning;
+}
+
 void SketchCanvas::drawFrame(unsigned target)
 {
     mCamera.advance();
-    const std::vector<RigidTransform> *preview = mStroke.shownSkinning();
-    const std::vector<RigidTransform> &shown = preview ? *preview : mSkinning;
+    const std::vector<RigidTransform> &shown = shownSkinning();
     if (mPoseDirty)
         mRenderer->setSkinning(shown);
     const std::vector<Vec3> joints = shownJoints(shown);
@@ -369,6 +385,8 @@ void SketchCanvas::mousePressEvent(QMouseEvent *event)
         mDrag = Drag::Orbit;
     else if (event->button() == Qt::MiddleButton)
         mDrag = Drag::Pan;
+    else if (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier))
+        togglePinAt(event->position());
     else if (event->button() == Qt::LeftButton && !mTabletDown) {
         mDrag = Drag::Stroke;
         mStroke.begin(toVec2(event->position()), -1, camera(), viewport());
@@ -394,6 +412,7 @@ void SketchCanvas::mouseMoveEvent(QMouseEvent *event)
             mStroke.extend(toVec2(event->position()), -1);
         break;
     case Drag::None:
+        hoverJoint(event->position());
         break;
     }
 }

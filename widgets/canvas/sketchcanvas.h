@@ -31,7 +31,8 @@ class SketchTool;
  * Draws the document's character in its current pose. Right drag or Alt + left drag orbits,
  * middle drag pans, the wheel zooms towards the cursor; left drag (mouse or tablet) draws a line
  * of action (Shift or the tool's secondary mode: a secondary line) on the tool's body line,
- * solved on release through the document's undo stack, then shown converging. Its camera
+ * solved on release through the document's undo stack, then shown converging. Ctrl + click on a
+ * joint, or P over it, pins or unpins it on the current keyframe (a marker shows it). Its camera
  * projects exactly like core's projectToPixels over viewport().
  */
 class SketchCanvas : public QWidget
@@ -63,6 +64,10 @@ public:
     AaMode antialiasing() const;
     int solveAnimationFrames() const { return mStroke.animationFrames(); }
     int previewCount() const { return mStroke.previewCount(); }
+    /** The joint under the cursor, what Ctrl + click and P pin (-1: none within reach). */
+    int hoveredJoint() const { return mHoveredJoint; }
+    /** The joint drawn nearest `at` (widget pixels) within a pick radius, or -1. */
+    int jointAt(QPointF at) const;
 
     /**
      * True when the next frame is antialiased. With FXAA (software GL) frames drawn while the
@@ -93,12 +98,14 @@ public slots:
     void setOnionSkinEnabled(bool on);
     void setOnionSkinFrames(int before, int after);
     void setOnionSkinOpacity(double opacity);
+    /** Pins or unpins the joint under the mouse cursor (the P key); says why not when there is none. */
+    void togglePinUnderCursor();
 
 signals:
     void cameraChanged();
     /** A frame reached the screen (its buffers were swapped). */
     void framePresented();
-    /** A drawn stroke the solver refused, with its message (for the status bar). */
+    /** A drawn stroke the solver refused, or a pin, with its message (for the status bar). */
     void strokeRefused(const QString &message);
 
 protected:
@@ -109,6 +116,7 @@ protected:
     void mouseReleaseEvent(QMouseEvent *event) override;
     void tabletEvent(QTabletEvent *event) override;
     void wheelEvent(QWheelEvent *event) override;
+    void leaveEvent(QEvent *event) override;
 
 private:
     enum class Drag { None, Orbit, Pan, Stroke };
@@ -127,6 +135,12 @@ private:
     void onProjectChanged();
     std::vector<Vec3> shownJoints(const std::vector<RigidTransform> &skinning) const;
     void rebuildOverlay(std::span<const Vec3> joints);
+    /** The skinning on screen: the stroke's preview or animation, else the document's pose. */
+    const std::vector<RigidTransform> &shownSkinning() const;
+
+    // sketchcanvaspins.cpp: pinning the joint under the cursor.
+    void hoverJoint(QPointF at);
+    void togglePinAt(QPointF at);
 
     Document *mDocument;
     QPointer<SketchTool> mTool;
@@ -143,6 +157,7 @@ private:
     bool mPoseDirty = true, mOverlayDirty = true;
     std::vector<RigidTransform> mSkinning; ///< the document's pose
     std::vector<Vec3> mRestJoints;
+    int mHoveredJoint = -1;
 
     bool mShowLineOfAction = true;
     bool mShowHistory = false;

@@ -5,6 +5,7 @@
 
 #include "anim/keyframeops.h"
 #include "skeleton/skinning.h"
+#include "solve/strokehistory.h"
 
 #include <QGuiApplication>
 
@@ -84,6 +85,8 @@ Stroke StrokeController::strokeToSolve(bool secondaryModifier) const
     stroke.camera = mCamera;
     stroke.viewport = mViewport;
     stroke.points = mPoints;
+    if (const Keyframe *key = keyframeAt(mDocument->project(), mDocument->currentFrame()))
+        stroke.pins = key->pins; // the preview holds them as the solve will
     return stroke;
 }
 
@@ -113,6 +116,7 @@ void StrokeController::runPreview()
     const auto start = std::chrono::steady_clock::now();
     const Stroke stroke = strokeToSolve(QGuiApplication::keyboardModifiers() & Qt::ShiftModifier);
     Pose solved;
+    followProject(mPreviewSolver, mDocument->project());
     if (mPreviewSolver.solve(*character, stroke, mStart, primaryLineFor(stroke), solved)) {
         mPreview = skinningTransforms(character->skeleton, solved);
         ++mPreviewCount;
@@ -157,6 +161,7 @@ void StrokeController::finish(bool secondaryModifier)
     stroke.bodyLine = key->strokes.back().result->bodyLine;
     mAnimation.begin(character->skeleton, mStart);
     Pose ignored;
+    followProject(mAnimationSolver, mDocument->project());
     mAnimationSolver.solve(*character, stroke, mStart, primary, ignored, mAnimation.recorder());
     mAnimation.finish(mDocument->pose());
     mAnimationClock.start();

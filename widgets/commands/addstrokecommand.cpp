@@ -3,6 +3,7 @@
 #include "commandids.h"
 #include "coremessages.h"
 #include "document.h"
+#include "keyframestate.h"
 
 #include "anim/keyframeops.h"
 #include "anim/strokeops.h"
@@ -22,26 +23,12 @@ int AddStrokeCommand::id() const
     return commandId(CommandId::AddStroke);
 }
 
-void AddStrokeCommand::putKeyframe(const std::optional<Keyframe> &keyframe)
-{
-    Project &project = mDocument->projectForEdit();
-    const int index = findKeyframe(project, mFrame);
-    if (keyframe && index >= 0)
-        project.keyframes[index] = *keyframe;
-    else if (keyframe)
-        addKeyframe(project, *keyframe);
-    else if (index >= 0)
-        removeKeyframe(project, mFrame);
-    emit mDocument->keyframesChanged();
-    mDocument->projectEdited();
-}
-
 void AddStrokeCommand::redo()
 {
     if (alreadyApplied())
         return;
     if (mAfter) {
-        putKeyframe(mAfter);
+        putKeyframe(mDocument, mFrame, mAfter);
         return;
     }
     // appendStroke and addKeyframe change nothing when they fail, so edit the project in place
@@ -74,7 +61,7 @@ void AddStrokeCommand::redo()
 
 void AddStrokeCommand::undo()
 {
-    putKeyframe(mBefore);
+    putKeyframe(mDocument, mFrame, mBefore);
 }
 
 } // namespace linea

@@ -26,8 +26,6 @@ public:
     int id() const override;
 
 private:
-    void putKeyframe(const std::optional<Keyframe> &keyframe);
-
     Document *mDocument;
     int mFrame;
     Stroke mStroke;

@@ -15,6 +15,8 @@ enum class CommandId : int {
     SetFps,            ///< merges consecutive changes (spin box steps)
     ChangeCharacter,
     SetReferenceImage,
+    PinJoint,
+    SetFloor,
 };
 
 constexpr int commandId(CommandId id)

@@ -39,6 +39,8 @@ const Gesture kGestures[] = {
      QT_TRANSLATE_NOOP("linea::ShortcutsDialog", "Left drag")},
     {QT_TRANSLATE_NOOP("linea::ShortcutsDialog", "Draw a secondary line"),
      QT_TRANSLATE_NOOP("linea::ShortcutsDialog", "Shift + left drag")},
+    {QT_TRANSLATE_NOOP("linea::ShortcutsDialog", "Pin or unpin a joint"),
+     QT_TRANSLATE_NOOP("linea::ShortcutsDialog", "Ctrl + click on the joint")},
     {QT_TRANSLATE_NOOP("linea::ShortcutsDialog", "Orbit the camera"),
      QT_TRANSLATE_NOOP("linea::ShortcutsDialog", "Right drag, or Alt + left drag")},
     {QT_TRANSLATE_NOOP("linea::ShortcutsDialog", "Pan the camera"),

@@ -62,6 +62,7 @@ void TimelineView::paintEvent(QPaintEvent *)
     paintBackground(p);
     paintRuler(p);
     paintSegments(p);
+    paintContacts(p);
     paintKeys(p);
     paintCursor(p);
     paintRubberBand(p);
@@ -141,6 +142,28 @@ void TimelineView::paintSegments(QPainter &p) const
             p.setBrush(Qt::NoBrush);
             p.drawPath(timingCurve(mode, x0, x1, y + 5, y - 5));
         }
+    }
+}
+
+QRectF TimelineView::contactBar(const LimbLock &lock) const
+{
+    const auto &keys = mDocument->project().keyframes;
+    if (lock.segment < 0 || static_cast<size_t>(lock.segment) + 1 >= keys.size())
+        return {};
+    // One lane a limb under the track, feet first: left foot, right foot, left hand, right hand.
+    const int lane = lock.extremity == Extremity::LeftFoot    ? 0
+                     : lock.extremity == Extremity::RightFoot ? 1
+                     : lock.extremity == Extremity::LeftHand  ? 2
+                                                              : 3;
+    const double x0 = frameX(keys[lock.segment].frame), x1 = frameX(keys[lock.segment + 1].frame);
+    return QRectF(x0, trackY() + 7 + 2.5 * lane, x1 - x0, 2); // under the key markers, inside the track
+}
+
+void TimelineView::paintContacts(QPainter &p) const
+{
+    for (const LimbLock &lock : mDocument->limbLocks()) {
+        const bool foot = lock.extremity == Extremity::LeftFoot || lock.extremity == Extremity::RightFoot;
+        p.fillRect(contactBar(lock), foot ? QColor(150, 110, 60) : QColor(120, 90, 160));
     }
 }
 

@@ -4,8 +4,10 @@
 
 #include "anim/keyframeops.h"
 
+#include <QHelpEvent>
 #include <QMouseEvent>
 #include <QResizeEvent>
+#include <QToolTip>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -299,6 +301,39 @@ void TimelineView::wheelEvent(QWheelEvent *event)
         setScroll(mScroll - dx * 60);
     }
     event->accept();
+}
+
+QString TimelineView::contactTip(QPointF pos) const
+{
+    const auto &keys = mDocument->project().keyframes;
+    for (const LimbLock &lock : mDocument->limbLocks()) {
+        if (!contactBar(lock).adjusted(0, -1, 0, 1).contains(pos))
+            continue;
+        const int from = keys[lock.segment].frame, to = keys[lock.segment + 1].frame;
+        switch (lock.extremity) {
+        case Extremity::LeftFoot:
+            return tr("Left foot planted from frame %1 to %2: it stays where both keys put it").arg(from).arg(to);
+        case Extremity::RightFoot:
+            return tr("Right foot planted from frame %1 to %2: it stays where both keys put it").arg(from).arg(to);
+        case Extremity::LeftHand:
+            return tr("Left hand planted from frame %1 to %2: it stays where both keys put it").arg(from).arg(to);
+        default:
+            return tr("Right hand planted from frame %1 to %2: it stays where both keys put it").arg(from).arg(to);
+        }
+    }
+    return {};
+}
+
+bool TimelineView::event(QEvent *event)
+{
+    if (event->type() == QEvent::ToolTip) {
+        auto *help = static_cast<QHelpEvent *>(event);
+        if (const QString tip = contactTip(help->pos()); !tip.isEmpty()) {
+            QToolTip::showText(help->globalPos(), tip, this);
+            return true;
+        }
+    }
+    return QWidget::event(event);
 }
 
 } // namespace linea

@@ -1,6 +1,7 @@
 #pragma once
 // timeline/: the timeline under the canvas: ruler, keyframe markers, scrubbing, playback bar.
 
+#include "anim/footlock.h"
 #include "project/project.h"
 
 #include <QWidget>
@@ -84,6 +85,7 @@ protected:
     void wheelEvent(QWheelEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
     void contextMenuEvent(QContextMenuEvent *event) override;
+    bool event(QEvent *event) override;
 
 private:
     enum class Drag { None, Scrub, Keys, RubberBand };
@@ -91,9 +93,15 @@ private:
     void paintBackground(QPainter &p) const;
     void paintRuler(QPainter &p) const;
     void paintSegments(QPainter &p) const;
+    void paintContacts(QPainter &p) const;
     void paintKeys(QPainter &p) const;
     void paintCursor(QPainter &p) const;
     void paintRubberBand(QPainter &p) const;
+
+    /** Where the bar of a limb held planted between two keys is drawn (empty if off the keys). */
+    QRectF contactBar(const LimbLock &lock) const;
+    /** The tooltip of the contact bar under pos, or "". */
+    QString contactTip(QPointF pos) const;
 
     /** The keyframe whose marker is under pos, or -1. */
     int keyAt(QPointF pos) const;
