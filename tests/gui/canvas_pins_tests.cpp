@@ -84,6 +84,7 @@ TEST_CASE("Ctrl + click on a joint pins it with a marker, one undo step; P over 
     f.canvas.togglePinUnderCursor();
     CHECK(pinnedJoints(f.document).empty());
     CHECK(f.document.undoStack()->undoText() == "Unpin RightHand");
+    sendMouse(f.canvas, QEvent::MouseMove, QPointF(5, 5), Qt::NoButton, Qt::NoButton); // no hover ring
     CHECK(pinkAround(f.grab(), hand) < 5);
     f.document.undoStack()->undo();
     CHECK(pinnedJoints(f.document) == std::vector<std::string>{"RightHand"});

@@ -7,6 +7,8 @@
 #include "document.h"
 
 #include "anim/keyframeops.h"
+#include "anim/posedata.h"
+#include "solve/strokehistory.h"
 #include "math/camera.h"
 #include "project/projectio.h"
 
@@ -104,7 +106,10 @@ TEST_CASE("a stroke drawn on a pinned keyframe records the pins, in the project 
     REQUIRE(key.strokes.size() == 1);
     CHECK(key.strokes[0].pins == pins);
     CHECK(key.pins == pins); // they stay on the key for the next stroke
-    CHECK_FALSE(key.contacts.empty());
+    // Its contacts are the solved pose's (the feet on the floor there, and what the solve planted).
+    REQUIRE(key.pose);
+    CHECK(key.contacts == solvedContacts(*d.character(), toPose(d.character()->skeleton, *key.pose),
+                                         key.strokes[0].result->contacts));
     const auto back = parseProject(serializeProject(d.project()));
     REQUIRE(back.ok());
     CHECK(back->keyframes[0].strokes[0].pins == pins);
@@ -147,4 +152,20 @@ TEST_CASE("the document's sequence locks feet planted in two neighbouring keys",
     const Vec3 planted = worldPositions(s, d.poseAt(0))[foot];
     for (int f = 1; f < 24; ++f)
         CHECK((worldPositions(s, d.poseAt(f))[foot] - planted).norm() < 1e-9);
+}
+
+TEST_CASE("a stroke that leaves the legs alone writes both feet as the key's contacts", "[pins]")
+{
+    Document d;
+    d.setCharacter(makeMannequin());
+    REQUIRE(d.addKeyframe(0).isEmpty());
+    Stroke arm = upperBodyStroke(*d.character());
+    arm.kind = StrokeKind::Secondary; // keeps the spine and the root: the feet stay on the floor
+    REQUIRE(d.addStroke(arm).isEmpty());
+    const Keyframe &key = d.project().keyframes.at(0);
+    REQUIRE(key.strokes.size() == 1);
+    for (const char *joint : {"LeftFoot", "RightFoot"}) {
+        INFO(joint);
+        CHECK(std::any_of(key.contacts.begin(), key.contacts.end(), [&](const JointPin &c) { return c.joint == joint; }));
+    }
 }
