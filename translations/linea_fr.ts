@@ -399,6 +399,14 @@
         <source>cannot import &apos;%1&apos;: %2</source>
         <translation>impossible d’importer « %1 » : %2</translation>
     </message>
+    <message>
+        <source>a pin needs a joint and a finite position</source>
+        <translation>une épingle demande une articulation et une position finie</translation>
+    </message>
+    <message>
+        <source>the keyframe at frame %1 has no pin on %2</source>
+        <translation>la clé à l’image %1 n’a pas d’épingle sur %2</translation>
+    </message>
 </context>
 <context>
     <name>DuplicateKeyframeCommand</name>
@@ -488,6 +496,17 @@
     </message>
 </context>
 <context>
+    <name>PinJointCommand</name>
+    <message>
+        <source>Pin %1</source>
+        <translation>Épingler %1</translation>
+    </message>
+    <message>
+        <source>Unpin %1</source>
+        <translation>Désépingler %1</translation>
+    </message>
+</context>
+<context>
     <name>RemoveKeyframesCommand</name>
     <message numerus="yes">
         <source>Remove %n Keyframe(s)</source>
@@ -502,6 +521,17 @@
     <message>
         <source>Remove Last Stroke</source>
         <translation>Retirer le dernier trait</translation>
+    </message>
+</context>
+<context>
+    <name>SetFloorCommand</name>
+    <message>
+        <source>Floor Limits the Pose</source>
+        <translation>Le sol limite la pose</translation>
+    </message>
+    <message>
+        <source>No Floor Limit</source>
+        <translation>Pas de limite au sol</translation>
     </message>
 </context>
 <context>
@@ -705,6 +735,22 @@
         <source>Remove Reference Image</source>
         <translation>Retirer l’image de référence</translation>
     </message>
+    <message>
+        <source>Floor &amp;Limits the Pose</source>
+        <translation>Le sol &amp;limite la pose</translation>
+    </message>
+    <message>
+        <source>No joint goes below the floor when a stroke is solved; turn it off for a character on a ledge or a rig that does not stand (Ctrl+G)</source>
+        <translation>Aucune articulation ne passe sous le sol quand un trait est résolu ; désactivez-le pour un personnage sur un rebord ou un squelette qui ne se tient pas debout (Ctrl+G)</translation>
+    </message>
+    <message>
+        <source>&amp;Pin Joint Under Cursor</source>
+        <translation>É&amp;pingler l’articulation sous le curseur</translation>
+    </message>
+    <message>
+        <source>Pin or unpin the joint under the cursor on this keyframe: the next strokes hold it where it is (P, or Ctrl + click the joint)</source>
+        <translation>Épingler ou désépingler l’articulation sous le curseur sur cette clé : les traits suivants la gardent où elle est (P, ou Ctrl + clic sur l’articulation)</translation>
+    </message>
 </context>
 <context>
     <name>linea::BodyLinePanel</name>
@@ -746,6 +792,10 @@
     <message>
         <source>The character could not be changed.</source>
         <translation>Le personnage n’a pas pu être changé.</translation>
+    </message>
+    <message>
+        <source>The character has no joint %1.</source>
+        <translation>Le personnage n’a pas d’articulation %1.</translation>
     </message>
 </context>
 <context>
@@ -1257,6 +1307,21 @@
         <source>Mouse</source>
         <translation>Souris</translation>
     </message>
+    <message>
+        <source>Pin or unpin a joint</source>
+        <translation>Épingler ou désépingler une articulation</translation>
+    </message>
+    <message>
+        <source>Ctrl + click on the joint</source>
+        <translation>Ctrl + clic sur l’articulation</translation>
+    </message>
+</context>
+<context>
+    <name>linea::SketchCanvas</name>
+    <message>
+        <source>No joint under the cursor to pin: point at a joint, then Ctrl + click or press P</source>
+        <translation>Aucune articulation à épingler sous le curseur : pointez une articulation, puis Ctrl + clic ou appuyez sur P</translation>
+    </message>
 </context>
 <context>
     <name>linea::TimelinePanel</name>
@@ -1321,6 +1386,22 @@
     <message>
         <source>Click or drag in the ruler to scrub; drag keys to retime them. Segments: blue smooth, purple ease in / out, green linear, dashed orange step.</source>
         <translation>Cliquez ou glissez dans la règle pour parcourir ; glissez les clés pour les recaler. Segments : bleu lisse, violet départ / arrivée lents, vert linéaire, orange pointillé palier.</translation>
+    </message>
+    <message>
+        <source>Left foot planted from frame %1 to %2: it stays where both keys put it</source>
+        <translation>Pied gauche planté de l’image %1 à %2 : il reste où les deux clés le posent</translation>
+    </message>
+    <message>
+        <source>Right foot planted from frame %1 to %2: it stays where both keys put it</source>
+        <translation>Pied droit planté de l’image %1 à %2 : il reste où les deux clés le posent</translation>
+    </message>
+    <message>
+        <source>Left hand planted from frame %1 to %2: it stays where both keys put it</source>
+        <translation>Main gauche plantée de l’image %1 à %2 : elle reste où les deux clés la posent</translation>
+    </message>
+    <message>
+        <source>Right hand planted from frame %1 to %2: it stays where both keys put it</source>
+        <translation>Main droite plantée de l’image %1 à %2 : elle reste où les deux clés la posent</translation>
     </message>
 </context>
 <context>

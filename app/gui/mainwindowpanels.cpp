@@ -40,13 +40,15 @@ void MainWindow::setupSketching()
     connect(mTool, &SketchTool::secondaryChanged, mActions->secondaryLine(), &QAction::setChecked);
     connect(mActions->importCharacter(), &QAction::triggered, this, &MainWindow::chooseCharacterFile);
     // The floor option is the project's: the action edits it (undoable) and shows it.
-    connect(mActions->floorLimit(), &QAction::triggered, this, [this](bool on) {
+    const auto showFloor = [this] { mActions->floorLimit()->setChecked(mDocument->project().floor); };
+    connect(mActions->floorLimit(), &QAction::triggered, this, [this, showFloor](bool on) {
         if (const QString refused = mDocument->setFloorLimit(on); !refused.isEmpty())
             statusBar()->showMessage(refused, 6000);
+        showFloor(); // a refused edit leaves the check mark as the project is
     });
-    const auto showFloor = [this] { mActions->floorLimit()->setChecked(mDocument->project().floor); };
     connect(mDocument, &Document::floorChanged, this, showFloor);
     connect(mDocument, &Document::projectReset, this, showFloor);
+    showFloor();
     connect(this, &MainWindow::characterFileDropped, this, &MainWindow::importCharacterFile);
 }
 

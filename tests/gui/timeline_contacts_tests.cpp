@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "../support/stancepose.h"
+#include "canvas/framebench.h"
 #include "document.h"
-#include "framebench.h"
 #include "timeline/timelinepanel.h"
 #include "timeline/timelineview.h"
 
