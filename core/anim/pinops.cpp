@@ -9,7 +9,8 @@ namespace linea {
 
 const JointPin *findPin(const std::vector<JointPin> &pins, std::string_view joint)
 {
-    const auto it = std::find_if(pins.begin(), pins.end(), [&](const JointPin &p) { return p.joint == joint; });
+    const auto it =
+        std::find_if(pins.begin(), pins.end(), [&](const JointPin &p) { return p.joint == joint; });
     return it == pins.end() ? nullptr : &*it;
 }
 
@@ -34,9 +35,11 @@ Expected<JointPin> removePin(Project &project, int frame, std::string_view joint
     if (index < 0)
         return makeError("there is no keyframe at frame " + std::to_string(frame));
     std::vector<JointPin> &pins = project.keyframes[index].pins;
-    const auto it = std::find_if(pins.begin(), pins.end(), [&](const JointPin &p) { return p.joint == joint; });
+    const auto it =
+        std::find_if(pins.begin(), pins.end(), [&](const JointPin &p) { return p.joint == joint; });
     if (it == pins.end())
-        return makeError("the keyframe at frame " + std::to_string(frame) + " has no pin on " + std::string(joint));
+        return makeError("the keyframe at frame " + std::to_string(frame) + " has no pin on " +
+                         std::string(joint));
     JointPin removed = std::move(*it);
     pins.erase(it);
     return removed;

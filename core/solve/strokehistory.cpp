@@ -43,8 +43,8 @@ std::vector<JointPin> solvedContacts(const Character &character, const Pose &pos
     const std::vector<Vec3> world = worldPositions(sk, pose);
     for (const std::string &name : planted) {
         const int j = sk.find(name);
-        const bool listed = std::any_of(contacts.begin(), contacts.end(),
-                                        [&](const JointPin &c) { return c.joint == name; });
+        const bool listed =
+            std::any_of(contacts.begin(), contacts.end(), [&](const JointPin &c) { return c.joint == name; });
         if (j >= 0 && !listed)
             contacts.push_back({name, world[j]});
     }

@@ -80,7 +80,8 @@ void appendLineOfAction(std::vector<OverlayVertex> &out, const CanvasOverlayInpu
 }
 
 /** A circle outline of `width` pixels (a closed polyline). */
-void appendRing(std::vector<OverlayVertex> &out, const Vec2 &centre, double radius, double width, const Rgba &color)
+void appendRing(std::vector<OverlayVertex> &out, const Vec2 &centre, double radius, double width,
+                const Rgba &color)
 {
     constexpr int kSides = 24;
     std::vector<Vec2> ring;
@@ -95,15 +96,16 @@ void appendRing(std::vector<OverlayVertex> &out, const Vec2 &centre, double radi
 void appendGrounding(std::vector<OverlayVertex> &out, const CanvasOverlayInput &in)
 {
     for (const Vec3 &c : in.contacts)
-        appendDisc(out, projectToPixels(in.camera, in.viewport, c), kContactRadiusPx, overlaycolors::kContact);
+        appendDisc(out, projectToPixels(in.camera, in.viewport, c), kContactRadiusPx,
+                   overlaycolors::kContact);
     for (const Vec3 &pin : in.pins) {
         const Vec2 at = projectToPixels(in.camera, in.viewport, pin);
         appendDisc(out, at, kPinDotPx, overlaycolors::kPin);
         appendRing(out, at, kPinRingPx, 2.0, overlaycolors::kPin);
     }
     if (in.hoveredJoint >= 0 && in.hoveredJoint < static_cast<int>(in.joints.size()))
-        appendRing(out, projectToPixels(in.camera, in.viewport, in.joints[in.hoveredJoint]), kPinRingPx + 3, 1.5,
-                   overlaycolors::kHoveredJoint);
+        appendRing(out, projectToPixels(in.camera, in.viewport, in.joints[in.hoveredJoint]), kPinRingPx + 3,
+                   1.5, overlaycolors::kHoveredJoint);
 }
 
 } // namespace

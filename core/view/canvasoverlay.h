@@ -45,12 +45,12 @@ struct CanvasOverlayInput {
     Viewport viewport;
     const Keyframe *keyframe = nullptr; ///< the current frame's keyframe, if any
     bool showLineOfAction = true;
-    bool showHistory = false;     ///< the keyframe's strokes drawn from this camera
-    std::string hoveredLine;      ///< body line hovered in the panel, or empty
+    bool showHistory = false;       ///< the keyframe's strokes drawn from this camera
+    std::string hoveredLine;        ///< body line hovered in the panel, or empty
     std::span<const Vec3> pins;     ///< where the keyframe's pins hold their joints (world)
     std::span<const Vec3> contacts; ///< the keyframe's planted extremities (world)
     int hoveredJoint = -1;          ///< the joint under the cursor (what P or Ctrl + click pins)
-    std::span<const Vec2> stroke; ///< the stroke being drawn
+    std::span<const Vec2> stroke;   ///< the stroke being drawn
     std::span<const double> strokeWidths;
 };
 

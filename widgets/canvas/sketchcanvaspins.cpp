@@ -52,7 +52,8 @@ void SketchCanvas::togglePinAt(QPointF at)
     const Character *character = mDocument->character();
     const int joint = character ? jointAt(at) : -1;
     if (joint < 0) {
-        emit strokeRefused(tr("No joint under the cursor to pin: point at a joint, then Ctrl + click or press P"));
+        emit strokeRefused(
+            tr("No joint under the cursor to pin: point at a joint, then Ctrl + click or press P"));
         return;
     }
     if (const QString refused = mDocument->togglePin(character->skeleton.names[joint]); !refused.isEmpty())

@@ -312,13 +312,21 @@ QString TimelineView::contactTip(QPointF pos) const
         const int from = keys[lock.segment].frame, to = keys[lock.segment + 1].frame;
         switch (lock.extremity) {
         case Extremity::LeftFoot:
-            return tr("Left foot planted from frame %1 to %2: it stays where both keys put it").arg(from).arg(to);
+            return tr("Left foot planted from frame %1 to %2: it stays where both keys put it")
+                .arg(from)
+                .arg(to);
         case Extremity::RightFoot:
-            return tr("Right foot planted from frame %1 to %2: it stays where both keys put it").arg(from).arg(to);
+            return tr("Right foot planted from frame %1 to %2: it stays where both keys put it")
+                .arg(from)
+                .arg(to);
         case Extremity::LeftHand:
-            return tr("Left hand planted from frame %1 to %2: it stays where both keys put it").arg(from).arg(to);
+            return tr("Left hand planted from frame %1 to %2: it stays where both keys put it")
+                .arg(from)
+                .arg(to);
         default:
-            return tr("Right hand planted from frame %1 to %2: it stays where both keys put it").arg(from).arg(to);
+            return tr("Right hand planted from frame %1 to %2: it stays where both keys put it")
+                .arg(from)
+                .arg(to);
         }
     }
     return {};
