@@ -71,7 +71,7 @@ TEST_CASE("at rest both feet are planted, toes and all, and the hands are not")
     }
 }
 
-TEST_CASE("a raised heel plants only the toes; a foot in the air plants nothing")
+TEST_CASE("a raised heel plants only the toes, a foot in the air plants nothing")
 {
     const Character c = makeMannequin();
     const Skeleton &s = c.skeleton;
@@ -95,7 +95,7 @@ TEST_CASE("a raised heel plants only the toes; a foot in the air plants nothing"
     CHECK(plantedContacts(c, jump, kContactTolerance).empty());
 }
 
-TEST_CASE("a hand flat on the floor is planted; a rig that is not a humanoid has no contacts")
+TEST_CASE("a hand flat on the floor is planted, a rig that is not a humanoid has no contacts")
 {
     const Character c = makeMannequin();
     const Skeleton &s = c.skeleton;

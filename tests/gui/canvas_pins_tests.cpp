@@ -52,7 +52,7 @@ std::vector<std::string> pinnedJoints(const Document &d)
 
 } // namespace
 
-TEST_CASE("Ctrl + click on a joint pins it with a marker, one undo step; P over it unpins it", "[pins]")
+TEST_CASE("Ctrl + click on a joint pins it with a marker, one undo step, P over it unpins it", "[pins]")
 {
     CanvasFixture f(makeMannequin());
     f.view(ViewPreset::Front);

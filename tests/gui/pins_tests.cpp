@@ -49,7 +49,7 @@ Vec3 jointAt(const Document &d, const std::string &joint)
 
 } // namespace
 
-TEST_CASE("pinning a joint keeps it where it is on the keyframe, one undo step; pinning it again unpins", "[pins]")
+TEST_CASE("pinning a joint keeps it where it is on the keyframe, one undo step, pinning it again unpins", "[pins]")
 {
     Document d;
     d.setCharacter(makeMannequin());
@@ -79,7 +79,7 @@ TEST_CASE("pinning a joint keeps it where it is on the keyframe, one undo step; 
     CHECK(d.undoStack()->count() == 2);
 }
 
-TEST_CASE("a pin on a frame without a keyframe adds one at the sequence's pose there; undo removes it", "[pins]")
+TEST_CASE("a pin on a frame without a keyframe adds one at the sequence's pose there, undo removes it", "[pins]")
 {
     Document d;
     d.setCharacter(makeMannequin());
