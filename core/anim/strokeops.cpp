@@ -1,5 +1,6 @@
 #include "anim/strokeops.h"
 
+#include "anim/contacts.h"
 #include "anim/keyframeops.h"
 #include "anim/posedata.h"
 #include "solve/strokehistory.h"
@@ -25,10 +26,13 @@ Expected<StrokeSolveSummary> appendStroke(Project &project, const Character &cha
     const int index = findKeyframe(project, frame);
     if (index < 0)
         return makeError("there is no keyframe at frame " + std::to_string(frame) + "; add one first");
+    followProject(solver, project);
     Keyframe &key = project.keyframes[index];
     const Skeleton &sk = character.skeleton;
     const Pose start = keyframeFinalPose(project, sk, index);
     const std::string primary = stroke.kind == StrokeKind::Secondary ? lastLineOfAction(key) : std::string();
+    if (stroke.pins.empty()) // a new stroke; one appended again by undo keeps the pins it had
+        stroke.pins = key.pins;
     Pose solved;
     auto summary = solver.solve(character, stroke, start, primary, solved, callback);
     if (!summary)
@@ -38,6 +42,7 @@ Expected<StrokeSolveSummary> appendStroke(Project &project, const Character &cha
     stroke.result = summary->result;
     key.strokes.push_back(std::move(stroke));
     key.pose = toPoseData(sk, solved);
+    key.contacts = solvedContacts(character, solved, summary->result.contacts);
     return summary;
 }
 
@@ -83,8 +88,11 @@ Status changeCharacter(Project &project, const Character &character, const std::
         key.basePose.reset(); // a pose of the old rig: its joints and proportions are not the new one's
         if (!key.strokes.empty())
             key.pose.reset();
-        for (Stroke &stroke : key.strokes)
+        key.pins.clear(); // the old rig's joints, at its size; contacts are found again
+        for (Stroke &stroke : key.strokes) {
             stroke.result.reset();
+            stroke.pins.clear();
+        }
     }
     if (Status s = solveKeyframes(changed, character, options); !s)
         return s;

@@ -287,7 +287,7 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     chosen = chooseDirection(chosen, callback);
     const Candidate &winner = mCandidates[chosen];
     mSolver.writePose(winner.setup, winner.state, start, out);
-    summary.result = {character.bodyLines[winner.line].id, winner.reversed, winner.state.energy};
+    summary.result = {character.bodyLines[winner.line].id, winner.reversed, winner.state.energy, {}};
     summary.iterations = winner.state.iterations;
     summary.converged = winner.state.converged;
     summary.candidates = count;

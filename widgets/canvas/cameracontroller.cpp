@@ -4,6 +4,7 @@
 #include "view/scenegeometry.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace linea {
 
@@ -40,6 +41,13 @@ void CameraController::turn(double dxPixels, double dyPixels)
     mTransition.stop();
     OrbitCamera orbit = mOrbit;
     orbit.orbit(dxPixels, dyPixels);
+    // A turn stops with the eye above the floor (y = 0): below it the grid vanishes and the
+    // character is seen from under the ground. A view already below (a pan) is left as it is.
+    const double lowest = kEyeAboveFloor * orbit.distance;
+    if (mOrbit.eye().y() >= lowest && orbit.eye().y() < lowest && orbit.distance > 0) {
+        const double s = std::clamp((lowest - orbit.target.y()) / orbit.distance, -1.0, 1.0);
+        orbit.pitchDeg = std::max(orbit.pitchDeg, std::asin(s) * 180.0 / 3.14159265358979323846);
+    }
     moveTo(orbit);
 }
 
@@ -66,9 +74,24 @@ void CameraController::setViewPreset(ViewPreset preset)
     setOrbit(framed(to), true);
 }
 
+namespace {
+bool sameOrbit(const OrbitCamera &a, const OrbitCamera &b)
+{
+    return a.target == b.target && a.yawDeg == b.yawDeg && a.pitchDeg == b.pitchDeg &&
+           a.distance == b.distance && a.fovDeg == b.fovDeg;
+}
+} // namespace
+
 void CameraController::frameCharacter()
 {
-    setOrbit(framed(destination()), true);
+    // Pressed again while the view is still the pose's framing (no turn, pan or zoom since), it
+    // frames the whole sequence: a jump or a walk that leaves the pose's view comes into it.
+    const bool again = mPoseFraming && sameOrbit(*mPoseFraming, destination());
+    const OrbitCamera to = framed(destination(), again);
+    setOrbit(to, true);
+    mPoseFraming.reset();
+    if (!again)
+        mPoseFraming = to;
 }
 
 OrbitCamera CameraController::framed(const OrbitCamera &from, bool wholeSequence) const

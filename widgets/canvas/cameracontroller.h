@@ -9,6 +9,8 @@
 #include <QObject>
 #include <QTimer>
 
+#include <optional>
+
 namespace linea {
 
 class Document;
@@ -37,7 +39,9 @@ public:
     void setOrbit(const OrbitCamera &orbit, bool animate = false);
 
     // Input. Each stops a glide.
-    /** A drag by pixels turns the view (right drag turns the scene right). */
+    /** How far above the floor a turn keeps the eye, as a fraction of its distance to the target. */
+    static constexpr double kEyeAboveFloor = 0.02;
+    /** A drag by pixels turns the view (right drag turns the scene right), the eye kept above the floor. */
     void turn(double dxPixels, double dyPixels);
     /** A drag by pixels moves the view so the point under the cursor follows it. */
     void pan(const Vec2 &deltaPixels);
@@ -46,6 +50,7 @@ public:
     void stop() { mTransition.stop(); }
 
     void setViewPreset(ViewPreset preset);
+    /** Frames the current pose; pressed again with the view unchanged, the whole sequence. */
     void frameCharacter();
     /**
      * A new character (or project) will be framed, its whole sequence in view: now when the
@@ -72,6 +77,7 @@ private:
     QElapsedTimer mTransitionClock;
     QTimer mTransitionTicks;
     bool mNeedsFraming = true;
+    std::optional<OrbitCamera> mPoseFraming; ///< the last frameCharacter()'s view of the pose, if it was one
 };
 
 } // namespace linea
