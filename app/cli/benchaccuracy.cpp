@@ -60,7 +60,7 @@ void put(nlohmann::ordered_json &out, const std::string &prefix, const AccuracyS
     out[prefix + "adherence_median"] = s.adherenceMedian;
     out[prefix + "adherence_p90"] = s.adherenceP90;
     out[prefix + "worse_than_rest"] = s.worseThanRest;
-    out[prefix == "acc_" ? "auto_right" : "ref_auto_right"] = autoRight;
+    out[prefix == "acc_" ? std::string("auto_right") : prefix + "auto_right"] = autoRight;
 }
 
 struct Pass {
@@ -126,26 +126,37 @@ void benchAccuracy(const BenchOptions &options, nlohmann::ordered_json &out)
 {
     const std::vector<Rig> rigs = benchRigs(out);
     const int perRig = std::max(1, (options.cases + int(rigs.size()) - 1) / int(rigs.size()));
-    Pass paper, reference;
-    std::vector<double> fixedMs, autoMs;
+    // Issue 12's figures are problem (1)'s: both solvers without the floor and contacts (issue
+    // 13), whose targets float or sink by the generator's root shift. "grounded_": the paper's
+    // solver as the app runs it, floor and contacts on, on the same strokes.
+    SolveOptions free, freeReference = SolveOptions::reference();
+    free.floor = freeReference.floor = false;
+    Pass paper, reference, grounded;
     for (size_t r = 0; r < rigs.size(); ++r) {
         const Character &ch = rigs[r].character;
         const auto cases = makeBendCases(ch, perRig, 1213u + unsigned(r));
-        const Pass p = runPass(SolveOptions{}, ch, cases);
-        const Pass q = runPass(SolveOptions::reference(), ch, cases);
+        const Pass p = runPass(free, ch, cases);
+        const Pass q = runPass(freeReference, ch, cases);
+        const Pass g = runPass(SolveOptions{}, ch, cases);
         if (options.verbose) {
             printRig(rigs[r].name, "paper", p);
             printRig(rigs[r].name, "reference", q);
+            printRig(rigs[r].name, "grounded", g);
         }
         appendPass(paper, p);
         appendPass(reference, q);
+        appendPass(grounded, g);
     }
     const AccuracySummary pf = summarise(paper.cases, paper.fixed), pa = summarise(paper.cases, paper.chosen);
     const AccuracySummary rf = summarise(reference.cases, reference.fixed),
                           ra = summarise(reference.cases, reference.chosen);
+    const AccuracySummary gf = summarise(grounded.cases, grounded.fixed), ga = summarise(grounded.cases, grounded.chosen);
     out["accuracy_cases"] = pf.cases;
     put(out, "acc_", pf, pa.autoRight);
     put(out, "ref_", rf, ra.autoRight);
+    put(out, "grounded_", gf, ga.autoRight);
+    out["grounded_solve_fixed_ms"] = gf.msMedian;
+    out["grounded_solve_auto_ms"] = ga.msMedian;
     out["accuracy_solve_fixed_ms"] = pf.msMedian;
     out["accuracy_solve_auto_ms"] = pa.msMedian;
     out["ref_solve_fixed_ms"] = rf.msMedian;
@@ -163,8 +174,11 @@ void benchAccuracy(const BenchOptions &options, nlohmann::ordered_json &out)
             targets.emplace_back(&rig.character, std::move(p));
     }
     out["reach_targets"] = int(targets.size());
-    putReach(out, "", SolveOptions{}, targets, options.verbose);
-    putReach(out, "ref_", SolveOptions::reference(), targets, options.verbose);
+    // Issue 12's protocol compares problem (1) with an ideal solver of the same unknowns: no
+    // floor, no contacts (free, above). "grounded_": the same strokes with both on.
+    putReach(out, "", free, targets, options.verbose);
+    putReach(out, "ref_", freeReference, targets, options.verbose);
+    putReach(out, "grounded_", SolveOptions{}, targets, options.verbose);
 }
 
 } // namespace linea::cli

@@ -194,6 +194,20 @@ double polylineDistance(const std::vector<Vec2> &a, const std::vector<Vec2> &b, 
     return sum / (2.0 * samples);
 }
 
+namespace {
+
+// A bend that takes a joint under the floor is a pose nobody keys (the solver's floor forbids
+// it): the whole target goes up until its lowest joint is on the floor.
+void liftOntoFloor(const Skeleton &sk, Pose &target)
+{
+    double lowest = 0;
+    for (const Vec3 &p : worldPositions(sk, target))
+        lowest = std::min(lowest, p.y());
+    target.root.y() -= lowest;
+}
+
+} // namespace
+
 std::vector<BendCase> makeBendCases(const Character &ch, int count, unsigned seed, const BendCaseOptions &o)
 {
     std::vector<BendCase> cases;
@@ -229,6 +243,8 @@ std::vector<BendCase> makeBendCases(const Character &ch, int count, unsigned see
         const Vec3 shift = o.rootShift * ch.height * (sym(rng) * frame.right + sym(rng) * frame.up);
         c.start = rest;
         c.target = rotateAboutAxis(sk, rest, viewingPlaneAxis(v.camera), bendAngles(sk, path, turning, tilt), shift);
+        if (o.aboveFloor)
+            liftOntoFloor(sk, c.target);
         const double scale = randomScale(o, rng);
         const bool reversed = unit(rng) < o.reversedFraction;
         traceCase(ch, c, v.camera, scale, reversed, o, rng);

@@ -118,6 +118,8 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
     problem.viewport = stroke.viewport;
     problem.curve = &mCurve;
     problem.moveRoot = !secondary;
+    problem.floor = mOptions.floor;
+    problem.height = character.height;
     std::string firstError;
     for (int line : lines) {
         for (bool reversed : {false, true}) {
@@ -126,6 +128,10 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
             if (reversed)
                 std::reverse(mPath.begin(), mPath.end());
             problem.path = mPath;
+            markHolds(mPath);
+            problem.floorSkip = mFloorSkip;
+            problem.held = mHeld;
+            problem.tethers = mTethers;
             Candidate c;
             c.line = line;
             c.reversed = reversed;
@@ -246,8 +252,11 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     mCurve = ArcLengthCurve(summary.curve);
     mWorld.resize(sk.size());
     computeWorldTransforms(sk, start, mWorld);
+    if (Status s = checkStray(character, stroke); !s)
+        return s.error();
     mPrincipal = principalBones(character);
     mSolver.options() = mOptions.solver;
+    findHolds(character, stroke, start);
     if (Status s = buildCandidates(character, stroke, start, primaryLine); !s)
         return s.error();
 
@@ -288,6 +297,7 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     const Candidate &winner = mCandidates[chosen];
     mSolver.writePose(winner.setup, winner.state, start, out);
     summary.result = {character.bodyLines[winner.line].id, winner.reversed, winner.state.energy, {}};
+    plantHolds(character, character.bodyLines[winner.line].joints, out, summary.result.contacts);
     summary.iterations = winner.state.iterations;
     summary.converged = winner.state.converged;
     summary.candidates = count;

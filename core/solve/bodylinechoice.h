@@ -2,12 +2,14 @@
 // solve/: the line-of-action solver: correspondence (§3), pose problem (1), body-line choice (§4)
 // and the replay of a keyframe's stroke history.
 
+#include "anim/contacts.h"
 #include "character/character.h"
 #include "solve/posesolver.h"
 #include "stroke/hermitefit.h"
 #include "stroke/stroke.h"
 #include "stroke/strokeprep.h"
 
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,6 +43,9 @@ struct SolveOptions {
     int minFreeSlots = 2;         ///< secondary strokes: a candidate keeps at least this many free joints
     double minFreeFraction = 0.5; ///< ... and this fraction of its rotating joints
     bool floor = true; ///< no joint below y = 0 (Project::floor)
+    /// Refuse a stroke that lies farther than this many character heights (on screen) from
+    /// every joint: a stroke in empty space beside the character is a slip, not a pose.
+    double strayDistance = 1.0;
 
     /** The plain reference solver (PoseSolverOptions::reference()) with the same choice rules. */
     static SolveOptions reference()
@@ -99,6 +104,15 @@ private:
     };
     Status buildCandidates(const Character &character, const Stroke &stroke, const Pose &start,
                            std::string_view primaryLine);
+    /// Issue 13: the limbs planted at the stroke's start (on the floor or pinned at their end),
+    /// and the pins the line itself must hold.
+    void findHolds(const Character &character, const Stroke &stroke, const Pose &start);
+    /// Per candidate: the planted limbs off its path leave the floor watch (PlantedLimbs plants them).
+    void markHolds(std::span<const int> path);
+    /// The second stage: planted limbs off the chosen line go back to where they were held.
+    void plantHolds(const Character &character, std::span<const int> path, Pose &out,
+                    std::vector<std::string> &contacts) const;
+    Status checkStray(const Character &character, const Stroke &stroke) const;
     double viewDistance(const LineSetup &setup) const;
     void score(Candidate &c);
     double poseChange(const Candidate &c) const; ///< sum of the squared angles its solve turned
@@ -109,7 +123,16 @@ private:
     PreparedStroke mPrepared;
     ArcLengthCurve mCurve;
     std::vector<RigidTransform> mWorld;
-    std::vector<unsigned char> mPrincipal, mLocked;
+    std::vector<unsigned char> mPrincipal, mLocked, mFloorSkip;
+    struct Hold {
+        Limb limb;
+        RigidTransform end;            ///< where the limb's end joint is held (world)
+        std::vector<std::string> planted; ///< the joints that touched the floor (empty: a pin)
+    };
+    std::vector<Hold> mHolds;
+    std::vector<std::pair<int, Vec3>> mPins; ///< the stroke's pins (joint, world position)
+    std::vector<std::pair<int, Vec3>> mHeld; ///< per candidate: the pins its line holds itself
+    std::vector<LineProblem::Tether> mTethers; ///< per candidate: its planted limbs' upper joints
     std::vector<int> mPath;
     std::vector<Candidate> mCandidates;
     std::vector<int> mOrder;

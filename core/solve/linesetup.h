@@ -8,6 +8,7 @@
 #include "stroke/hermitefit.h"
 
 #include <array>
+#include <utility>
 #include <span>
 #include <vector>
 
@@ -30,6 +31,21 @@ struct LineProblem {
     Viewport viewport;
     const ArcLengthCurve *curve = nullptr;      ///< the fitted LOA, already in stroke order
     bool moveRoot = true;                       ///< false for secondary strokes
+    /// The floor as a limit (issue 13): no joint that moves with the line goes below y = 0,
+    /// except the ones marked in `floorSkip` (limbs a second stage plants, PlantedLimbs).
+    bool floor = false;
+    std::span<const unsigned char> floorSkip;   ///< optional, per joint
+    double height = 1;                          ///< the character's height: the floor's unit
+    /// Joints held at a world position (pins on the line or riding with it): in-plane residuals.
+    std::span<const std::pair<int, Vec3>> held;
+    /// A planted limb's upper joint (hip, shoulder) kept within reach of where its end is held,
+    /// so that the IK stage can put the end back (a one-sided term, like the floor).
+    struct Tether {
+        int joint = -1;
+        Vec3 target = Vec3::Zero();
+        double reach = 0;
+    };
+    std::span<const Tether> tethers;
 };
 
 /**
@@ -66,6 +82,17 @@ struct LineSetup {
     std::array<int, kMaxLineJoints> slotNode{};
     std::array<unsigned char, kMaxLineJoints> slotFree{};
     std::array<Bone, kMaxLineJoints> bones{};
+    /// A joint the floor or a pin watches: it rides with line node `anchor` (the nearest line
+    /// joint at or above it; -1: with the root alone), `offset` from it in the start pose.
+    struct Point {
+        int joint = 0, anchor = -1;
+        Vec3 offset = Vec3::Zero();
+        enum Kind : unsigned char { Floor, Pin, Tether } kind = Floor;
+        Vec3 target = Vec3::Zero();  ///< Pin: where it is held (in the viewing plane); Tether: the end's place
+        double reach = 0;            ///< Tether: the farthest it may be from target
+    };
+    std::vector<Point> points;       ///< built by prepare; the loop only reads it
+    double pointScale = 1;           ///< 1 / the character's height
 };
 
 /** The unknowns of one body line and the warp, plus the solver's state between calls. */
@@ -78,6 +105,10 @@ struct LineState {
     int iterations = 0;
     bool converged = false;
     bool started = false;
+    /// The one-sided terms (floor, tethers) are on: they join once the line has converged
+    /// without them and only if it broke one (PoseSolver::iterate). From the start, a foot on
+    /// the floor at rest made the first step's kink look like convergence.
+    bool oneSided = false;
 };
 
 /** Rodrigues: v rotated by phi about the unit axis a. */

@@ -57,7 +57,7 @@ int PoseSolver::residualCount(const LineSetup &setup) const
         if (bone.active)
             count += 2 * (n + 1) + (bone.wt > 0 ? 2 * n : 0);
     }
-    return count;
+    return count + 2 * int(setup.points.size());
 }
 
 double PoseSolver::accumulate(const LineSetup &setup, const LineState &state, bool withJacobian, double *residuals)
@@ -149,6 +149,7 @@ double PoseSolver::accumulate(const LineSetup &setup, const LineState &state, bo
             add(ct * (that - target));
         }
     }
+    energy += accumulatePoints(setup, state, withJacobian, residuals);
     const double norm = 1.0 / setup.totalWeight;
     if (withJacobian) {
         mJtJ.topLeftCorner(params, params) = mJtJ.topLeftCorner(params, params).selfadjointView<Eigen::Upper>();

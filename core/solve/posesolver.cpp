@@ -160,6 +160,7 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
     }
     if (setup.freeSlots == 0 && !setup.moveRoot)
         return makeError("no bone of this body line is free to move");
+    preparePoints(problem, setup);
     mWorld.resize(sk.size());
     if (mOptions.numericJacobian) {
         // Sized here, not in the loop.
@@ -248,7 +249,9 @@ void PoseSolver::iterate(const LineSetup &setup, LineState &state, int iteration
     if (!state.started)
         start(setup, state);
     const int params = setup.slotCount + 2;
-    for (int it = 0; it < iterations && !state.converged && state.iterations < mOptions.maxIterations; ++it) {
+    for (int it = 0; it < iterations && !state.converged &&
+                     state.iterations < mOptions.maxIterations * (state.oneSided ? 2 : 1);
+         ++it) {
         computeNodes(setup, state);
         // Problem (2) between two steps of problem (1), warm-started from the last warp (§3).
         if (mOptions.useCorrespondence)
@@ -267,6 +270,14 @@ void PoseSolver::iterate(const LineSetup &setup, LineState &state, int iteration
         if (!accepted || (before - energy) < mOptions.functionTolerance * std::max(before, 1e-12) ||
             stepNorm < mOptions.stepTolerance)
             state.converged = true;
+        if (state.converged && !state.oneSided && !setup.points.empty() && oneSidedViolated(setup, state)) {
+            state.oneSided = true; // the floor or a planted limb's reach was crossed: enforce them now
+            state.converged = false;
+            iterations += mOptions.maxIterations; // with a budget of their own
+            state.damping = mOptions.initialDamping;
+            computeNodes(setup, state);
+            state.energy = energy = accumulate(setup, state, false);
+        }
         if (callback) {
             worldTransforms(setup, state, mWorld);
             if (!callback(IterationInfo{state.iterations, energy, mWorld}))

@@ -33,6 +33,10 @@ struct PoseSolverOptions {
     double gradientTolerance = 1e-10; ///< stop when max |gradient| falls below
     double stepTolerance = 1e-8;      ///< stop when the step's norm falls below (radians / units)
     double initialDamping = 1e-3;     ///< lambda of Levenberg-Marquardt, relative to diag(J^T J)
+    /// The floor's weight (issue 13): energy floorWeight x (depth under the floor / height)^2, so
+    /// a joint 1 % of the height under it costs 0.1, a hundred times a close fit's energy.
+    double floorWeight = 1000.0;
+    double pinWeight = 1000.0;        ///< the same for a held joint's distance to its pin
     bool useCorrespondence = true;    ///< solve problem (2) between steps; false: fixed bone-length warp
     /// Jacobian by central differences of the residuals instead of the analytic one (the
     /// reference solver's; slower, and a check of the analytic derivatives).
@@ -132,6 +136,11 @@ private:
     /// J^T J and the gradient by central differences of the residuals (numericJacobian).
     double accumulateNumeric(const LineSetup &setup, const LineState &state);
     int residualCount(const LineSetup &setup) const;
+    /// The floor's and the pins' residuals (groundterms.cpp), added like accumulate's.
+    double accumulatePoints(const LineSetup &setup, const LineState &state, bool withJacobian, double *&residuals);
+    Vec3 pointPosition(const LineSetup &setup, const LineState &state, const LineSetup::Point &point) const;
+    void preparePoints(const LineProblem &problem, LineSetup &setup);
+    bool oneSidedViolated(const LineSetup &setup, const LineState &state);
     bool lmStep(const LineSetup &setup, LineState &state, double &energy, double &stepNorm);
 
     PoseSolverOptions mOptions;
@@ -145,6 +154,7 @@ private:
     Eigen::LDLT<ParamMatrix> mLdlt;
     LineState mTrial;
     std::vector<unsigned char> mBelowLocked; ///< per joint, sized once per skeleton
+    std::vector<int> mNodeOf;                ///< per joint: its line node, or -1 (prepare)
     std::vector<RigidTransform> mWorld;      ///< per joint, for callbacks
     std::vector<double> mResidual, mResidualPlus, mResidualMinus; ///< numeric Jacobian, sized in prepare
     Eigen::MatrixXd mJacobian;

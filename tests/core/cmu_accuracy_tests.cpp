@@ -88,7 +88,7 @@ Outcome solveThrough(const Character &ch, const Pose &target, const Pose &start,
     const Viewport vp = testViewport();
     const auto targetPx = projectJoints(ch.skeleton, target, line.joints, cam, vp);
     const auto points = drawThrough(targetPx, style);
-    StrokeSolver solver;
+    StrokeSolver solver(lineOnly());
     Pose out;
     auto s = solver.solve(ch, makeStroke(points, cam, vp, request), start, "", out);
     REQUIRE(s.ok());

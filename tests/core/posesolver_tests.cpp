@@ -33,7 +33,7 @@ Run solveThrough(const Character &ch, const Pose &target, const std::string &lin
     const BodyLine *line = ch.findBodyLine(lineId);
     REQUIRE(line);
     const auto targetPx = projectJoints(ch.skeleton, target, line->joints, cam, vp);
-    StrokeSolver solver;
+    StrokeSolver solver(lineOnly());
     Run run;
     auto s = solver.solve(ch, makeStroke(drawThrough(targetPx, style), cam, vp, request), Pose::rest(ch.skeleton),
                           "", run.pose);

@@ -39,17 +39,22 @@ const std::map<std::string, std::string> kEpilepticExtremities = {
 /** Cases and figures of several rigs, pooled as the bench pools them. */
 struct Pool {
     std::vector<BendCase> cases;
-    std::vector<CaseFigures> paper, paperAuto, reference;
+    std::vector<CaseFigures> paper, paperAuto, reference, grounded;
     void add(const Character &ch, int count, unsigned seed)
     {
         const std::vector<BendCase> c = makeBendCases(ch, count, seed);
-        StrokeSolver ours, plain(SolveOptions::reference());
+        // Problem (1)'s accuracy without the floor and contacts, as the bench measures it; the
+        // app's solver (floor and contacts on) is checked on the same strokes below.
+        SolveOptions plainOptions = SolveOptions::reference();
+        plainOptions.floor = false;
+        StrokeSolver ours(lineOnly()), plain(plainOptions), app;
         auto append = [](std::vector<CaseFigures> &to, std::vector<CaseFigures> from) {
             to.insert(to.end(), from.begin(), from.end());
         };
         append(paper, solveCases(ours, ch, c, false));
         append(paperAuto, solveCases(ours, ch, c, true));
         append(reference, solveCases(plain, ch, c, false));
+        append(grounded, solveCases(app, ch, c, false));
         cases.insert(cases.end(), c.begin(), c.end());
     }
 };
@@ -81,6 +86,7 @@ TEST_CASE("the paper's solver meets issue 12's bars on traced bends of every bod
         all.paper.insert(all.paper.end(), one.paper.begin(), one.paper.end());
         all.paperAuto.insert(all.paperAuto.end(), one.paperAuto.begin(), one.paperAuto.end());
         all.reference.insert(all.reference.end(), one.reference.begin(), one.reference.end());
+        all.grounded.insert(all.grounded.end(), one.grounded.begin(), one.grounded.end());
     }
     const AccuracySummary f = summarise(all.cases, all.paper), a = summarise(all.cases, all.paperAuto),
                           ref = summarise(all.cases, all.reference);
@@ -105,6 +111,15 @@ TEST_CASE("the paper's solver meets issue 12's bars on traced bends of every bod
     // on this set (2.5 % against 2.4 %; the bench's 450 cases: 2.4 % against 3.0 %), so only
     // bounded here (docs/solver.md, "Known gaps").
     CHECK(f.errScaledMedian <= 0.035);
+
+    // The floor and planted feet (issue 13) cost little on these strokes, whose targets are
+    // lifted onto the floor where a bend took them under it.
+    const AccuracySummary g = summarise(all.cases, all.grounded);
+    INFO("with the floor and contacts: joint error median " << 100 * g.errMedian << " %, p90 " << 100 * g.errP90
+                                                            << " %, adherence " << 100 * g.adherenceMedian << " %");
+    CHECK(g.errMedian <= 0.011);
+    CHECK(g.errP90 <= 0.03);
+    CHECK(g.adherenceMedian <= 0.01);
 }
 
 TEST_CASE("Fig. 4's S-curve from head to foot, front view, gives the stance that drew it", "[solver][accuracy]")

@@ -1,4 +1,5 @@
 #pragma once
+#include "solve/bodylinechoice.h"
 // Shared by the solver tests: cameras, generated poses (view-plane rotations) and strokes drawn
 // through a projected body line, with smoothing, pixel noise, scaling and reversal.
 
@@ -26,6 +27,17 @@ inline Camera lookAt(const Vec3 &eye, const Vec3 &target, double fov = 40)
     c.fovDeg = fov;
     return c;
 }
+/**
+ * Problem (1) alone, without issue 13's floor and contacts: for targets made by rotations from
+ * rest with the root shifted, which float or sink, and which planted feet would hold back.
+ */
+inline SolveOptions lineOnly()
+{
+    SolveOptions o;
+    o.floor = false;
+    return o;
+}
+
 inline Camera frontCamera() { return lookAt({0, 0.9, 4.2}, {0, 0.9, 0}); }
 inline Camera sideCamera() { return lookAt({4.2, 0.9, 0}, {0, 0.9, 0}); }
 inline Viewport testViewport() { return Viewport{1280, 720}; }

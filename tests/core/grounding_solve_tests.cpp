@@ -1,0 +1,194 @@
+// Issue 13's solver half: the floor as a limit of problem (1), feet and hands that touch the floor
+// when a stroke starts planted (two-bone IK after the line's solve), pins held, and a stroke drawn
+// far from the character refused. Mannequin (rest pose standing on the floor, 1.75 high), front view.
+#include "anim/contacts.h"
+#include "eval/bendcases.h"
+#include "solve/bodylinechoice.h"
+#include "solvetestutil.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+using namespace linea;
+using namespace linea::test;
+
+namespace {
+
+double lowest(const std::vector<Vec3> &world, const std::vector<int> &joints)
+{
+    double y = 1e9;
+    for (int j : joints)
+        y = std::min(y, world[j].y());
+    return y;
+}
+
+std::vector<int> footJoints(const Skeleton &sk, const std::string &side)
+{
+    return {sk.find(side + "Foot"), sk.find(side + "ToeBase"), sk.find(side + "Toe_End")};
+}
+
+/** A stroke through `line`'s joints of `target`, from the front camera. */
+Stroke strokeThrough(const Character &ch, const Pose &target, const char *line, const char *asked = nullptr)
+{
+    const std::vector<Vec2> drawn =
+        test::projectJoints(ch.skeleton, target, ch.findBodyLine(line)->joints, frontCamera(), testViewport());
+    return makeStroke(drawThrough(drawn, {}), frontCamera(), testViewport(), asked ? asked : line);
+}
+
+/** `pose` moved up or down so that the lowest of `joints` is on the floor. */
+Pose grounded(const Skeleton &sk, Pose pose, const std::vector<int> &joints)
+{
+    pose.root.y() -= lowest(worldPositions(sk, pose), joints);
+    return pose;
+}
+
+} // namespace
+
+TEST_CASE("Fig. 4's S from the head to the left foot keeps both feet on the floor and the right one planted",
+          "[solver][grounding]")
+{
+    const Character ch = makeMannequin();
+    const Skeleton &sk = ch.skeleton;
+    const double h = ch.height;
+    const Pose rest = Pose::rest(sk);
+    const auto restWorld = worldPositions(sk, rest);
+    REQUIRE(lowest(restWorld, footJoints(sk, "Left")) == Approx(lowest(restWorld, footJoints(sk, "Right"))));
+    const Pose target = grounded(sk,
+                                 viewPlanePose(sk, viewingPlaneAxis(frontCamera()),
+                                               {{"Spine", 0.18}, {"Spine1", 0.15}, {"Neck", 0.12},
+                                                {"LeftUpLeg", -0.12}, {"LeftLeg", 0.1}}),
+                                 footJoints(sk, "Left"));
+    StrokeSolver solver;
+    Pose solved;
+    auto r = solver.solve(ch, strokeThrough(ch, target, "head-left_foot", "auto"), rest, "", solved);
+    REQUIRE(r.ok());
+    CHECK(r->result.bodyLine == "head-left_foot");
+    const auto world = worldPositions(sk, solved);
+    const double restSole = lowest(restWorld, footJoints(sk, "Left"));
+    for (const char *side : {"Left", "Right"}) {
+        INFO(side << " foot's lowest joint " << 100 * (lowest(world, footJoints(sk, side)) - restSole) / h
+                  << " % of the height above where it stood");
+        CHECK(std::abs(lowest(world, footJoints(sk, side)) - restSole) <= 0.01 * h);
+    }
+    for (int j : footJoints(sk, "Right"))
+        CHECK((world[j] - restWorld[j]).norm() <= 0.01 * h);
+    CHECK(std::find(r->result.contacts.begin(), r->result.contacts.end(), "RightFoot") != r->result.contacts.end());
+}
+
+TEST_CASE("an upper-body C from the head to the left hand leaves both feet where they stood", "[solver][grounding]")
+{
+    const Character ch = makeMannequin();
+    const Skeleton &sk = ch.skeleton;
+    const Pose rest = Pose::rest(sk);
+    const auto restWorld = worldPositions(sk, rest);
+    const Pose target = viewPlanePose(sk, viewingPlaneAxis(frontCamera()),
+                                      {{"Spine", 0.2}, {"Spine1", 0.2}, {"LeftArm", 0.9}, {"LeftForeArm", 0.4}});
+    for (bool floor : {true, false}) {
+        SolveOptions options;
+        options.floor = floor;
+        StrokeSolver solver(options);
+        Pose solved;
+        auto r = solver.solve(ch, strokeThrough(ch, target, "head-left_hand"), rest, "", solved);
+        REQUIRE(r.ok());
+        const auto world = worldPositions(sk, solved);
+        double slide = 0;
+        for (const char *side : {"Left", "Right"})
+            for (int j : footJoints(sk, side))
+                slide = std::max(slide, (world[j] - restWorld[j]).norm() / ch.height);
+        INFO("floor " << floor << ": worst foot slide " << 100 * slide << " % of the height");
+        if (floor)
+            CHECK(slide <= 0.01);
+        else
+            CHECK(r->result.contacts.empty()); // no floor, no contacts: the feet ride with the hips
+    }
+}
+
+TEST_CASE("no solved joint goes under the floor, and a foot drawn under it lands on it", "[solver][grounding]")
+{
+    const Character ch = makeMannequin();
+    const Skeleton &sk = ch.skeleton;
+    const double h = ch.height;
+    // The solver's test generator: bends of every line from every side, some of them under the floor.
+    BendCaseOptions raw;
+    raw.aboveFloor = false; // as drawn, feet and hands under the floor included
+    const std::vector<BendCase> cases = makeBendCases(ch, 60, 77u, raw);
+    int underWithout = 0;
+    for (bool floor : {true, false}) {
+        SolveOptions options;
+        options.floor = floor;
+        StrokeSolver solver(options);
+        int under = 0;
+        double deepest = 0;
+        for (const BendCase &c : cases) {
+            Stroke stroke = c.stroke;
+            stroke.bodyLine = ch.bodyLines[c.line].id;
+            Pose solved;
+            REQUIRE(solver.solve(ch, stroke, c.start, "", solved).ok());
+            double y = 0;
+            for (const Vec3 &p : worldPositions(sk, solved))
+                y = std::min(y, p.y());
+            deepest = std::min(deepest, y / h);
+            under += y < -0.02 * h;
+        }
+        INFO("floor " << floor << ": " << under << " of " << cases.size() << " solves put a joint > 2 % h under the floor"
+                      << " (deepest " << 100 * deepest << " %)");
+        if (floor) {
+            CHECK(under == 0);
+            CHECK(deepest >= -0.005);
+        } else {
+            underWithout = under;
+        }
+    }
+    CHECK(underWithout > 0); // the generator does draw strokes under the floor: the test can fail
+
+    // The left foot's end drawn 10 % of the height under the floor.
+    const Pose sunk = [&] {
+        Pose p = Pose::rest(sk);
+        p.root.y() -= 0.1 * h;
+        return p;
+    }();
+    StrokeSolver solver;
+    Pose solved;
+    REQUIRE(solver.solve(ch, strokeThrough(ch, sunk, "head-left_foot"), Pose::rest(sk), "", solved).ok());
+    const auto world = worldPositions(sk, solved);
+    CHECK(lowest(world, footJoints(sk, "Left")) >= -0.005 * h);
+    CHECK(lowest(world, footJoints(sk, "Left")) <= 0.01 * h + lowest(worldPositions(sk, Pose::rest(sk)), footJoints(sk, "Left")));
+}
+
+TEST_CASE("a pinned hand stays where it was pinned while the line moves the body", "[solver][grounding]")
+{
+    const Character ch = makeMannequin();
+    const Skeleton &sk = ch.skeleton;
+    const Pose rest = Pose::rest(sk);
+    const auto restWorld = worldPositions(sk, rest);
+    const int hand = sk.find("RightHand");
+    const Pose target = viewPlanePose(sk, viewingPlaneAxis(frontCamera()), {{"Spine", 0.3}, {"Spine1", 0.25}});
+    Stroke stroke = strokeThrough(ch, target, "head-left_foot");
+    const Vec3 pin = restWorld[hand] + Vec3(0.05, 0.1, 0);
+    stroke.pins = {{"RightHand", pin}};
+    StrokeSolver solver;
+    Pose solved;
+    REQUIRE(solver.solve(ch, stroke, rest, "", solved).ok());
+    const auto world = worldPositions(sk, solved);
+    CHECK((world[hand] - pin).norm() <= 0.01 * ch.height);
+    // Without the pin the bend carries the hand away.
+    stroke.pins.clear();
+    REQUIRE(solver.solve(ch, stroke, rest, "", solved).ok());
+    CHECK((worldPositions(sk, solved)[hand] - pin).norm() > 0.05 * ch.height);
+}
+
+TEST_CASE("a stroke drawn in empty space beside the character is refused, not solved", "[solver][grounding]")
+{
+    const Character ch = makeMannequin();
+    std::vector<Vec2> far;
+    for (int i = 0; i <= 20; ++i)
+        far.push_back({2800.0 + 2.0 * i, 100.0 + 25.0 * i}); // far right, outside the body's reach
+    // The character is ~410 px high here, centred at x = 1500: this line is 1300 px beside it.
+    StrokeSolver solver;
+    Pose solved;
+    Stroke stroke = makeStroke(far, frontCamera(), Viewport{3000, 720}, "auto");
+    auto r = solver.solve(ch, stroke, Pose::rest(ch.skeleton), "", solved);
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.message().find("too far from the character") != std::string::npos);
+}
