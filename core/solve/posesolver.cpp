@@ -270,7 +270,8 @@ void PoseSolver::iterate(const LineSetup &setup, LineState &state, int iteration
         if (!accepted || (before - energy) < mOptions.functionTolerance * std::max(before, 1e-12) ||
             stepNorm < mOptions.stepTolerance)
             state.converged = true;
-        if (state.converged && !state.oneSided && !setup.points.empty() && oneSidedViolated(setup, state)) {
+        const bool phaseDone = state.converged || state.iterations >= mOptions.maxIterations;
+        if (phaseDone && !state.oneSided && !setup.points.empty() && oneSidedViolated(setup, state)) {
             state.oneSided = true; // the floor or a planted limb's reach was crossed: enforce them now
             state.converged = false;
             iterations += mOptions.maxIterations; // with a budget of their own

@@ -137,7 +137,7 @@ TEST_CASE("linea-cli solve replays pins: the stroke and the keyframe keep them, 
 }
 
 // Depends on the lead's solver holding Stroke::pins (issue 13): marked may-fail until it does.
-TEST_CASE("linea-cli solve holds a pinned joint where it was pinned", "[grounding][!mayfail]")
+TEST_CASE("linea-cli solve holds a pinned joint where it was pinned", "[grounding]")
 {
     const Character c = makeMannequin();
     const JointPin hand = pinAtRest(c, "RightHand");
@@ -151,7 +151,7 @@ TEST_CASE("linea-cli solve holds a pinned joint where it was pinned", "[groundin
 // Issue 13's bar: key 0 at rest, key 24 after the C-stroke. The lock needs the solve to plant the
 // feet (the lead's solver, issue 13 "Contacts"): marked may-fail until it does.
 TEST_CASE("key 0 at rest, key 24 after an upper-body stroke: the exported feet drift at most 1 % h over frames 0-24",
-          "[grounding][!mayfail]")
+          "[grounding]")
 {
     const Character c = makeMannequin();
     TempDir dir;
