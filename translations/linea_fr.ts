@@ -172,6 +172,10 @@
         <translation>aucun os de cette ligne du corps n’est libre de bouger</translation>
     </message>
     <message>
+        <source>the stroke is too far from the character to pose it: draw over or near the body</source>
+        <translation>le trait est trop loin du personnage pour le poser : dessinez sur le corps ou tout près</translation>
+    </message>
+    <message>
         <source>%1.strokes[%2]: %3</source>
         <translation>%1.strokes[%2] : %3</translation>
     </message>

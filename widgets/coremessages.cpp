@@ -43,6 +43,7 @@ const char *const kTemplates[] = {
     QT_TRANSLATE_NOOP("CoreMessage", "the body line is not a chain of parent and child joints"),
     QT_TRANSLATE_NOOP("CoreMessage", "every bone of the body line has zero length"),
     QT_TRANSLATE_NOOP("CoreMessage", "no bone of this body line is free to move"),
+    QT_TRANSLATE_NOOP("CoreMessage", "the stroke is too far from the character to pose it: draw over or near the body"),
     // core/solve/strokehistory.cpp (the path is kept as it is: it names a field of the file)
     QT_TRANSLATE_NOOP("CoreMessage", "%1.strokes[%2]: %3"),
     QT_TRANSLATE_NOOP("CoreMessage", "%1: the pose has a non-finite value"),

@@ -297,7 +297,7 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     const Candidate &winner = mCandidates[chosen];
     mSolver.writePose(winner.setup, winner.state, start, out);
     summary.result = {character.bodyLines[winner.line].id, winner.reversed, winner.state.energy, {}};
-    plantHolds(character, character.bodyLines[winner.line].joints, out, summary.result.contacts);
+    plantHolds(character, character.bodyLines[winner.line].joints, winner.setup.axis, out, summary.result.contacts);
     summary.iterations = winner.state.iterations;
     summary.converged = winner.state.converged;
     summary.candidates = count;

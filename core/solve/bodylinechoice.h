@@ -110,7 +110,7 @@ private:
     /// Per candidate: the planted limbs off its path leave the floor watch (PlantedLimbs plants them).
     void markHolds(std::span<const int> path);
     /// The second stage: planted limbs off the chosen line go back to where they were held.
-    void plantHolds(const Character &character, std::span<const int> path, Pose &out,
+    void plantHolds(const Character &character, std::span<const int> path, const Vec3 &axis, Pose &out,
                     std::vector<std::string> &contacts) const;
     Status checkStray(const Character &character, const Stroke &stroke) const;
     double viewDistance(const LineSetup &setup) const;

@@ -1,10 +1,9 @@
 // StrokeSolver's contacts and pins (issue 13, "Contacts" and "Pins"). A foot or hand that touches
 // the floor when the stroke starts and is not on the drawn line is planted; so is a limb whose
 // end joint the user pinned. Problem (1) leaves those limbs out of its floor watch, and a second
-// stage (two-bone IK, plantLimb) puts each one back where it was held once the line is solved:
+// stage (two-bone IK in the viewing plane) puts each one back where it was held once the line is solved:
 // the knee bends instead of the foot sliding. Pins that no limb IK can keep (a joint on the drawn
 // line, a hip, the spine) become held-point residuals of problem (1) itself.
-#include "anim/footlock.h"
 #include "solve/bodylinechoice.h"
 
 #include <algorithm>
@@ -18,6 +17,49 @@ namespace {
 bool onPath(std::span<const int> path, int joint)
 {
     return std::find(path.begin(), path.end(), joint) != path.end();
+}
+
+/** Signed angle about `a` that turns v1's in-plane part onto v2's. */
+double angleAbout(const Vec3 &a, Vec3 v1, Vec3 v2)
+{
+    v1 -= v1.dot(a) * a;
+    v2 -= v2.dot(a) * a;
+    return std::atan2(a.dot(v1.cross(v2)), v1.dot(v2));
+}
+
+/**
+ * Two-bone IK in the viewing plane: turns the limb's upper and middle joints about the view axis
+ * `a` only, as the solve's own unknowns do, so that its end reaches `end` in the plane; the end
+ * joint gets `end`'s world rotation back. Every joint keeps its depth (§5: a front-view stroke
+ * never undoes a side-view edit of depth). Beyond reach, the limb points straight at the target.
+ */
+void plantInViewPlane(const Skeleton &sk, const Limb &limb, const RigidTransform &end, const Vec3 &a, Pose &pose)
+{
+    std::vector<RigidTransform> world = worldTransforms(sk, pose);
+    const Vec3 h = world[limb.upper].translation, k = world[limb.middle].translation, e = world[limb.end].translation;
+    auto inPlane = [&](const Vec3 &v) { return Vec3(v - v.dot(a) * a); };
+    const Vec3 toTarget = inPlane(end.translation - h);
+    const double l1 = inPlane(k - h).norm(), l2 = inPlane(e - k).norm(), d = toTarget.norm();
+    if (l1 < 1e-9 || l2 < 1e-9 || d < 1e-9)
+        return;
+    const double dc = std::clamp(d, std::abs(l1 - l2) + 1e-9, l1 + l2 - 1e-9);
+    const double cosA = std::clamp((l1 * l1 + dc * dc - l2 * l2) / (2 * l1 * dc), -1.0, 1.0);
+    // The knee (elbow) stays on the side of the hip-to-target line it is on now.
+    const double side = a.dot(toTarget.cross(inPlane(k - h))) >= 0 ? 1.0 : -1.0;
+    const Vec3 thigh = turnAbout(a, side * std::acos(cosA), toTarget / d);
+    const Quat r1(Eigen::AngleAxisd(angleAbout(a, k - h, thigh), a));
+    const Vec3 k2 = h + r1 * (k - h);
+    const Vec3 e1 = k2 + r1 * (e - k);
+    const Quat r2(Eigen::AngleAxisd(angleAbout(a, e1 - k2, end.translation - k2), a));
+    const Quat wUpper = r1 * world[limb.upper].rotation, wMiddle = r2 * r1 * world[limb.middle].rotation;
+    const int parent = sk.parents[limb.upper];
+    const Quat wParent = parent >= 0 ? world[parent].rotation : Quat::Identity();
+    auto local = [&](int j, const Quat &p, const Quat &w) {
+        pose.rotations[j] = (sk.restRotations[j].conjugate() * (p.conjugate() * w)).normalized();
+    };
+    local(limb.upper, wParent, wUpper);
+    local(limb.middle, wUpper, wMiddle);
+    local(limb.end, wMiddle, end.rotation);
 }
 
 } // namespace
@@ -75,13 +117,13 @@ void StrokeSolver::markHolds(std::span<const int> path)
             mHeld.push_back(pin);
 }
 
-void StrokeSolver::plantHolds(const Character &character, std::span<const int> path, Pose &out,
+void StrokeSolver::plantHolds(const Character &character, std::span<const int> path, const Vec3 &axis, Pose &out,
                               std::vector<std::string> &contacts) const
 {
     for (const Hold &hold : mHolds) {
         if (onPath(path, hold.limb.end) || onPath(path, hold.limb.middle))
             continue;
-        plantLimb(character.skeleton, hold.limb, hold.end, out);
+        plantInViewPlane(character.skeleton, hold.limb, hold.end, axis, out);
         contacts.insert(contacts.end(), hold.planted.begin(), hold.planted.end());
     }
 }

@@ -118,7 +118,7 @@ TEST_CASE("a stroke drawn on the canvas after pinning a joint records the pin in
 }
 
 // Depends on the lead's solver holding Stroke::pins (issue 13): marked may-fail until it does.
-TEST_CASE("a joint pinned on the canvas stays where it was pinned through a stroke", "[pins][!mayfail]")
+TEST_CASE("a joint pinned on the canvas stays where it was pinned through a stroke", "[pins]")
 {
     CanvasFixture f(makeMannequin());
     f.view(ViewPreset::Front);
