@@ -608,6 +608,14 @@
         <translation>&amp;Cadrer le personnage</translation>
     </message>
     <message>
+        <source>Follo&amp;w Character</source>
+        <translation>S&amp;uivre le personnage</translation>
+    </message>
+    <message>
+        <source>Keep the character in view while playing or scrubbing: the view moves with its root (Shift+F)</source>
+        <translation>Garder le personnage dans la vue pendant la lecture ou le défilement : la vue suit sa racine (Maj+F)</translation>
+    </message>
+    <message>
         <source>&amp;Import Character…</source>
         <translation>&amp;Importer un personnage…</translation>
     </message>

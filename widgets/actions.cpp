@@ -15,6 +15,10 @@ Actions::Actions(QObject *parent) : QObject(parent)
     mExportAnimation = makeAction(tr("&Export Animation…"), QKeySequence(Qt::CTRL | Qt::Key_E));
     mPreferences = makeAction(tr("&Preferences…"), QKeySequence::Preferences);
     mFrameCharacter = makeAction(tr("&Frame Character"), Qt::Key_F);
+    mFollowCharacter = makeAction(tr("Follo&w Character"), QKeySequence(Qt::SHIFT | Qt::Key_F));
+    mFollowCharacter->setCheckable(true);
+    mFollowCharacter->setToolTip(tr("Keep the character in view while playing or scrubbing: the view moves "
+                                    "with its root (Shift+F)"));
     mImportCharacter = makeAction(tr("&Import Character…"), QKeySequence(Qt::CTRL | Qt::Key_I));
     mSecondaryLine = makeAction(tr("Secondary &Line"), Qt::Key_S);
     mSecondaryLine->setCheckable(true);

@@ -30,6 +30,8 @@ public:
     QAction *exportAnimation() const { return mExportAnimation; }
     QAction *preferences() const { return mPreferences; }
     QAction *frameCharacter() const { return mFrameCharacter; }
+    /** Checkable: the view follows the character's root while playing or scrubbing (a view setting). */
+    QAction *followCharacter() const { return mFollowCharacter; }
     QAction *importCharacter() const { return mImportCharacter; }
     /** Checkable: new strokes are secondary lines (SketchTool::setSecondary). */
     QAction *secondaryLine() const { return mSecondaryLine; }
@@ -90,6 +92,7 @@ private:
     QAction *mExportAnimation;
     QAction *mPreferences;
     QAction *mFrameCharacter;
+    QAction *mFollowCharacter;
     QAction *mImportCharacter;
     QAction *mSecondaryLine;
     QAction *mFloorLimit;

@@ -57,6 +57,9 @@ void Settings::setAutosaveSeconds(int seconds)
     mSettings->setValue("autosave/seconds", std::max(0, seconds));
 }
 
+bool Settings::followCharacter() const { return mSettings->value("view/followCharacter", false).toBool(); }
+void Settings::setFollowCharacter(bool on) { mSettings->setValue("view/followCharacter", on); }
+
 bool Settings::onionEnabled() const { return mSettings->value("onion/enabled", false).toBool(); }
 void Settings::setOnionEnabled(bool enabled) { mSettings->setValue("onion/enabled", enabled); }
 int Settings::onionBefore() const { return mSettings->value("onion/before", 1).toInt(); }

@@ -45,6 +45,10 @@ public:
     double onionOpacity() const;
     void setOnionOpacity(double opacity);
 
+    /** View > Follow Character: the view follows the character's root while playing (off by default). */
+    bool followCharacter() const;
+    void setFollowCharacter(bool on);
+
     /** Most recent first, at most kMaxRecentFiles. */
     QStringList recentFiles() const;
     void addRecentFile(const QString &path);

@@ -27,6 +27,13 @@ MainWindow::MainWindow(Document *document, QWidget *parent)
     // close(), not quit(): the window asks about unsaved changes first.
     connect(mActions->quit(), &QAction::triggered, this, &QWidget::close);
     connect(mActions->frameCharacter(), &QAction::triggered, mCanvas, &SketchCanvas::frameCharacter);
+    // Follow Character is a view setting: kept in Settings, not in the project, no undo step.
+    mActions->followCharacter()->setChecked(mSettings->followCharacter());
+    mCanvas->setFollowCharacter(mSettings->followCharacter());
+    connect(mActions->followCharacter(), &QAction::toggled, this, [this](bool on) {
+        mCanvas->setFollowCharacter(on);
+        mSettings->setFollowCharacter(on);
+    });
     connect(mActions->pinJoint(), &QAction::triggered, mCanvas, &SketchCanvas::togglePinUnderCursor);
     for (const auto &[preset, action] : mActions->viewPresets())
         connect(action, &QAction::triggered, mCanvas,
@@ -59,6 +66,7 @@ void MainWindow::createMenus()
         view->addAction(entry.second);
     view->addSeparator();
     view->addAction(mActions->frameCharacter());
+    view->addAction(mActions->followCharacter());
     view->addSeparator();
     for (QAction *action : {mActions->showLineOfAction(), mActions->showStrokeHistory(), mActions->onionSkin()})
         view->addAction(action);

@@ -3,6 +3,8 @@
 #include "document.h"
 #include "view/scenegeometry.h"
 
+#include "skeleton/skeleton.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -14,13 +16,59 @@ CameraController::CameraController(const Document *document, QObject *parent)
     mOrbit.setPreset(ViewPreset::ThreeQuarter);
     mTransitionTicks.setInterval(15);
     connect(&mTransitionTicks, &QTimer::timeout, this, &CameraController::advance);
+    // The document says the frame changed, then that the pose did: only that pose change moves
+    // the view; any other (a stroke, an undo, a new character) re-anchors it where it is.
+    // A new character or project starts from its own framing, not from the old root's place.
+    connect(document, &Document::characterChanged, this, [this] { mAnchor.reset(); });
+    connect(document, &Document::currentFrameChanged, this, [this] { mFrameChanged = true; });
+    connect(document, &Document::poseChanged, this, [this] {
+        if (mFollow && mFrameChanged)
+            followAnchor();
+        mFrameChanged = false;
+        mAnchor = anchor();
+    });
+}
+
+void CameraController::setFollowCharacter(bool on)
+{
+    mFollow = on;
+    mAnchor = anchor();
+}
+
+std::optional<Vec3> CameraController::anchor() const
+{
+    const Character *character = mDocument->character();
+    if (!character || character->skeleton.size() == 0)
+        return std::nullopt;
+    return worldPositions(character->skeleton, mDocument->pose())[0];
+}
+
+void CameraController::followAnchor()
+{
+    const std::optional<Vec3> now = anchor();
+    if (!now || !mAnchor || mNeedsFraming)
+        return;
+    const Vec3 moved = *now - *mAnchor;
+    if (moved.isZero())
+        return;
+    OrbitCamera orbit = mOrbit;
+    orbit.target += moved;
+    if (mTransition.isActive()) { // a glide ends on time, at a destination moved as much
+        OrbitCamera to = mTransition.destination();
+        to.target += moved;
+        mGlideMs = std::max(1.0, mGlideMs - static_cast<double>(mTransitionClock.elapsed()));
+        mTransition.start(orbit, to, mGlideMs);
+        mTransitionClock.start();
+    }
+    moveTo(orbit);
 }
 
 void CameraController::setOrbit(const OrbitCamera &orbit, bool animate)
 {
     mNeedsFraming = false; // an explicit view wins over the automatic first framing
     if (animate) {
-        mTransition.start(mOrbit, orbit);
+        mGlideMs = kGlideMs;
+        mTransition.start(mOrbit, orbit, mGlideMs);
         mTransitionClock.start();
         mTransitionTicks.start();
         emit changed();

@@ -1,7 +1,8 @@
 #pragma once
 // The canvas's camera: turning, panning and zooming from input, eased moves to view presets and
-// framings, and the automatic framing of a newly set character. No GL, no widget: the canvas
-// routes input here and redraws on changed().
+// framings, the automatic framing of a newly set character, and following the character's root
+// through playback and scrubbing. No GL, no widget: the canvas routes input here and redraws on
+// changed().
 
 #include "view/orbitcamera.h"
 
@@ -58,6 +59,14 @@ public:
      */
     void requestFraming(bool now);
 
+    /**
+     * Follow Character (a view setting, off by default): while on, each change of the current
+     * frame (playing, scrubbing) moves the view by as much as the character's root moved, so it
+     * stays where it is on screen. Edits of the pose at the same frame (a stroke) move nothing.
+     */
+    void setFollowCharacter(bool on);
+    bool followsCharacter() const { return mFollow; }
+
     /** Brings a glide up to date and does a pending framing; the canvas calls it before each frame. */
     void advance();
 
@@ -69,6 +78,10 @@ private:
     /** The camera framing the current pose, or every keyframe's pose too (a project just opened). */
     OrbitCamera framed(const OrbitCamera &from, bool wholeSequence = false) const;
     void moveTo(const OrbitCamera &orbit);
+    /** The point Follow Character tracks: the root joint in the document's pose. */
+    std::optional<Vec3> anchor() const;
+    /** After a frame change: shifts the view (and a glide's ends) by the anchor's move. */
+    void followAnchor();
 
     const Document *mDocument;
     OrbitCamera mOrbit;
@@ -77,6 +90,11 @@ private:
     QElapsedTimer mTransitionClock;
     QTimer mTransitionTicks;
     bool mNeedsFraming = true;
+    static constexpr double kGlideMs = 280;
+    double mGlideMs = kGlideMs; ///< the running glide's length (Follow restarts it with what is left)
+    bool mFollow = false;
+    bool mFrameChanged = false;    ///< the next pose change comes from a new current frame
+    std::optional<Vec3> mAnchor;   ///< where the root was when the view last followed it
     std::optional<OrbitCamera> mPoseFraming; ///< the last frameCharacter()'s view of the pose, if it was one
 };
 

@@ -92,6 +92,7 @@ public:
 public slots:
     void setViewPreset(linea::ViewPreset preset) { mCamera.setViewPreset(preset); }
     void frameCharacter() { mCamera.frameCharacter(); }
+    void setFollowCharacter(bool on) { mCamera.setFollowCharacter(on); }
     void setShowLineOfAction(bool on);
     void setShowStrokeHistory(bool on);
     void setOnionSkin(const linea::OnionSkinSettings &settings);
