@@ -140,7 +140,10 @@ run_sanitized_tests() {
   # And the foreign-reader checks (three.js, the Maya script): Node and python3 are the point
   # there; the writers they read run sanitized in the round-trip and Assimp tests.
   local readers="three.js|Maya import script"
-  "${xvfb[@]}" "${ctest[@]}" -E "Blender|^gui:|$timing|$readers"
+  # And the test that makes Assimp crash on purpose in linea-import: under ASan the child's SEGV
+  # becomes a sanitizer report (exit 1), which childprocess.cpp turns into an abort by design.
+  local crash="a rig file that crashes Assimp"
+  "${xvfb[@]}" "${ctest[@]}" -E "Blender|^gui:|$timing|$readers|$crash"
   # GUI tests with Mesa's llvmpipe preloaded: libGL unloads the driver at exit, and its live state
   # would then be reported as leaked with no module to name (tests/sanitizers/lsan.supp).
   local dri
