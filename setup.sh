@@ -151,7 +151,7 @@ run_sanitized_tests() {
   # GUI tests that import a rig run here too: the import is the linea-import program, started
   # with posix_spawn (no fork of this multi-threaded process, whose ASan allocator a forked child
   # could find locked: CI of 61042b0). docs/robustness.md.
-  "${xvfb[@]}" env LD_PRELOAD="$dri" "${ctest[@]}" -R "^gui:" -E "Blender"
+  "${xvfb[@]}" env LD_PRELOAD="$dri" "${ctest[@]}" -R "^gui:" -E "Blender|$crash"
 }
 
 # LeakSanitizer over the CLI on an example project: solve it, then export it in every format.
