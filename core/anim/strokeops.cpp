@@ -93,6 +93,13 @@ Status changeCharacter(Project &project, const Character &character, const std::
             stroke.result.reset();
             stroke.pins.clear();
         }
+        for (ReplacedHistory &history : key.replaced) { // kept as strokes; never replayed
+            history.basePose.reset();
+            for (Stroke &stroke : history.strokes) {
+                stroke.result.reset();
+                stroke.pins.clear();
+            }
+        }
     }
     if (Status s = solveKeyframes(changed, character, options); !s)
         return s;

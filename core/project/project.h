@@ -35,6 +35,17 @@ struct PoseData {
     std::map<std::string, Quat> rotations;
 };
 
+/**
+ * Strokes that posed a keyframe before a pasted, mirrored or broken-down pose replaced its pose:
+ * kept as the key's history, never replayed, so that the key's own strokes still replay from its
+ * base pose to the pose it shows.
+ */
+struct ReplacedHistory {
+    std::string replacedBy; ///< what replaced the pose: "paste", "paste_mirrored", "mirror", "breakdown"
+    std::optional<PoseData> basePose;
+    std::vector<Stroke> strokes;
+};
+
 /** A keyframe: its frame, stroke history, the pose its first stroke started from, and its pose. */
 struct Keyframe {
     int frame = 0;
@@ -48,6 +59,11 @@ struct Keyframe {
     /// Extremities planted on the floor in this key's pose (world positions): when a neighbouring
     /// key plants the same one at the same place, every frame between keeps it there (foot lock).
     std::vector<JointPin> contacts;
+    /// A breakdown: a pose between its two neighbours (anim/breakdown.h), shown smaller on the
+    /// timeline. Sampled like any key.
+    bool breakdown = false;
+    /// Earlier stroke histories that a paste, a mirror or a breakdown replaced, oldest first.
+    std::vector<ReplacedHistory> replaced;
 };
 
 /**

@@ -231,6 +231,28 @@ Interpolation readInterpolation(const json &v, const Path &p)
     return *i;
 }
 
+std::vector<Stroke> readStrokes(const json &v, const Path &p)
+{
+    array(v, p);
+    std::vector<Stroke> strokes;
+    strokes.reserve(v.size());
+    for (size_t i = 0; i < v.size(); ++i)
+        strokes.push_back(readStroke(v[i], p[i]));
+    return strokes;
+}
+
+ReplacedHistory readReplacedHistory(const json &v, const Path &p)
+{
+    object(v, p);
+    ReplacedHistory h;
+    h.replacedBy = string(required(v, p, "replaced_by"), p["replaced_by"]);
+    if (const json *s = optional(v, "strokes"))
+        h.strokes = readStrokes(*s, p["strokes"]);
+    if (const json *b = optional(v, "base_pose"))
+        h.basePose = readPose(*b, p["base_pose"]);
+    return h;
+}
+
 Keyframe readKeyframe(const json &v, const Path &p)
 {
     object(v, p);
@@ -238,13 +260,8 @@ Keyframe readKeyframe(const json &v, const Path &p)
     k.frame = integer(required(v, p, "frame"), p["frame"]);
     if (const json *i = optional(v, "interpolation"))
         k.interpolation = readInterpolation(*i, p["interpolation"]);
-    if (const json *s = optional(v, "strokes")) {
-        const Path sp = p["strokes"];
-        array(*s, sp);
-        k.strokes.reserve(s->size());
-        for (size_t i = 0; i < s->size(); ++i)
-            k.strokes.push_back(readStroke((*s)[i], sp[i]));
-    }
+    if (const json *s = optional(v, "strokes"))
+        k.strokes = readStrokes(*s, p["strokes"]);
     if (const json *b = optional(v, "base_pose"))
         k.basePose = readPose(*b, p["base_pose"]);
     if (const json *q = optional(v, "pose"))
@@ -253,6 +270,14 @@ Keyframe readKeyframe(const json &v, const Path &p)
         k.pins = readJointPins(*pins, p["pins"]);
     if (const json *c = optional(v, "contacts"))
         k.contacts = readJointPins(*c, p["contacts"]);
+    if (const json *b = optional(v, "breakdown"))
+        k.breakdown = boolean(*b, p["breakdown"]);
+    if (const json *h = optional(v, "replaced_history")) {
+        const Path hp = p["replaced_history"];
+        array(*h, hp);
+        for (size_t i = 0; i < h->size(); ++i)
+            k.replaced.push_back(readReplacedHistory((*h)[i], hp[i]));
+    }
     return k;
 }
 
@@ -314,11 +339,15 @@ Project readProject(const json &doc)
 
 void normalizeRotations(Project &p)
 {
-    for (Keyframe &k : p.keyframes)
-        for (std::optional<PoseData> *pose : {&k.basePose, &k.pose})
+    for (Keyframe &k : p.keyframes) {
+        std::vector<std::optional<PoseData> *> poses{&k.basePose, &k.pose};
+        for (ReplacedHistory &h : k.replaced)
+            poses.push_back(&h.basePose);
+        for (std::optional<PoseData> *pose : poses)
             if (*pose)
                 for (auto &[name, q] : (*pose)->rotations)
                     q = normalizedRotation(q);
+    }
 }
 
 } // namespace

@@ -120,6 +120,16 @@ void checkKeyframe(const Keyframe &k, const std::string &path, int length)
         checkPose(*k.pose, path + ".pose");
     checkJointPins(k.pins, path + ".pins");
     checkJointPins(k.contacts, path + ".contacts");
+    for (size_t h = 0; h < k.replaced.size(); ++h) {
+        const ReplacedHistory &r = k.replaced[h];
+        const std::string at = path + ".replaced_history" + jsonpath::index(h);
+        if (r.replacedBy.empty())
+            fail(at + ".replaced_by", "expected what replaced the pose (paste, paste_mirrored, mirror, breakdown)");
+        for (size_t i = 0; i < r.strokes.size(); ++i)
+            checkStroke(r.strokes[i], at + ".strokes" + jsonpath::index(i));
+        if (r.basePose)
+            checkPose(*r.basePose, at + ".base_pose");
+    }
 }
 
 void checkReferenceImage(const ReferenceImage &r, const std::string &path, int length)

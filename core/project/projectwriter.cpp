@@ -191,6 +191,37 @@ void writeStrokes(Writer &w, const std::vector<Stroke> &strokes, int depth)
     w.raw("]");
 }
 
+/** ",\n "replaced_history": [{"replaced_by": …, "base_pose": …, "strokes": […]}, …]" */
+void writeReplacedHistory(Writer &w, const std::vector<ReplacedHistory> &replaced, int depth)
+{
+    w.raw(",");
+    w.newline(depth);
+    w.raw("\"replaced_history\": [");
+    for (size_t i = 0; i < replaced.size(); ++i) {
+        const ReplacedHistory &h = replaced[i];
+        w.raw(i ? "," : "");
+        w.newline(depth + 1);
+        w.raw("{");
+        w.newline(depth + 2);
+        w.raw("\"replaced_by\": ");
+        w.string(h.replacedBy);
+        w.raw(",");
+        w.newline(depth + 2);
+        w.raw("\"strokes\": ");
+        writeStrokes(w, h.strokes, depth + 2);
+        if (h.basePose) {
+            w.raw(",");
+            w.newline(depth + 2);
+            w.raw("\"base_pose\": ");
+            writePose(w, *h.basePose, depth + 2);
+        }
+        w.newline(depth + 1);
+        w.raw("}");
+    }
+    w.newline(depth);
+    w.raw("]");
+}
+
 void writeKeyframe(Writer &w, const Keyframe &k, int depth)
 {
     w.raw("{");
@@ -221,6 +252,13 @@ void writeKeyframe(Writer &w, const Keyframe &k, int depth)
         writeJointPins(w, "pins", k.pins, depth + 1);
     if (!k.contacts.empty())
         writeJointPins(w, "contacts", k.contacts, depth + 1);
+    if (k.breakdown) {
+        w.raw(",");
+        w.newline(depth + 1);
+        w.raw("\"breakdown\": true");
+    }
+    if (!k.replaced.empty())
+        writeReplacedHistory(w, k.replaced, depth + 1);
     w.newline(depth);
     w.raw("}");
 }

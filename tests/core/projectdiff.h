@@ -101,6 +101,24 @@ inline std::string diffKeyframe(const Keyframe &a, const Keyframe &b, const std:
         return d;
     if (auto d = diffPins(a.pins, b.pins, at + ".pins"); !d.empty())
         return d;
+    if (a.breakdown != b.breakdown)
+        return at + ".breakdown";
+    if (a.replaced.size() != b.replaced.size())
+        return at + ".replaced_history (count)";
+    for (size_t h = 0; h < a.replaced.size(); ++h) {
+        const std::string hat = at + ".replaced_history[" + std::to_string(h) + "]";
+        const ReplacedHistory &ra = a.replaced[h], &rb = b.replaced[h];
+        if (ra.replacedBy != rb.replacedBy)
+            return hat + ".replaced_by";
+        if (ra.strokes.size() != rb.strokes.size())
+            return hat + ".strokes (count)";
+        for (size_t i = 0; i < ra.strokes.size(); ++i)
+            if (auto d = diffStroke(ra.strokes[i], rb.strokes[i], hat + ".strokes[" + std::to_string(i) + "]");
+                !d.empty())
+                return d;
+        if (auto d = diffOptionalPose(ra.basePose, rb.basePose, hat + ".base_pose"); !d.empty())
+            return d;
+    }
     return diffPins(a.contacts, b.contacts, at + ".contacts");
 }
 
