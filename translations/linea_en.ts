@@ -80,6 +80,23 @@
     </message>
 </context>
 <context>
+    <name>linea::PoseEdits</name>
+    <message numerus="yes">
+        <source>Copied the pose of frame %1 (%n joint(s)).</source>
+        <translation>
+            <numerusform>Copied the pose of frame %1 (%n joint).</numerusform>
+            <numerusform>Copied the pose of frame %1 (%n joints).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Mirrored the pose on %1: %n left-right joint pair(s) swapped.</source>
+        <translation>
+            <numerusform>Mirrored the pose on %1: %n left-right joint pair swapped.</numerusform>
+            <numerusform>Mirrored the pose on %1: %n left-right joint pairs swapped.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>linea::TimelinePanel</name>
     <message numerus="yes">
         <source>Frame %1 / 0–%2 (%n frame(s))</source>

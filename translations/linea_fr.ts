@@ -411,6 +411,26 @@
         <source>the keyframe at frame %1 has no pin on %2</source>
         <translation>la clé à l’image %1 n’a pas d’épingle sur %2</translation>
     </message>
+    <message>
+        <source>the pose does not fit this character (%1 joints for its %2); copy a pose of this character</source>
+        <translation>la pose ne convient pas à ce personnage (%1 articulations pour ses %2) ; copiez une pose de ce personnage</translation>
+    </message>
+    <message>
+        <source>no keys on both sides of frame %1 to break down between; add a key before and after it</source>
+        <translation>pas de clés de part et d’autre de l’image %1 entre lesquelles placer une pose intermédiaire ; ajoutez une clé avant et après elle</translation>
+    </message>
+    <message>
+        <source>no keys on both sides of frame %1 to break down between; add a key before it</source>
+        <translation>pas de clés de part et d’autre de l’image %1 entre lesquelles placer une pose intermédiaire ; ajoutez une clé avant elle</translation>
+    </message>
+    <message>
+        <source>no keys on both sides of frame %1 to break down between; add a key after it</source>
+        <translation>pas de clés de part et d’autre de l’image %1 entre lesquelles placer une pose intermédiaire ; ajoutez une clé après elle</translation>
+    </message>
+    <message>
+        <source>the breakdown&apos;s favour must be between 0 and 100 %</source>
+        <translation>le dosage de la pose intermédiaire doit être compris entre 0 et 100 %</translation>
+    </message>
 </context>
 <context>
     <name>DuplicateKeyframeCommand</name>
@@ -763,6 +783,51 @@
         <source>Pin or unpin the joint under the cursor on this keyframe: the next strokes hold it where it is (P, or Ctrl + click the joint)</source>
         <translation>Épingler ou désépingler l’articulation sous le curseur sur cette clé : les traits suivants la gardent où elle est (P, ou Ctrl + clic sur l’articulation)</translation>
     </message>
+    <message>
+        <source>&amp;Copy Pose</source>
+        <translation>&amp;Copier la pose</translation>
+    </message>
+    <message>
+        <source>Copy the pose of the current frame (Ctrl+C)</source>
+        <translation>Copier la pose de l’image courante (Ctrl+C)</translation>
+    </message>
+    <message>
+        <source>&amp;Paste Pose</source>
+        <translation>Co&amp;ller la pose</translation>
+    </message>
+    <message>
+        <source>Put the copied pose on the current frame, adding a keyframe there if it has none (Ctrl+V)</source>
+        <translation>Mettre la pose copiée sur l’image courante, en y ajoutant une clé s’il n’y en a pas (Ctrl+V)</translation>
+    </message>
+    <message>
+        <source>Paste &amp;Mirrored</source>
+        <translation>Coller en &amp;miroir</translation>
+    </message>
+    <message>
+        <source>Put the copied pose on the current frame with left and right swapped, as half a walk cycle later (Ctrl+Shift+V)</source>
+        <translation>Mettre la pose copiée sur l’image courante, gauche et droite échangées, comme une demi-foulée plus tard (Ctrl+Maj+V)</translation>
+    </message>
+    <message>
+        <source>Mi&amp;rror Pose</source>
+        <translation>Pose en mi&amp;roir</translation>
+    </message>
+    <message>
+        <source>Swap left and right in the current frame&apos;s pose, in the character&apos;s own left-right plane (M)</source>
+        <translation>Échanger gauche et droite dans la pose de l’image courante, par rapport au plan médian du personnage (M)</translation>
+    </message>
+    <message>
+        <source>Insert &amp;Breakdown…</source>
+        <translation>Insérer une pose &amp;intermédiaire…</translation>
+    </message>
+    <message>
+        <source>Add a key between the keys before and after the current frame, favouring one of them (B; Alt+1, Alt+2, Alt+3 for 25, 50, 75 %)</source>
+        <translation>Ajouter une clé entre les clés qui précèdent et suivent l’image courante, plus proche de l’une d’elles (B ; Alt+1, Alt+2, Alt+3 pour 25, 50, 75 %)</translation>
+    </message>
+    <message>
+        <source>Breakdown %1 %</source>
+        <extracomment>%1 is a percentage (25, 50 or 75): how far the breakdown&apos;s pose goes towards the next key</extracomment>
+        <translation>Pose intermédiaire à %1 %</translation>
+    </message>
 </context>
 <context>
     <name>linea::BodyLinePanel</name>
@@ -792,6 +857,29 @@
     </message>
 </context>
 <context>
+    <name>linea::BreakdownDialog</name>
+    <message>
+        <source>Insert Breakdown</source>
+        <translation>Insérer une pose intermédiaire</translation>
+    </message>
+    <message>
+        <source>A breakdown on frame %1, between the keys on frames %2 and %3. 0 % is the pose of frame %2, 100 % that of frame %3.</source>
+        <translation>Une pose intermédiaire sur l’image %1, entre les clés des images %2 et %3. 0 % donne la pose de l’image %2, 100 % celle de l’image %3.</translation>
+    </message>
+    <message>
+        <source>Frame %1</source>
+        <translation>Image %1</translation>
+    </message>
+    <message>
+        <source>&amp;Favour:</source>
+        <translation>&amp;Dosage :</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+</context>
+<context>
     <name>linea::Document</name>
     <message>
         <source>There is no character to pose.</source>
@@ -808,6 +896,23 @@
     <message>
         <source>The character has no joint %1.</source>
         <translation>Le personnage n’a pas d’articulation %1.</translation>
+    </message>
+    <message>
+        <source>Paste Mirrored Pose on Frame %1</source>
+        <translation>Coller la pose en miroir sur l’image %1</translation>
+    </message>
+    <message>
+        <source>Paste Pose on Frame %1</source>
+        <translation>Coller la pose sur l’image %1</translation>
+    </message>
+    <message>
+        <source>Mirror Pose on Frame %1</source>
+        <translation>Pose en miroir sur l’image %1</translation>
+    </message>
+    <message>
+        <source>Insert %1 % Breakdown on Frame %2</source>
+        <extracomment>%1 is the favour in percent (how far towards the next key), %2 the frame</extracomment>
+        <translation>Insérer une pose intermédiaire à %1 % sur l’image %2</translation>
     </message>
 </context>
 <context>
@@ -1164,6 +1269,52 @@
     <message>
         <source>&lt;h3&gt;Linea %1&lt;/h3&gt;&lt;p&gt;Pose a 3D character by sketching lines of action: one stroke sets the whole body, the camera turns to edit depth, keyframes play back and export to BVH, FBX and glTF.&lt;/p&gt;&lt;p&gt;After &lt;i&gt;The Line of Action: an Intuitive Interface for Expressive Character Posing&lt;/i&gt;, M. Guay, M.-P. Cani and R. Ronfard, SIGGRAPH Asia 2013.&lt;/p&gt;&lt;p&gt;Built with Qt %2, Eigen and Assimp.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Linea %1&lt;/h3&gt;&lt;p&gt;Posez un personnage 3D en dessinant des lignes d’action : un trait règle tout le corps, la caméra tourne pour régler la profondeur, les clés se lisent et s’exportent en BVH, FBX et glTF.&lt;/p&gt;&lt;p&gt;D’après &lt;i&gt;The Line of Action: an Intuitive Interface for Expressive Character Posing&lt;/i&gt;, M. Guay, M.-P. Cani et R. Ronfard, SIGGRAPH Asia 2013.&lt;/p&gt;&lt;p&gt;Réalisé avec Qt %2, Eigen et Assimp.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>linea::PoseEdits</name>
+    <message>
+        <source>frame %1 (new keyframe)</source>
+        <translation>l’image %1 (nouvelle clé)</translation>
+    </message>
+    <message>
+        <source>frame %1</source>
+        <translation>l’image %1</translation>
+    </message>
+    <message>
+        <source>There is no character to copy a pose from.</source>
+        <translation>Il n’y a pas de personnage dont copier la pose.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Copied the pose of frame %1 (%n joint(s)).</source>
+        <translation>
+            <numerusform>Pose de l’image %1 copiée (%n articulation).</numerusform>
+            <numerusform>Pose de l’image %1 copiée (%n articulations).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>There is no copied pose to paste: copy one first (Ctrl+C).</source>
+        <translation>Aucune pose copiée à coller : copiez-en une d’abord (Ctrl+C).</translation>
+    </message>
+    <message>
+        <source>Pasted the pose of frame %1, mirrored, on %2.</source>
+        <translation>Pose de l’image %1 collée en miroir sur %2.</translation>
+    </message>
+    <message>
+        <source>Pasted the pose of frame %1 on %2.</source>
+        <translation>Pose de l’image %1 collée sur %2.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Mirrored the pose on %1: %n left-right joint pair(s) swapped.</source>
+        <translation>
+            <numerusform>Pose en miroir sur %1 : %n paire d’articulations gauche-droite échangée.</numerusform>
+            <numerusform>Pose en miroir sur %1 : %n paires d’articulations gauche-droite échangées.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Inserted a %1 % breakdown on %2, between frames %3 and %4.</source>
+        <extracomment>%1 the favour in percent, %2 the frame, %3 and %4 the frames of the keys before and after it</extracomment>
+        <translation>Pose intermédiaire à %1 % insérée sur %2, entre les images %3 et %4.</translation>
     </message>
 </context>
 <context>

@@ -33,6 +33,7 @@ Actions::Actions(QObject *parent) : QObject(parent)
     mPinJoint->setToolTip(tr("Pin or unpin the joint under the cursor on this keyframe: the next strokes hold it "
                              "where it is (P, or Ctrl + click the joint)"));
     createTimelineActions();
+    createPoseActions();
     createHelpActions();
     createCanvasActions();
     mViewPresets = {
@@ -63,6 +64,33 @@ void Actions::createTimelineActions()
     mNextFrame = makeAction(tr("&Next Frame"), Qt::Key_Right);
     mPreviousKeyframe = makeAction(tr("Previous &Keyframe"), QKeySequence(Qt::ALT | Qt::Key_Left));
     mNextKeyframe = makeAction(tr("Next K&eyframe"), QKeySequence(Qt::ALT | Qt::Key_Right));
+}
+
+void Actions::createPoseActions()
+{
+    mCopyPose = makeAction(tr("&Copy Pose"), QKeySequence::Copy);
+    mCopyPose->setToolTip(tr("Copy the pose of the current frame (Ctrl+C)"));
+    mPastePose = makeAction(tr("&Paste Pose"), QKeySequence::Paste);
+    mPastePose->setToolTip(tr("Put the copied pose on the current frame, adding a keyframe there if it has none "
+                              "(Ctrl+V)"));
+    mPastePose->setEnabled(false);
+    mPasteMirroredPose = makeAction(tr("Paste &Mirrored"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V));
+    mPasteMirroredPose->setToolTip(tr("Put the copied pose on the current frame with left and right swapped, "
+                                      "as half a walk cycle later (Ctrl+Shift+V)"));
+    mPasteMirroredPose->setEnabled(false);
+    mMirrorPose = makeAction(tr("Mi&rror Pose"), Qt::Key_M);
+    mMirrorPose->setToolTip(tr("Swap left and right in the current frame's pose, in the character's own "
+                               "left-right plane (M)"));
+    mInsertBreakdown = makeAction(tr("Insert &Breakdown…"), Qt::Key_B);
+    mInsertBreakdown->setToolTip(tr("Add a key between the keys before and after the current frame, favouring "
+                                    "one of them (B; Alt+1, Alt+2, Alt+3 for 25, 50, 75 %)"));
+    const std::pair<int, Qt::Key> presets[] = {{25, Qt::Key_1}, {50, Qt::Key_2}, {75, Qt::Key_3}};
+    for (const auto &[percent, key] : presets) {
+        //: %1 is a percentage (25, 50 or 75): how far the breakdown's pose goes towards the next key
+        QAction *action = makeAction(tr("Breakdown %1 %").arg(percent), QKeySequence(Qt::ALT | key));
+        action->setData(percent / 100.0);
+        mBreakdownPresets.push_back(action);
+    }
 }
 
 void Actions::createHelpActions()

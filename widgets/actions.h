@@ -44,6 +44,16 @@ public:
     QAction *insertKeyframe() const { return mInsertKeyframe; }
     QAction *deleteKeyframes() const { return mDeleteKeyframes; }
     QAction *duplicateKeyframe() const { return mDuplicateKeyframe; }
+    // Edit menu: whole poses on the current frame (widgets/poseedits.h wires them)
+    QAction *copyPose() const { return mCopyPose; }
+    /** Disabled until a pose is copied. */
+    QAction *pastePose() const { return mPastePose; }
+    QAction *pasteMirroredPose() const { return mPasteMirroredPose; }
+    QAction *mirrorPose() const { return mMirrorPose; }
+    /** Opens the favour slider (a live preview on the canvas). */
+    QAction *insertBreakdown() const { return mInsertBreakdown; }
+    /** Breakdowns at a fixed favour (25, 50, 75 %), each with the favour as its data(). */
+    const std::vector<QAction *> &breakdownPresets() const { return mBreakdownPresets; }
     // Playback menu
     /** Checkable: checked while playing. */
     QAction *playPause() const { return mPlayPause; }
@@ -83,6 +93,7 @@ private:
     void createTimelineActions();
     void createHelpActions();
     void createCanvasActions();
+    void createPoseActions();
 
     QAction *mQuit;
     QAction *mNewProject;
@@ -109,6 +120,12 @@ private:
     QAction *mInsertKeyframe;
     QAction *mDeleteKeyframes;
     QAction *mDuplicateKeyframe;
+    QAction *mCopyPose;
+    QAction *mPastePose;
+    QAction *mPasteMirroredPose;
+    QAction *mMirrorPose;
+    QAction *mInsertBreakdown;
+    std::vector<QAction *> mBreakdownPresets;
     QAction *mPlayPause;
     QAction *mLoop;
     QAction *mFirstFrame;

@@ -64,6 +64,14 @@ const char *const kTemplates[] = {
     QT_TRANSLATE_NOOP("CoreMessage", "there is no keyframe at frame %1"),
     QT_TRANSLATE_NOOP("CoreMessage", "no keyframe number %1"),
     QT_TRANSLATE_NOOP("CoreMessage", "the keyframe at frame %1 has no stroke to remove"),
+    // core/anim/poseops.cpp, breakdown.cpp
+    QT_TRANSLATE_NOOP("CoreMessage",
+                      "the pose does not fit this character (%1 joints for its %2); copy a pose of this character"),
+    QT_TRANSLATE_NOOP("CoreMessage",
+                      "no keys on both sides of frame %1 to break down between; add a key before and after it"),
+    QT_TRANSLATE_NOOP("CoreMessage", "no keys on both sides of frame %1 to break down between; add a key before it"),
+    QT_TRANSLATE_NOOP("CoreMessage", "no keys on both sides of frame %1 to break down between; add a key after it"),
+    QT_TRANSLATE_NOOP("CoreMessage", "the breakdown's favour must be between 0 and 100 %"),
     // core/project/projectio.cpp, projectreader.cpp: opening and saving a project
     QT_TRANSLATE_NOOP("CoreMessage", "%1: format: missing; this is not a Linea project"),
     QT_TRANSLATE_NOOP("CoreMessage",

@@ -5,6 +5,7 @@
 #include "commands/changecharactercommand.h"
 #include "commands/duplicatekeyframecommand.h"
 #include "commands/editcommand.h"
+#include "commands/keyframeposecommand.h"
 #include "commands/movekeyframescommand.h"
 #include "commands/removekeyframescommand.h"
 #include "commands/removelaststrokecommand.h"
@@ -15,12 +16,17 @@
 #include "commands/setreferenceimagecommand.h"
 #include "commands/setsequencelengthcommand.h"
 
+#include "anim/breakdown.h"
 #include "anim/contacts.h"
 #include "anim/keyframeops.h"
+#include "anim/mirrorpose.h"
 #include "anim/pinops.h"
+#include "anim/poseops.h"
 #include "anim/posedata.h"
 #include "anim/sampler.h"
 #include "anim/strokeops.h"
+
+#include "coremessages.h"
 
 #include <QUndoStack>
 
@@ -214,6 +220,66 @@ QString Document::togglePin(const std::string &joint)
 QString Document::setFloorLimit(bool floor)
 {
     return pushEdit(new SetFloorCommand(this, floor));
+}
+
+QString Document::pastePose(const PoseData &data, bool mirrored)
+{
+    if (!mCharacter)
+        return tr("There is no character to pose.");
+    const int frame = mCurrentFrame;
+    const Character *character = mCharacter.get();
+    Pose pose = toPose(character->skeleton, data);
+    if (mirrored)
+        pose = linea::mirrorPose(*character, pose);
+    const PoseSource source = mirrored ? PoseSource::PasteMirrored : PoseSource::Paste;
+    const QString text = mirrored ? tr("Paste Mirrored Pose on Frame %1").arg(frame)
+                                  : tr("Paste Pose on Frame %1").arg(frame);
+    return pushEdit(new KeyframePoseCommand(
+        this, frame,
+        [character, frame, pose, source](Project &p) { return setKeyframePose(p, *character, frame, pose, source); },
+        text));
+}
+
+QString Document::mirrorPose()
+{
+    if (!mCharacter)
+        return tr("There is no character to pose.");
+    const int frame = mCurrentFrame;
+    const Character *character = mCharacter.get();
+    const MirrorMap map = mirrorMap(character->skeleton, character->humanoid);
+    const Pose pose = linea::mirrorPose(character->skeleton, map, poseAt(frame));
+    return pushEdit(new KeyframePoseCommand(
+        this, frame,
+        [character, frame, pose, partner = map.partner](Project &p) {
+            return setKeyframePose(p, *character, frame, pose, PoseSource::Mirror, &partner);
+        },
+        tr("Mirror Pose on Frame %1").arg(frame)));
+}
+
+QString Document::insertBreakdown(double favour)
+{
+    if (!mCharacter)
+        return tr("There is no character to pose.");
+    const int frame = mCurrentFrame;
+    const Character *character = mCharacter.get();
+    //: %1 is the favour in percent (how far towards the next key), %2 the frame
+    const QString text = tr("Insert %1 % Breakdown on Frame %2").arg(std::lround(favour * 100)).arg(frame);
+    return pushEdit(new KeyframePoseCommand(
+        this, frame, [character, frame, favour](Project &p) { return linea::insertBreakdown(p, *character, frame, favour); },
+        text));
+}
+
+std::optional<Pose> Document::breakdownPreview(double favour, QString *error) const
+{
+    if (!mCharacter)
+        return std::nullopt;
+    auto pose = breakdownPose(mProject, *mCharacter, mCurrentFrame, favour);
+    if (!pose) {
+        if (error)
+            *error = coreMessage(pose.message());
+        return std::nullopt;
+    }
+    return *pose;
 }
 
 std::vector<JointPin> Document::currentPins() const

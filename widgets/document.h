@@ -105,6 +105,18 @@ public:
     /** Turns the floor limit of the solve on or off (Project::floor). */
     QString setFloorLimit(bool floor);
 
+    // Whole poses on the current frame (issue 15): a key is added there when it has none, and the
+    // key's strokes are kept as replaced history (anim/poseops.h). One undo step each.
+
+    /** Puts a copied pose (joints by name; the ones it does not name at rest) on the current frame. */
+    QString pastePose(const PoseData &pose, bool mirrored);
+    /** Swaps left and right in the current frame's pose; the key's pins go to the partner joints. */
+    QString mirrorPose();
+    /** A breakdown key at the current frame, `favour` (0..1) of the way to the next key. */
+    QString insertBreakdown(double favour);
+    /** The pose insertBreakdown would give (a preview), or core's refusal in `error`. */
+    std::optional<Pose> breakdownPreview(double favour, QString *error = nullptr) const;
+
     /** The pins of the current frame's keyframe; none between keys. */
     std::vector<JointPin> currentPins() const;
     /** The limbs held planted between keys (the foot lock), for the timeline. */

@@ -4,6 +4,7 @@
 #include "canvas/canvasactions.h"
 #include "document.h"
 #include "keyboardfocus.h"
+#include "poseedits.h"
 #include "settings.h"
 #include "canvas/sketchcanvas.h"
 
@@ -61,6 +62,7 @@ void MainWindow::createMenus()
     redo->setShortcut(QKeySequence::Redo);
     edit->addAction(undo);
     edit->addAction(redo);
+    createPoseMenu(edit);
     QMenu *view = menuBar()->addMenu(tr("&View"));
     for (const auto &entry : mActions->viewPresets())
         view->addAction(entry.second);
@@ -80,6 +82,21 @@ void MainWindow::createMenus()
     edit->addAction(mActions->pinJoint());
     edit->addAction(mActions->floorLimit());
     createHelpMenu();
+}
+
+void MainWindow::createPoseMenu(QMenu *edit)
+{
+    mPoseEdits = new PoseEdits(mDocument, mActions, this);
+    connect(mPoseEdits, &PoseEdits::message, statusBar(),
+            [this](const QString &message) { statusBar()->showMessage(message, 6000); });
+    edit->addSeparator();
+    for (QAction *action : {mActions->copyPose(), mActions->pastePose(), mActions->pasteMirroredPose(),
+                            mActions->mirrorPose()})
+        edit->addAction(action);
+    edit->addSeparator();
+    edit->addAction(mActions->insertBreakdown());
+    for (QAction *action : mActions->breakdownPresets())
+        edit->addAction(action);
 }
 
 } // namespace linea

@@ -16,6 +16,7 @@ class Autosave;
 class BodyLinePanel;
 class Document;
 class FileController;
+class PoseEdits;
 class Settings;
 class SketchCanvas;
 class TimelinePanel;
@@ -37,6 +38,7 @@ public:
     Settings *settings() const { return mSettings.get(); }
     SketchTool *sketchTool() const { return mTool; }
     BodyLinePanel *bodyLinePanel() const { return mBodyLinePanel; }
+    PoseEdits *poseEdits() const { return mPoseEdits; }
     /** How Help > Documentation opens a file (QDesktopServices by default; tests record the URL). */
     void setUrlOpener(std::function<bool(const QUrl &)> open) { mOpenUrl = std::move(open); }
 
@@ -68,6 +70,7 @@ protected:
 
 private:
     void createMenus();
+    void createPoseMenu(QMenu *edit);
     // mainwindowtimeline.cpp: the timeline and Undo History docks, keyframe and playback menus.
     void createTimeline(QMenu *edit, QMenu *view);
     // mainwindowfiles.cpp: the File menu, title, autosave, drag and drop.
@@ -96,6 +99,7 @@ private:
     TimelinePanel *mTimeline = nullptr;
     SketchTool *mTool = nullptr;
     BodyLinePanel *mBodyLinePanel = nullptr;
+    PoseEdits *mPoseEdits = nullptr;
     std::function<bool(const QUrl &)> mOpenUrl;
 };
 

@@ -146,7 +146,8 @@ TEST_CASE("every core message that reaches the status bar has a French translati
     QStringList files = {core + "anim/keyframeops.cpp",      core + "anim/strokeops.cpp",
                          core + "anim/posedata.cpp",         core + "io/atomicfile.cpp",
                          core + "character/assimpimport.cpp", core + "character/assimpskeleton.cpp",
-                         core + "character/character.cpp",    core + "character/characterwire.cpp", core + "anim/pinops.cpp"};
+                         core + "character/character.cpp",    core + "character/characterwire.cpp", core + "anim/pinops.cpp",
+                         core + "anim/poseops.cpp",          core + "anim/breakdown.cpp"};
     for (const QString &folder : {QStringLiteral("stroke"), QStringLiteral("solve")})
         for (const QString &name : QDir(core + folder).entryList({"*.cpp"}))
             files << core + folder + "/" + name;

@@ -4,6 +4,7 @@
 
 #include "character/character.h"
 #include "math/camera.h"
+#include "stroke/stroke.h"
 
 #include <catch2/catch.hpp>
 

@@ -17,6 +17,7 @@ enum class CommandId : int {
     SetReferenceImage,
     PinJoint,
     SetFloor,
+    KeyframePose, ///< paste, mirror, breakdown: a whole pose on a key
 };
 
 constexpr int commandId(CommandId id)

@@ -56,6 +56,13 @@ QPainterPath timingCurve(Interpolation mode, double x0, double x1, double bottom
 
 } // namespace
 
+QColor TimelineView::keyColour(const Keyframe &key)
+{
+    if (key.breakdown)
+        return kBreakdownColour;
+    return key.strokes.empty() ? QColor(170, 170, 170) : QColor(235, 235, 235);
+}
+
 void TimelineView::paintEvent(QPaintEvent *)
 {
     QPainter p(this);
@@ -176,10 +183,11 @@ void TimelineView::paintKeys(QPainter &p) const
         if (x < -10 || x > width() + 10)
             continue;
         const bool isSelected = mSelection.count(key.frame) > 0;
-        const double r = isSelected ? 7 : 6;
+        // Breakdowns, as in Blender's dope sheet: smaller, and cyan rather than grey or white.
+        const double r = (key.breakdown ? 4 : 6) + (isSelected ? 1 : 0);
         QPolygonF diamond({QPointF(x, y - r), QPointF(x + r, y), QPointF(x, y + r), QPointF(x - r, y)});
         p.setPen(QPen(isSelected ? selected.darker(150) : QColor(40, 40, 40), isSelected ? 2 : 1));
-        p.setBrush(isSelected ? selected : (key.strokes.empty() ? QColor(170, 170, 170) : QColor(235, 235, 235)));
+        p.setBrush(isSelected ? selected : keyColour(key));
         p.drawPolygon(diamond);
     }
 }

@@ -4,6 +4,7 @@
 #include "anim/footlock.h"
 #include "project/project.h"
 
+#include <QColor>
 #include <QWidget>
 
 #include <set>
@@ -57,6 +58,9 @@ public:
     int frameAt(double x) const;
     /** The track's centre line, where the key markers sit. */
     int trackY() const { return kRulerHeight + kTrackHeight / 2; }
+    /** The fill of a key marker: breakdowns kBreakdownColour, keys with strokes white, others grey. */
+    static QColor keyColour(const Keyframe &key);
+    static inline const QColor kBreakdownColour = QColor(100, 215, 225);
 
     /** Selected keyframes (frames), sorted. */
     std::vector<int> selectedFrames() const { return {mSelection.begin(), mSelection.end()}; }
