@@ -792,7 +792,7 @@
         <translation>Copier la pose de l’image courante (Ctrl+C)</translation>
     </message>
     <message>
-        <source>&amp;Paste Pose</source>
+        <source>P&amp;aste Pose</source>
         <translation>Co&amp;ller la pose</translation>
     </message>
     <message>
@@ -808,7 +808,7 @@
         <translation>Mettre la pose copiée sur l’image courante, gauche et droite échangées, comme une demi-foulée plus tard (Ctrl+Maj+V)</translation>
     </message>
     <message>
-        <source>Mi&amp;rror Pose</source>
+        <source>Mirror P&amp;ose</source>
         <translation>Pose en mi&amp;roir</translation>
     </message>
     <message>

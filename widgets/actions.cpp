@@ -70,7 +70,7 @@ void Actions::createPoseActions()
 {
     mCopyPose = makeAction(tr("&Copy Pose"), QKeySequence::Copy);
     mCopyPose->setToolTip(tr("Copy the pose of the current frame (Ctrl+C)"));
-    mPastePose = makeAction(tr("&Paste Pose"), QKeySequence::Paste);
+    mPastePose = makeAction(tr("P&aste Pose"), QKeySequence::Paste);
     mPastePose->setToolTip(tr("Put the copied pose on the current frame, adding a keyframe there if it has none "
                               "(Ctrl+V)"));
     mPastePose->setEnabled(false);
@@ -78,7 +78,7 @@ void Actions::createPoseActions()
     mPasteMirroredPose->setToolTip(tr("Put the copied pose on the current frame with left and right swapped, "
                                       "as half a walk cycle later (Ctrl+Shift+V)"));
     mPasteMirroredPose->setEnabled(false);
-    mMirrorPose = makeAction(tr("Mi&rror Pose"), Qt::Key_M);
+    mMirrorPose = makeAction(tr("Mirror P&ose"), Qt::Key_M);
     mMirrorPose->setToolTip(tr("Swap left and right in the current frame's pose, in the character's own "
                                "left-right plane (M)"));
     mInsertBreakdown = makeAction(tr("Insert &Breakdown…"), Qt::Key_B);

@@ -19,12 +19,14 @@ BreakdownDialog::BreakdownDialog(int previousFrame, int nextFrame, int frame, do
     setObjectName(QStringLiteral("breakdownDialog"));
     setWindowTitle(tr("Insert Breakdown"));
     auto *layout = new QVBoxLayout(this);
-    layout->addWidget(new QLabel(tr("A breakdown on frame %1, between the keys on frames %2 and %3. "
-                                    "0 % is the pose of frame %2, 100 % that of frame %3.")
-                                     .arg(frame)
-                                     .arg(previousFrame)
-                                     .arg(nextFrame),
-                                 this));
+    auto *about = new QLabel(tr("A breakdown on frame %1, between the keys on frames %2 and %3. "
+                                "0 % is the pose of frame %2, 100 % that of frame %3.")
+                                 .arg(frame)
+                                 .arg(previousFrame)
+                                 .arg(nextFrame),
+                             this);
+    about->setWordWrap(true);
+    layout->addWidget(about);
     auto *row = new QGridLayout;
     row->addWidget(new QLabel(tr("Frame %1").arg(previousFrame), this), 0, 0);
     mSlider->setRange(0, 100);
