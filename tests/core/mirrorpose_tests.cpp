@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <random>
 
 using namespace linea;
@@ -177,5 +178,44 @@ TEST_CASE("the plane follows the character's rest facing, and mirrored joint axe
     for (unsigned seed = 1; seed <= 5; ++seed) {
         const Pose pose = randomPose(s, seed);
         CHECK(mirrorError(s, m, pose, mirrorPose(s, m, pose)) < 1e-9);
+    }
+}
+
+TEST_CASE("the CMU and Boxing BVH rigs from assimp-testmodels mirror pair by pair")
+{
+    struct Rig {
+        const char *file;
+        int pairs;
+    };
+    // 01_01: LHipJoint / RHipJoint, Left… / Right…, LFingers / RFingers, LThumb / RThumb, and the
+    // end sites the import adds under them; Boxing_Toes: LeftCollar … RightToes and end sites.
+    for (const Rig rig : {Rig{"01_01.bvh", 12}, Rig{"Boxing_Toes.bvh", 8}}) {
+        const std::string path = std::string(LINEA_ASSIMP_MODELS) + "/BVH/" + rig.file;
+        if (!std::filesystem::exists(path)) {
+            WARN("skipped: " << path << " is missing (Debian package assimp-testmodels)");
+            continue;
+        }
+        auto c = importCharacter(path);
+        REQUIRE(c.ok());
+        const Skeleton &s = c->skeleton;
+        const MirrorMap m = mirrorMap(s, c->humanoid);
+        INFO(rig.file << ": " << m.pairCount() << " pairs of " << s.size() << " joints");
+        CHECK(m.pairCount() >= rig.pairs);
+        for (int j = 0; j < s.size(); ++j)
+            CHECK(m.partner[m.partner[j]] == j);
+        const int lh = c->humanoid->joint(Extremity::LeftHand), rh = c->humanoid->joint(Extremity::RightHand);
+        CHECK(m.partner[lh] == rh);
+        CHECK(std::abs(m.normal.y()) < 1e-12);
+        const Pose pose = randomPose(s, 3);
+        const Pose once = mirrorPose(s, m, pose), twice = mirrorPose(s, m, once);
+        CHECK((twice.root - pose.root).norm() < 1e-9 * c->height);
+        for (int j = 0; j < s.size(); ++j)
+            CHECK(std::abs(twice.rotations[j].dot(pose.rotations[j])) == Approx(1).epsilon(1e-12));
+        // The captured rest poses are not exactly symmetric (CMU's left and right offsets differ
+        // by up to 1.7 % of its height): the mirror is as good as they are.
+        const Pose rest = Pose::rest(s);
+        const double restAsymmetry = mirrorError(s, m, rest, rest);
+        INFO("rest asymmetry " << restAsymmetry / c->height << " of the height");
+        CHECK(mirrorError(s, m, pose, once) <= 2 * restAsymmetry + 1e-9 * c->height);
     }
 }
