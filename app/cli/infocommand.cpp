@@ -17,8 +17,9 @@ constexpr const char *kUsage = R"(usage: linea-cli info FILE.linea
 Validates a project and prints a JSON summary on stdout: format version, character, fps,
 length, whether the floor is a limit of the solve, keyframe and stroke counts, and per keyframe
 its frame, interpolation, stroke count, whether it has a pose and a base pose, the body line each
-stroke was solved to (null for a stroke the solver has not resolved yet), and the joints pinned
-and planted on the floor (contacts).
+stroke was solved to (null for a stroke the solver has not resolved yet), the joints pinned
+and planted on the floor (contacts), whether it is a breakdown, and how many strokes a pasted,
+mirrored or broken-down pose replaced (kept in the file, not replayed).
 
 Exit status: 0 on success, 2 when the file is missing or not a valid project (one line
 "error: <message>" on stderr).
@@ -30,6 +31,14 @@ nlohmann::ordered_json pinNames(const std::vector<JointPin> &pins)
     for (const JointPin &pin : pins)
         names.push_back(pin.joint);
     return names;
+}
+
+size_t replacedStrokes(const Keyframe &k)
+{
+    size_t n = 0;
+    for (const ReplacedHistory &h : k.replaced)
+        n += h.strokes.size();
+    return n;
 }
 
 nlohmann::ordered_json keyframeSummary(const Keyframe &k)
@@ -44,7 +53,9 @@ nlohmann::ordered_json keyframeSummary(const Keyframe &k)
             {"has_base_pose", k.basePose.has_value()},
             {"body_lines", lines},
             {"pins", pinNames(k.pins)},
-            {"contacts", pinNames(k.contacts)}};
+            {"contacts", pinNames(k.contacts)},
+            {"breakdown", k.breakdown},
+            {"replaced_strokes", replacedStrokes(k)}};
 }
 
 nlohmann::ordered_json summary(const Project &p)

@@ -64,6 +64,10 @@ TEST_CASE("info reports poses, base poses and the solved body lines")
     CHECK(k0["pins"] == nlohmann::json::array({"LeftHand"}));
     CHECK(k0["contacts"] == nlohmann::json::array({"LeftFoot", "RightFoot"}));
     CHECK(j["keyframes"][1]["contacts"].empty());
+    CHECK(k0["breakdown"] == false);
+    CHECK(j["keyframes"][1]["breakdown"] == true);
+    CHECK(k0["replaced_strokes"] == 0);
+    CHECK(j["keyframes"][1]["replaced_strokes"] == 1); // a pose pasted mirrored over one stroke
 }
 
 TEST_CASE("info --help prints usage and exits 0")
