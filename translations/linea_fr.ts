@@ -1547,10 +1547,6 @@
         <translation>Inte&amp;rpolation</translation>
     </message>
     <message>
-        <source>Click or drag in the ruler to scrub; drag keys to retime them. Segments: blue smooth, purple ease in / out, green linear, dashed orange step.</source>
-        <translation>Cliquez ou glissez dans la règle pour parcourir ; glissez les clés pour les recaler. Segments : bleu lisse, violet départ / arrivée lents, vert linéaire, orange pointillé palier.</translation>
-    </message>
-    <message>
         <source>Left foot planted from frame %1 to %2: it stays where both keys put it</source>
         <translation>Pied gauche planté de l’image %1 à %2 : il reste où les deux clés le posent</translation>
     </message>
@@ -1565,6 +1561,14 @@
     <message>
         <source>Right hand planted from frame %1 to %2: it stays where both keys put it</source>
         <translation>Main droite plantée de l’image %1 à %2 : elle reste où les deux clés la posent</translation>
+    </message>
+    <message>
+        <source>Click or drag in the ruler to scrub; drag keys to retime them. Segments: blue smooth, purple ease in / out, green linear, dashed orange step. Small cyan keys are breakdowns.</source>
+        <translation>Cliquez ou glissez dans la règle pour parcourir ; glissez les clés pour les recaler. Segments : bleu lisse, violet départ / arrivée lents, vert linéaire, orange pointillé palier. Les petites clés cyan sont des poses intermédiaires.</translation>
+    </message>
+    <message>
+        <source>Breakdown on frame %1: a pose between the keys either side (Edit &gt; Insert Breakdown)</source>
+        <translation>Pose intermédiaire sur l’image %1 : une pose entre les clés de part et d’autre (Édition &gt; Insérer une pose intermédiaire)</translation>
     </message>
 </context>
 <context>

@@ -23,6 +23,9 @@
 #include "solve/strokehistory.h"
 
 #include <QAction>
+#include <QCoreApplication>
+#include <QHelpEvent>
+#include <QToolTip>
 #include <QMenu>
 #include <QMenuBar>
 #include <QStandardPaths>
@@ -226,6 +229,10 @@ TEST_CASE("a 30 % breakdown between two keys is marked on the timeline, undone a
     CHECK(breakdownRows <= 11); // a key's diamond is 13 px tall
     CHECK(cyanRows(image, int(view.frameX(0))) == 0);
     CHECK(cyanRows(image, int(view.frameX(24))) == 0);
+    const QPoint at(int(view.frameX(6)), view.trackY());
+    QHelpEvent help(QEvent::ToolTip, at, view.mapToGlobal(at));
+    QCoreApplication::sendEvent(&view, &help);
+    CHECK(QToolTip::text().startsWith(QStringLiteral("Breakdown on frame 6:")));
 
     b.document.undoStack()->undo();
     CHECK(findKeyframe(b.document.project(), 6) < 0);

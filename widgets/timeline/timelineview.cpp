@@ -25,7 +25,8 @@ TimelineView::TimelineView(Document *document, QWidget *parent) : QWidget(parent
     setMouseTracking(false);
     setFocusPolicy(Qt::ClickFocus);
     setToolTip(tr("Click or drag in the ruler to scrub; drag keys to retime them. Segments: blue "
-                  "smooth, purple ease in / out, green linear, dashed orange step."));
+                  "smooth, purple ease in / out, green linear, dashed orange step. Small cyan keys "
+                  "are breakdowns."));
     auto repaint = [this] { update(); };
     connect(document, &Document::currentFrameChanged, this, [this](int frame) {
         ensureVisible(frame);
@@ -338,6 +339,15 @@ bool TimelineView::event(QEvent *event)
         auto *help = static_cast<QHelpEvent *>(event);
         if (const QString tip = contactTip(help->pos()); !tip.isEmpty()) {
             QToolTip::showText(help->globalPos(), tip, this);
+            return true;
+        }
+        const Keyframe *key = keyframeAt(mDocument->project(), keyAt(help->pos()));
+        if (key && key->breakdown) {
+            QToolTip::showText(help->globalPos(),
+                               tr("Breakdown on frame %1: a pose between the keys either side (Edit > "
+                                  "Insert Breakdown)")
+                                   .arg(key->frame),
+                               this);
             return true;
         }
     }
