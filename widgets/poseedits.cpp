@@ -26,7 +26,8 @@ PoseEdits::PoseEdits(Document *document, Actions *actions, QWidget *dialogParent
     connect(actions->mirrorPose(), &QAction::triggered, this, &PoseEdits::mirrorPose);
     connect(actions->insertBreakdown(), &QAction::triggered, this, &PoseEdits::chooseBreakdown);
     for (QAction *preset : actions->breakdownPresets())
-        connect(preset, &QAction::triggered, this, [this, preset] { insertBreakdown(preset->data().toDouble()); });
+        connect(preset, &QAction::triggered, this,
+                [this, preset] { insertBreakdown(preset->data().toDouble()); });
 }
 
 PoseEdits::~PoseEdits() = default;
@@ -84,8 +85,9 @@ void PoseEdits::pastePose(bool mirrored)
     const bool adding = findKeyframe(mDocument->project(), frame) < 0;
     const QString refused = mDocument->pastePose(*mCopied, mirrored);
     const QString where = frameText(frame, adding);
-    report(refused, mirrored ? tr("Pasted the pose of frame %1, mirrored, on %2.").arg(mCopiedFrame).arg(where)
-                             : tr("Pasted the pose of frame %1 on %2.").arg(mCopiedFrame).arg(where));
+    report(refused, mirrored
+                        ? tr("Pasted the pose of frame %1, mirrored, on %2.").arg(mCopiedFrame).arg(where)
+                        : tr("Pasted the pose of frame %1 on %2.").arg(mCopiedFrame).arg(where));
 }
 
 void PoseEdits::mirrorPose()
@@ -132,8 +134,9 @@ void PoseEdits::chooseBreakdown()
     if (mDialog)
         mDialog->close();
     const Project &p = mDocument->project();
-    auto *dialog = new BreakdownDialog(p.keyframes[neighbours->previous].frame, p.keyframes[neighbours->next].frame,
-                                       frame, mLastFavour, mDialogParent);
+    auto *dialog =
+        new BreakdownDialog(p.keyframes[neighbours->previous].frame, p.keyframes[neighbours->next].frame,
+                            frame, mLastFavour, mDialogParent);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     mDialog = dialog;
     auto preview = [this](double favour) {
@@ -142,7 +145,8 @@ void PoseEdits::chooseBreakdown()
     };
     connect(dialog, &BreakdownDialog::favourChanged, this, preview);
     connect(dialog, &QDialog::accepted, this, [this, dialog] { insertBreakdown(dialog->favour()); });
-    connect(dialog, &QDialog::rejected, this, [this, frame] { mDocument->setPose(mDocument->poseAt(frame)); });
+    connect(dialog, &QDialog::rejected, this,
+            [this, frame] { mDocument->setPose(mDocument->poseAt(frame)); });
     preview(dialog->favour());
     dialog->open();
 }

@@ -2,8 +2,8 @@
 #include "anim/breakdown.h"
 
 #include "anim/footlock.h"
-#include "anim/poseops.h"
 #include "anim/posedata.h"
+#include "anim/poseops.h"
 #include "anim/sampler.h"
 #include "solve/strokehistory.h"
 
@@ -22,7 +22,8 @@ Expected<BreakdownNeighbours> breakdownNeighbours(const Project &project, int fr
             n.next = i;
     }
     if (n.previous < 0 || n.next < 0)
-        return makeError("no keys on both sides of frame " + std::to_string(frame) + " to break down between; add a key " +
+        return makeError("no keys on both sides of frame " + std::to_string(frame) +
+                         " to break down between; add a key " +
                          (n.previous < 0 && n.next < 0 ? std::string("before and after it")
                           : n.previous < 0             ? std::string("before it")
                                                        : std::string("after it")));

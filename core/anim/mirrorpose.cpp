@@ -37,7 +37,8 @@ Pose mirrorPose(const Skeleton &s, const MirrorMap &map, const Pose &pose)
         const int p = s.parents[k];
         const Quat parent = p >= 0 ? mirroredWorld[p] : Quat::Identity();
         // world = parent · restRotation · rotation (skeleton.h)
-        out.rotations[k] = (s.restRotations[k].conjugate() * parent.conjugate() * mirroredWorld[k]).normalized();
+        out.rotations[k] =
+            (s.restRotations[k].conjugate() * parent.conjugate() * mirroredWorld[k]).normalized();
     }
     const Vec3 d = pose.root - map.origin;
     out.root = map.origin + d - 2.0 * map.normal.dot(d) * map.normal;

@@ -32,7 +32,8 @@ std::string swappedSide(std::string_view word)
             other = a;
         else
             continue;
-        const bool allUpper = std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::isupper(c); });
+        const bool allUpper =
+            std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::isupper(c); });
         const bool firstUpper = std::isupper(static_cast<unsigned char>(word.front()));
         for (size_t i = 0; i < other.size(); ++i)
             if (allUpper || (i == 0 && firstUpper))
@@ -56,7 +57,8 @@ std::vector<std::string> gluedCandidates(const std::string &name)
             std::string swapped = std::string(b);
             if (std::isupper(static_cast<unsigned char>(word.front())))
                 swapped[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(swapped[0])));
-            out.push_back(name.substr(0, w.begin) + swapped + word.substr(prefix.size()) + name.substr(w.end));
+            out.push_back(name.substr(0, w.begin) + swapped + word.substr(prefix.size()) +
+                          name.substr(w.end));
         }
     }
     return out;

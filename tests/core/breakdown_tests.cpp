@@ -154,7 +154,8 @@ TEST_CASE("a breakdown key is saved and reloaded as one, and files without the f
     CHECK_FALSE(loaded->keyframes[0].breakdown);
     CHECK(serializeProject(*loaded) == text);
 
-    const auto refused = parseProject(R"({"format": "linea-project", "version": 1, "character": "builtin:mannequin",
+    const auto refused =
+        parseProject(R"({"format": "linea-project", "version": 1, "character": "builtin:mannequin",
         "fps": 24, "length": 10, "keyframes": [{"frame": 0, "breakdown": "yes"}]})");
     REQUIRE_FALSE(refused.ok());
     CHECK(refused.message().find("keyframes[0].breakdown") != std::string::npos);

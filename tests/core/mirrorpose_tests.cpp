@@ -124,7 +124,7 @@ TEST_CASE("mirroring a raised left arm raises the right arm and puts the left at
     const Character &c = mannequin();
     const Skeleton &s = c.skeleton;
     Pose pose = Pose::rest(s);
-    pose.rotations[s.find("LeftArm")] = Quat(Eigen::AngleAxisd(1.2, Vec3::UnitZ()));   // up, to the side
+    pose.rotations[s.find("LeftArm")] = Quat(Eigen::AngleAxisd(1.2, Vec3::UnitZ()));     // up, to the side
     pose.rotations[s.find("LeftForeArm")] = Quat(Eigen::AngleAxisd(0.8, Vec3::UnitY())); // forward
     pose.root.x() += 0.1; // weight on the left leg
     const Pose mirrored = mirrorPose(c, pose);
@@ -133,7 +133,9 @@ TEST_CASE("mirroring a raised left arm raises the right arm and puts the left at
     const int leftHand = s.find("LeftHand"), rightHand = s.find("RightHand");
     // The right hand is where the left was, with x negated; the left hand hangs at rest again
     // (the root moved to -0.1, so it is 0.1 to the right of its rest place).
-    CHECK((after[rightHand] - Vec3(-before[leftHand].x(), before[leftHand].y(), before[leftHand].z())).norm() < 1e-9);
+    CHECK(
+        (after[rightHand] - Vec3(-before[leftHand].x(), before[leftHand].y(), before[leftHand].z())).norm() <
+        1e-9);
     CHECK((after[leftHand] - (rest[leftHand] + Vec3(-0.1, 0, 0))).norm() < 1e-9);
     CHECK(mirrored.root.x() == Approx(-0.1));
     CHECK(after[rightHand].y() > rest[rightHand].y() + 0.3);

@@ -2,8 +2,8 @@
 // honest, its pins follow, and a frame without a key gets one.
 #include "anim/keyframeops.h"
 #include "anim/mirrorpose.h"
-#include "anim/poseops.h"
 #include "anim/posedata.h"
+#include "anim/poseops.h"
 #include "anim/strokeops.h"
 #include "character/character.h"
 #include "project/projectio.h"
@@ -79,7 +79,9 @@ TEST_CASE("a pose pasted on a key with strokes becomes its base pose, its stroke
     CHECK(gap(s, keyframeFinalPose(replayed, s, 1), mirrored) < 1e-9);
 
     // A stroke drawn next starts from the pasted pose, and still replays to what it solved.
-    REQUIRE(appendStroke(p, c, 12, test::bentStroke(c, "left_hand-right_hand", 0.2, StrokeKind::Secondary), solver).ok());
+    REQUIRE(appendStroke(p, c, 12, test::bentStroke(c, "left_hand-right_hand", 0.2, StrokeKind::Secondary),
+                         solver)
+                .ok());
     const Pose drawn = keyframeFinalPose(p, s, 1);
     CHECK(gap(s, drawn, mirrored) > 0.01);
     REQUIRE(replayKeyframe(p, c, 1, solver).ok());

@@ -3,12 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include "../support/bentstroke.h"
-#include "language.h"
 #include "actions.h"
 #include "canvas/framebench.h"
 #include "dialogs/breakdowndialog.h"
 #include "document.h"
 #include "files/autosave.h"
+#include "language.h"
 #include "mainwindow.h"
 #include "poseedits.h"
 #include "timeline/timelinepanel.h"
@@ -25,11 +25,11 @@
 #include <QAction>
 #include <QCoreApplication>
 #include <QHelpEvent>
-#include <QToolTip>
 #include <QMenu>
 #include <QMenuBar>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QToolTip>
 #include <QUndoStack>
 
 #include <set>
@@ -65,7 +65,8 @@ struct Blocking {
         QStandardPaths::setTestModeEnabled(true);
         translations.install(localeFor(Language::English));
         document.setCharacter(makeMannequin());
-        REQUIRE(document.addStroke(test::bentStroke(*document.character(), "head-left_foot", 0.15)).isEmpty());
+        REQUIRE(
+            document.addStroke(test::bentStroke(*document.character(), "head-left_foot", 0.15)).isEmpty());
         window.resize(1200, 800);
     }
     ~Blocking() { window.autosave()->finish(); }
@@ -100,13 +101,15 @@ int cyanRows(const QImage &image, int x)
 
 } // namespace
 
-TEST_CASE("the pose actions sit in the Edit menu with their own shortcuts, no two actions sharing one", "[pose]")
+TEST_CASE("the pose actions sit in the Edit menu with their own shortcuts, no two actions sharing one",
+          "[pose]")
 {
     Blocking b;
     QMenu *edit = editMenu(b.window);
     REQUIRE(edit);
     Actions &a = b.actions();
-    for (QAction *action : {a.copyPose(), a.pastePose(), a.pasteMirroredPose(), a.mirrorPose(), a.insertBreakdown()})
+    for (QAction *action :
+         {a.copyPose(), a.pastePose(), a.pasteMirroredPose(), a.mirrorPose(), a.insertBreakdown()})
         CHECK(edit->actions().contains(action));
     CHECK(a.copyPose()->shortcut() == QKeySequence(Qt::CTRL | Qt::Key_C));
     CHECK(a.pastePose()->shortcut() == QKeySequence(Qt::CTRL | Qt::Key_V));
@@ -188,7 +191,9 @@ TEST_CASE("copy a pose, paste it mirrored on another frame, mirror a drawn key: 
     b.actions().copyPose()->trigger();
     CHECK(b.status() == QStringLiteral("Pose de l’image 0 copiée (26 articulations)."));
     b.actions().mirrorPose()->trigger();
-    CHECK(b.status() == QStringLiteral("Pose en miroir sur l’image 0 : 10 paires d’articulations gauche-droite échangées."));
+    CHECK(
+        b.status() ==
+        QStringLiteral("Pose en miroir sur l’image 0 : 10 paires d’articulations gauche-droite échangées."));
 }
 
 TEST_CASE("a 30 % breakdown between two keys is marked on the timeline, undone and redone", "[pose]")
@@ -211,7 +216,8 @@ TEST_CASE("a 30 % breakdown between two keys is marked on the timeline, undone a
     const auto expected = breakdownPose(b.document.project(), *b.document.character(), 6, 0.3);
     REQUIRE(expected.ok());
     b.window.poseEdits()->insertBreakdown(0.3);
-    CHECK(b.status() == QStringLiteral("Inserted a 30 % breakdown on frame 6 (new keyframe), between frames 0 and 24."));
+    CHECK(b.status() ==
+          QStringLiteral("Inserted a 30 % breakdown on frame 6 (new keyframe), between frames 0 and 24."));
     CHECK(b.document.undoStack()->count() == steps + 1);
     CHECK(b.document.undoStack()->undoText() == QStringLiteral("Insert 30 % Breakdown on Frame 6"));
     REQUIRE(findKeyframe(b.document.project(), 6) == 1);
@@ -248,7 +254,8 @@ TEST_CASE("a 30 % breakdown between two keys is marked on the timeline, undone a
     // Alt+2: a 50 % breakdown between the breakdown and the key at 24.
     b.document.setCurrentFrame(15);
     b.actions().breakdownPresets()[1]->trigger(); // Alt+2
-    CHECK(b.status() == QStringLiteral("Inserted a 50 % breakdown on frame 15 (new keyframe), between frames 6 and 24."));
+    CHECK(b.status() ==
+          QStringLiteral("Inserted a 50 % breakdown on frame 15 (new keyframe), between frames 6 and 24."));
     CHECK(b.document.project().keyframes[2].breakdown);
 }
 
