@@ -828,6 +828,14 @@
         <extracomment>%1 is a percentage (25, 50 or 75): how far the breakdown&apos;s pose goes towards the next key</extracomment>
         <translation>Pose intermédiaire à %1 %</translation>
     </message>
+    <message>
+        <source>Mar&amp;k as Breakdown</source>
+        <translation>&amp;Marquer comme pose intermédiaire</translation>
+    </message>
+    <message>
+        <source>Mark the current frame&apos;s key as a breakdown, or as a key again: only how the timeline shows it changes (Shift+B)</source>
+        <translation>Marquer la clé de l’image courante comme pose intermédiaire, ou de nouveau comme clé : seul son affichage dans la chronologie change (Maj+B)</translation>
+    </message>
 </context>
 <context>
     <name>linea::BodyLinePanel</name>
@@ -913,6 +921,14 @@
         <source>Insert %1 % Breakdown on Frame %2</source>
         <extracomment>%1 is the favour in percent (how far towards the next key), %2 the frame</extracomment>
         <translation>Insérer une pose intermédiaire à %1 % sur l’image %2</translation>
+    </message>
+    <message>
+        <source>Mark Frame %1 as Breakdown</source>
+        <translation>Marquer l’image %1 comme pose intermédiaire</translation>
+    </message>
+    <message>
+        <source>Mark Frame %1 as Key</source>
+        <translation>Marquer l’image %1 comme clé</translation>
     </message>
 </context>
 <context>
@@ -1315,6 +1331,18 @@
         <source>Inserted a %1 % breakdown on %2, between frames %3 and %4.</source>
         <extracomment>%1 the favour in percent, %2 the frame, %3 and %4 the frames of the keys before and after it</extracomment>
         <translation>Pose intermédiaire à %1 % insérée sur %2, entre les images %3 et %4.</translation>
+    </message>
+    <message>
+        <source>There is no keyframe on frame %1 to mark.</source>
+        <translation>Il n’y a pas de clé sur l’image %1 à marquer.</translation>
+    </message>
+    <message>
+        <source>The key on frame %1 is a breakdown.</source>
+        <translation>La clé de l’image %1 est une pose intermédiaire.</translation>
+    </message>
+    <message>
+        <source>The breakdown on frame %1 is a key again.</source>
+        <translation>La pose intermédiaire de l’image %1 est de nouveau une clé.</translation>
     </message>
 </context>
 <context>

@@ -91,6 +91,11 @@ void Actions::createPoseActions()
         action->setData(percent / 100.0);
         mBreakdownPresets.push_back(action);
     }
+    mMarkBreakdown = makeAction(tr("Mar&k as Breakdown"), QKeySequence(Qt::SHIFT | Qt::Key_B));
+    mMarkBreakdown->setCheckable(true);
+    mMarkBreakdown->setEnabled(false);
+    mMarkBreakdown->setToolTip(tr("Mark the current frame's key as a breakdown, or as a key again: only how "
+                                  "the timeline shows it changes (Shift+B)"));
 }
 
 void Actions::createHelpActions()

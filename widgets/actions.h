@@ -54,6 +54,8 @@ public:
     QAction *insertBreakdown() const { return mInsertBreakdown; }
     /** Breakdowns at a fixed favour (25, 50, 75 %), each with the favour as its data(). */
     const std::vector<QAction *> &breakdownPresets() const { return mBreakdownPresets; }
+    /** Checkable: the current frame's key is a breakdown; disabled on a frame without a key. */
+    QAction *markBreakdown() const { return mMarkBreakdown; }
     // Playback menu
     /** Checkable: checked while playing. */
     QAction *playPause() const { return mPlayPause; }
@@ -126,6 +128,7 @@ private:
     QAction *mMirrorPose;
     QAction *mInsertBreakdown;
     std::vector<QAction *> mBreakdownPresets;
+    QAction *mMarkBreakdown;
     QAction *mPlayPause;
     QAction *mLoop;
     QAction *mFirstFrame;

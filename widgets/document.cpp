@@ -269,6 +269,19 @@ QString Document::insertBreakdown(double favour)
         text));
 }
 
+QString Document::setBreakdown(int frame, bool breakdown)
+{
+    const QString text = breakdown ? tr("Mark Frame %1 as Breakdown").arg(frame) : tr("Mark Frame %1 as Key").arg(frame);
+    return pushEdit(new KeyframePoseCommand(
+        this, frame,
+        [frame, breakdown](Project &p) -> Expected<int> {
+            if (auto old = setKeyframeBreakdown(p, frame, breakdown); !old)
+                return old.error();
+            return findKeyframe(p, frame);
+        },
+        text));
+}
+
 std::optional<Pose> Document::breakdownPreview(double favour, QString *error) const
 {
     if (!mCharacter)

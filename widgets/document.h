@@ -114,6 +114,8 @@ public:
     QString mirrorPose();
     /** A breakdown key at the current frame, `favour` (0..1) of the way to the next key. */
     QString insertBreakdown(double favour);
+    /** Marks the keyframe at frame as a breakdown, or as a plain key (the pose stays). */
+    QString setBreakdown(int frame, bool breakdown);
     /** The pose insertBreakdown would give (a preview), or core's refusal in `error`. */
     std::optional<Pose> breakdownPreview(double favour, QString *error = nullptr) const;
 

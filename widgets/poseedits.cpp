@@ -25,12 +25,38 @@ PoseEdits::PoseEdits(Document *document, Actions *actions, QWidget *dialogParent
     connect(actions->pasteMirroredPose(), &QAction::triggered, this, [this] { pastePose(true); });
     connect(actions->mirrorPose(), &QAction::triggered, this, &PoseEdits::mirrorPose);
     connect(actions->insertBreakdown(), &QAction::triggered, this, &PoseEdits::chooseBreakdown);
+    connect(actions->markBreakdown(), &QAction::triggered, this, &PoseEdits::markBreakdown);
+    connect(document, &Document::projectChanged, this, &PoseEdits::syncMarkBreakdown);
+    connect(document, &Document::currentFrameChanged, this, &PoseEdits::syncMarkBreakdown);
+    syncMarkBreakdown();
     for (QAction *preset : actions->breakdownPresets())
         connect(preset, &QAction::triggered, this,
                 [this, preset] { insertBreakdown(preset->data().toDouble()); });
 }
 
 PoseEdits::~PoseEdits() = default;
+
+void PoseEdits::syncMarkBreakdown()
+{
+    const Keyframe *key = keyframeAt(mDocument->project(), mDocument->currentFrame());
+    QAction *mark = mActions->markBreakdown();
+    mark->setEnabled(key != nullptr);
+    mark->setChecked(key && key->breakdown);
+}
+
+void PoseEdits::markBreakdown(bool breakdown)
+{
+    const int frame = mDocument->currentFrame();
+    if (!keyframeAt(mDocument->project(), frame)) {
+        syncMarkBreakdown();
+        emit message(tr("There is no keyframe on frame %1 to mark.").arg(frame));
+        return;
+    }
+    const QString refused = mDocument->setBreakdown(frame, breakdown);
+    syncMarkBreakdown(); // a refused edit leaves the key as it was: so does the check mark
+    report(refused, breakdown ? tr("The key on frame %1 is a breakdown.").arg(frame)
+                              : tr("The breakdown on frame %1 is a key again.").arg(frame));
+}
 
 BreakdownDialog *PoseEdits::breakdownDialog() const
 {

@@ -36,6 +36,8 @@ public:
     void mirrorPose();
     /** Inserts a breakdown at the current frame with `favour` (0..1). */
     void insertBreakdown(double favour);
+    /** Marks the current frame's key as a breakdown or a plain key. */
+    void markBreakdown(bool breakdown);
     /** Opens the favour dialog (window-modal), previewing the pose on the canvas as it moves. */
     void chooseBreakdown();
     /** The open favour dialog, or nullptr. */
@@ -47,6 +49,8 @@ signals:
 
 private:
     void report(const QString &refused, const QString &done);
+    /** Mark as Breakdown follows the current frame's key: enabled on a key, checked on a breakdown. */
+    void syncMarkBreakdown();
     /** "frame 12" or "frame 12 (new keyframe)". */
     QString frameText(int frame, bool added) const;
 

@@ -97,6 +97,7 @@ void MainWindow::createPoseMenu(QMenu *edit)
     edit->addAction(mActions->insertBreakdown());
     for (QAction *action : mActions->breakdownPresets())
         edit->addAction(action);
+    edit->addAction(mActions->markBreakdown());
 }
 
 } // namespace linea

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace linea {
 
@@ -122,6 +123,14 @@ Expected<Interpolation> setKeyframeInterpolation(Project &project, int frame, In
     const Interpolation old = project.keyframes[i].interpolation;
     project.keyframes[i].interpolation = interpolation;
     return old;
+}
+
+Expected<bool> setKeyframeBreakdown(Project &project, int frame, bool breakdown)
+{
+    const int i = findKeyframe(project, frame);
+    if (i < 0)
+        return noKeyframe(frame);
+    return std::exchange(project.keyframes[i].breakdown, breakdown);
 }
 
 Expected<int> setSequenceLength(Project &project, int length)

@@ -36,6 +36,8 @@ Expected<int> moveKeyframe(Project &project, int from, int to);
 Expected<int> duplicateKeyframe(Project &project, int from, int to);
 /** Sets the interpolation of the segment from the keyframe at frame to the next; returns the old one. */
 Expected<Interpolation> setKeyframeInterpolation(Project &project, int frame, Interpolation interpolation);
+/** Marks the keyframe at frame as a breakdown or a plain key (Keyframe::breakdown); returns the old flag. */
+Expected<bool> setKeyframeBreakdown(Project &project, int frame, bool breakdown);
 
 /**
  * Changes the sequence length (frames). Fails, changing nothing, when a keyframe would fall

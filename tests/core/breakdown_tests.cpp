@@ -160,3 +160,19 @@ TEST_CASE("a breakdown key is saved and reloaded as one, and files without the f
     REQUIRE_FALSE(refused.ok());
     CHECK(refused.message().find("keyframes[0].breakdown") != std::string::npos);
 }
+
+TEST_CASE("a key is marked a breakdown and back without its pose changing")
+{
+    Project p = armRaise(Interpolation::Smooth);
+    const Keyframe before = p.keyframes[1];
+    auto old = setKeyframeBreakdown(p, 20, true);
+    REQUIRE(old.ok());
+    CHECK_FALSE(*old);
+    CHECK(p.keyframes[1].breakdown);
+    CHECK(p.keyframes[1].pose->root == before.pose->root);
+    CHECK(*setKeyframeBreakdown(p, 20, false));
+    CHECK_FALSE(p.keyframes[1].breakdown);
+    auto none = setKeyframeBreakdown(p, 5, true);
+    REQUIRE_FALSE(none.ok());
+    CHECK(none.message() == "there is no keyframe at frame 5");
+}

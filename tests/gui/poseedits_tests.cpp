@@ -119,6 +119,8 @@ TEST_CASE("the pose actions sit in the Edit menu with their own shortcuts, no tw
     REQUIRE(a.breakdownPresets().size() == 3);
     CHECK(a.breakdownPresets()[0]->shortcut() == QKeySequence(Qt::ALT | Qt::Key_1));
     CHECK(a.breakdownPresets()[2]->data().toDouble() == 0.75);
+    CHECK(edit->actions().contains(a.markBreakdown()));
+    CHECK(a.markBreakdown()->shortcut() == QKeySequence(Qt::SHIFT | Qt::Key_B));
     std::set<QString> seen;
     for (QAction *action : a.all()) {
         if (action->shortcut().isEmpty())
@@ -295,4 +297,35 @@ TEST_CASE("the breakdown dialog previews the favour on the canvas, and Cancel ch
     // The key is in the project now; its neighbours are the same, so the same pose.
     REQUIRE(at30.ok());
     CHECK(gap(s, b.keyPose(5), *at30) < 1e-12);
+}
+
+TEST_CASE("Mark as Breakdown follows the current frame's key and turns a key into a breakdown and back", "[pose]")
+{
+    Blocking b;
+    QAction *mark = b.actions().markBreakdown();
+    CHECK(mark->isEnabled()); // frame 0 has the drawn key
+    CHECK_FALSE(mark->isChecked());
+    b.document.setCurrentFrame(3);
+    CHECK_FALSE(mark->isEnabled());
+    b.document.setCurrentFrame(0);
+    const Pose pose = b.keyPose(0);
+    const int steps = b.document.undoStack()->count();
+
+    mark->trigger(); // Shift+B
+    CHECK(b.document.project().keyframes[0].breakdown);
+    CHECK(mark->isChecked());
+    CHECK(b.status() == QStringLiteral("The key on frame 0 is a breakdown."));
+    CHECK(b.document.undoStack()->count() == steps + 1);
+    CHECK(b.document.undoStack()->undoText() == QStringLiteral("Mark Frame 0 as Breakdown"));
+    CHECK(b.document.project().keyframes[0].strokes.size() == 1); // only the flag changed
+    CHECK(gap(b.skeleton(), b.keyPose(0), pose) == 0);
+
+    b.document.undoStack()->undo();
+    CHECK_FALSE(b.document.project().keyframes[0].breakdown);
+    CHECK_FALSE(mark->isChecked());
+    b.document.undoStack()->redo();
+    CHECK(mark->isChecked());
+    mark->trigger();
+    CHECK_FALSE(b.document.project().keyframes[0].breakdown);
+    CHECK(b.status() == QStringLiteral("The breakdown on frame 0 is a key again."));
 }

@@ -15,7 +15,7 @@ class Document;
 
 /**
  * Puts a whole pose on a frame's keyframe (Paste Pose, Paste Mirrored, Mirror Pose, Insert
- * Breakdown): the first redo runs core's edit (anim/poseops.h, anim/breakdown.h), which adds the
+ * Breakdown), or marks it a breakdown (Mark as Breakdown): the first redo runs core's edit (anim/poseops.h, anim/breakdown.h), which adds the
  * key when the frame has none and keeps the key's old strokes as replaced history; undo puts the
  * keyframe back as it was (or removes the one added), redo as the edit left it, neither solving.
  */
