@@ -4,6 +4,7 @@
 
 #include "eval/accuracy.h"
 #include "eval/reach.h"
+#include "eval/upsidedown.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -120,6 +121,54 @@ void putReach(nlohmann::ordered_json &out, const std::string &prefix, const Solv
                   << 100 * within / double(finals.size()) << " % within 5 %, over " << finals.size() << " targets\n";
 }
 
+/**
+ * Secondary strokes as the app solves a Shift + drag (StrokeController, appendStroke): the app's
+ * options (floor on), the keyframe's line of action locked, the line asked for or Auto.
+ */
+void putSecondary(nlohmann::ordered_json &out, const std::vector<Rig> &rigs, int perRig, bool verbose,
+                  int &turnedOver)
+{
+    Pass all;
+    for (size_t r = 0; r < rigs.size(); ++r) {
+        const Pass p = runPass(SolveOptions{}, rigs[r].character, makeSecondaryCases(rigs[r].character, perRig, 1313u + unsigned(r)));
+        if (verbose)
+            printRig(rigs[r].name, "secondary", p);
+        appendPass(all, p);
+    }
+    const AccuracySummary f = summarise(all.cases, all.fixed), a = summarise(all.cases, all.chosen);
+    out["sec_cases"] = f.cases;
+    out["sec_err_median"] = f.errMedian;
+    out["sec_err_p90"] = f.errP90;
+    out["sec_tangent_excess"] = f.tangentExcess;
+    out["sec_adherence_median"] = f.adherenceMedian;
+    out["sec_adherence_p90"] = f.adherenceP90;
+    out["sec_auto_right"] = a.autoRight;
+    out["sec_outside_moved_max"] = std::max(f.outsideMoveMax, a.outsideMoveMax);
+    out["sec_shoulder_into_head"] = f.shoulderIntoHead + a.shoulderIntoHead;
+    out["sec_solve_fixed_ms"] = f.msMedian;
+    out["sec_solve_auto_ms"] = a.msMedian;
+    turnedOver += f.turnedOverUnasked + a.turnedOverUnasked;
+}
+
+/** Random strokes over, beside and around the character, solved as the app would (Auto and a line asked for). */
+TurnOverCount randomTurnOvers(const std::vector<Rig> &rigs, int perRig, bool verbose)
+{
+    TurnOverCount all;
+    StrokeSolver solver;
+    for (size_t r = 0; r < rigs.size(); ++r) {
+        const Character &ch = rigs[r].character;
+        const TurnOverCount c = countTurnOvers(solver, ch, randomStrokes(ch, perRig, 1414u + unsigned(r)), true, 7u + unsigned(r));
+        if (verbose)
+            std::cerr << rigs[r].name << " random strokes: " << c.solved << " solved, " << c.refused << " refused, "
+                      << c.turnedOver << " turned over, " << c.unasked << " of them unasked\n";
+        all.solved += c.solved;
+        all.refused += c.refused;
+        all.turnedOver += c.turnedOver;
+        all.unasked += c.unasked;
+    }
+    return all;
+}
+
 } // namespace
 
 void benchAccuracy(const BenchOptions &options, nlohmann::ordered_json &out)
@@ -160,6 +209,15 @@ void benchAccuracy(const BenchOptions &options, nlohmann::ordered_json &out)
     out["accuracy_solve_fixed_ms"] = pf.msMedian;
     out["accuracy_solve_auto_ms"] = pa.msMedian;
     out["ref_solve_fixed_ms"] = rf.msMedian;
+
+    // Issue 12, section 4: secondary strokes, and no stroke turning the character over unasked
+    // (the app's solver: the grounded pass, the secondary strokes, random strokes).
+    int turnedOver = gf.turnedOverUnasked + ga.turnedOverUnasked;
+    putSecondary(out, rigs, perRig, options.verbose, turnedOver);
+    const TurnOverCount random = randomTurnOvers(rigs, perRig, options.verbose);
+    out["upside_down"] = turnedOver + random.unasked;
+    out["upside_down_strokes"] = gf.cases + ga.cases + int(out["sec_cases"]) * 2 + random.solved;
+    out["random_strokes_refused"] = random.refused;
 
     // Real poses: CMU 01_03 on 01_01's skeleton, Boxing_Toes on its own.
     std::vector<std::pair<const Character *, Pose>> targets;

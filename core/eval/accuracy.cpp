@@ -1,5 +1,8 @@
 #include "eval/accuracy.h"
 
+#include "eval/secondary.h"
+#include "eval/upsidedown.h"
+
 #include "stroke/hermitefit.h"
 #include "stroke/strokeprep.h"
 
@@ -115,11 +118,10 @@ CaseFigures measureCase(const Character &ch, const BendCase &c, const Pose &solv
     f.adherence = strokeAdherence(ch, path, solved, c.stroke);
     f.lineRight = solvedLine == ch.bodyLines[c.line].id;
 
-    // Joints that must stay: for a secondary stroke every joint of the primary line.
-    if (const BodyLine *primary = c.primaryLine.empty() ? nullptr : ch.findBodyLine(c.primaryLine)) {
-        const auto before = worldPositions(sk, c.start), after = worldPositions(sk, solved);
-        for (int j : primary->joints)
-            f.outsideMove = std::max(f.outsideMove, (before[j] - after[j]).norm() / std::max(ch.height, 1e-12));
+    // Secondary strokes: nothing outside the chain they move moves, no shoulder shrugs into the head.
+    if (!c.primaryLine.empty() && !solvedLine.empty()) {
+        f.outsideMove = outsideChainMove(ch, solvedLine, c.primaryLine, c.start, solved);
+        f.shoulderIntoHead = shoulderIntoHead(ch, c.start, c.target, solved);
     }
     return f;
 }
@@ -147,6 +149,8 @@ AccuracySummary summarise(const std::vector<BendCase> &cases, const std::vector<
         if (f.restJointError > 0.01 && !(f.jointError < f.restJointError))
             ++s.worseThanRest;
         s.outsideMoveMax = std::max(s.outsideMoveMax, f.outsideMove);
+        s.shoulderIntoHead += f.shoulderIntoHead ? 1 : 0;
+        s.turnedOverUnasked += f.turnedOverUnasked ? 1 : 0;
     }
     s.unscaled = int(err.size());
     s.scaled = int(errScaled.size());
@@ -175,6 +179,8 @@ std::vector<CaseFigures> solveCases(StrokeSolver &solver, const Character &ch, c
         auto s = solver.solve(ch, stroke, c.start, c.primaryLine, solved);
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         CaseFigures f = s ? measureCase(ch, c, solved, s->result.bodyLine) : measureCase(ch, c, c.start, "");
+        if (s)
+            f.turnedOverUnasked = turnedOverUnasked(ch, stroke, c.start, solved, s->result);
         f.ms = ms;
         out.push_back(f);
     }

@@ -22,9 +22,13 @@ struct CaseFigures {
     /// stroke's length.
     double adherence = 0;
     bool lineRight = false;    ///< the solve used the generating line
-    /// Largest move of a joint the stroke must not move (off the solved chain; secondary cases:
-    /// the locked ones), as a fraction of the height.
+    /// Secondary cases: the largest move of a joint outside the chain the stroke may move
+    /// (eval/secondary.h, movedChain), as a fraction of the solved line's length.
     double outsideMove = 0;
+    bool shoulderIntoHead = false; ///< secondary cases: a clavicle shrugged a shoulder into the head
+    /// The pelvis-to-head direction turned over when the stroke's shape did not ask for it
+    /// (eval/upsidedown.h).
+    bool turnedOverUnasked = false;
     double ms = 0;             ///< solve time
 };
 
@@ -45,7 +49,9 @@ struct AccuracySummary {
     double adherenceMedian = 0, adherenceP90 = 0; ///< every case
     double autoRight = 0;                         ///< fraction of distinguishable cases
     int worseThanRest = 0;      ///< cases where the start was > 1 % off and the solve is not closer
-    double outsideMoveMax = 0;  ///< largest move of a joint that had to stay (fraction of height)
+    double outsideMoveMax = 0;  ///< largest move of a joint outside the moved chain (fraction of the line)
+    int shoulderIntoHead = 0;   ///< cases where a shoulder was shrugged into the head
+    int turnedOverUnasked = 0;  ///< cases turned upside down though the stroke did not ask
     double msMedian = 0;
 };
 

@@ -206,6 +206,12 @@ void liftOntoFloor(const Skeleton &sk, Pose &target)
     target.root.y() -= lowest;
 }
 
+bool belowFloor(const Skeleton &sk, const Pose &pose, double tolerance)
+{
+    const auto world = worldPositions(sk, pose);
+    return std::any_of(world.begin(), world.end(), [&](const Vec3 &p) { return p.y() < -tolerance; });
+}
+
 } // namespace
 
 std::vector<BendCase> makeBendCases(const Character &ch, int count, unsigned seed, const BendCaseOptions &o)
@@ -284,6 +290,8 @@ std::vector<BendCase> makeSecondaryCases(const Character &ch, int count, unsigne
                            (20 + 40 * unit(rng)) * kDeg, rng() % 2, rng);
             start = rotateAboutAxis(sk, rest, viewingPlaneAxis(pv.camera),
                                     bendAngles(sk, primary->joints, turning, 0.0));
+            if (o.aboveFloor)
+                liftOntoFloor(sk, start);
         }
         std::vector<unsigned char> locked(sk.size(), 0);
         for (int j : primary->joints)
@@ -313,6 +321,10 @@ std::vector<BendCase> makeSecondaryCases(const Character &ch, int count, unsigne
                                         c.bendDeg * kDeg, c.sShape, rng);
         c.start = start;
         c.target = rotateAboutAxis(sk, start, viewingPlaneAxis(v.camera), bendAngles(sk, path, turning, 0.0));
+        // A secondary stroke never moves the root, so a bend under the floor cannot be lifted
+        // onto it as a line of action's is: nobody keys it, and the floor forbids it.
+        if (o.aboveFloor && belowFloor(sk, c.target, 1e-4 * ch.height))
+            continue;
         c.primaryLine = primaryId;
         c.stroke.kind = StrokeKind::Secondary;
         traceCase(ch, c, v.camera, 1.0, unit(rng) < o.reversedFraction, o, rng);
