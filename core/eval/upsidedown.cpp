@@ -133,22 +133,18 @@ bool strokeAsksToTurnOver(const Character &ch, const Stroke &stroke, const Pose 
     Vec2 up = projector.project(world[map.joint(Extremity::Head)]) - projector.project(world[map.root]);
     if (up.norm() < 1.0)
         up = Vec2(0, -1);
-    // The stroke's first point takes the line's first joint unless the solve drew it reversed.
-    const int first = result.reversed ? line->joints.back() : line->joints.front();
-    const int last = result.reversed ? line->joints.front() : line->joints.back();
-    const int head = map.joint(Extremity::Head);
-    for (bool atEnd : {false, true})
-        if (isAncestorOrSelf(sk, head, atEnd ? last : first))
-            return outward(stroke.points, atEnd).dot(up) < 0;
-    bool asks = false;
-    for (bool atEnd : {false, true}) {
-        const int j = atEnd ? last : first;
-        const bool foot = isAncestorOrSelf(sk, map.joint(Extremity::LeftFoot), j) ||
-                          isAncestorOrSelf(sk, map.joint(Extremity::RightFoot), j);
-        if (foot && outward(stroke.points, atEnd).dot(up) > 0)
-            asks = true;
-    }
-    return asks;
+    // Both ends, not the one the solve gave the head: which end that is, is the solve's choice,
+    // and the end it chose of a stroke drawn straight up points down by construction.
+    const double first = outward(stroke.points, false).dot(up), last = outward(stroke.points, true).dot(up);
+    auto isEnd = [&](Extremity e) {
+        const int j = map.joint(e);
+        return isAncestorOrSelf(sk, j, line->joints.front()) || isAncestorOrSelf(sk, j, line->joints.back());
+    };
+    if (isEnd(Extremity::Head))
+        return first < 0 && last < 0; // a hook both ways: the head hangs whichever end it takes
+    if (isEnd(Extremity::LeftFoot) || isEnd(Extremity::RightFoot))
+        return first > 0 && last > 0; // both ends rise: the feet go up whichever end they take
+    return false; // hand to hand: nothing in the stroke says where the torso goes
 }
 
 bool turnedOverUnasked(const Character &ch, const Stroke &stroke, const Pose &start, const Pose &solved,

@@ -18,11 +18,13 @@ constexpr double kTurnedOverDeg = 120.0;
 double torsoTurnDeg(const Character &character, const Pose &a, const Pose &b);
 
 /**
- * Whether the stroke's own shape asks for the character to be turned over, given the line and
- * drawing direction its solve took: the stroke's outward direction at the end the head maps to
- * (its last 15 % of length) points away (more than 90 degrees) from the start pose's on-screen
- * pelvis-to-head direction. On a line without the head, a foot end pointing towards it asks (the
- * legs up); a hand-to-hand line never does.
+ * Whether the stroke's own shape asks for the character to be turned over on the body line its
+ * solve took, whichever end of the stroke the solve gave the head: the stroke's outward direction
+ * at both ends (over its last 15 % of length) points away (more than 90 degrees) from the start
+ * pose's on-screen pelvis-to-head direction, a hook the head hangs from either way. On a line
+ * without the head but with a foot, both ends pointing towards it ask (the legs up either way);
+ * a hand-to-hand line never asks. Not the end the solve chose: of a stroke drawn straight up,
+ * the end a head-down solve gives the head points down by construction.
  */
 bool strokeAsksToTurnOver(const Character &character, const Stroke &stroke, const Pose &start,
                           const StrokeResult &result);
