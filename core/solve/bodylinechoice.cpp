@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace linea {
@@ -67,17 +68,24 @@ StrokeSolver::StrokeSolver(SolveOptions options) : mOptions(options), mSolver(op
     mCandidates.reserve(2 * 10);
 }
 
-double StrokeSolver::viewDistance(const LineSetup &setup) const
+double StrokeSolver::viewDistance(const LineSetup &setup, bool shapeOnly) const
 {
     // §4 tie-break: how far the line is, as posed now, from the stroke in view. Each joint is
     // compared with the stroke point at its body-line coordinate s, so a line lying along the
     // stroke but drawn the other way round (head at the stroke's foot end) counts as far.
-    double sum = 0, s = 0;
+    // shapeOnly: less the mean offset, which a line of action's root shift takes up.
+    std::array<Vec2, kMaxLineJoints> d;
+    Vec2 mean = Vec2::Zero();
+    double s = 0;
     for (int k = 0; k < setup.nodeCount; ++k) {
         if (k > 0 && setup.bones[k - 1].active)
             s += setup.bones[k - 1].ds;
-        sum += (setup.projector.project(setup.start[k]) - mCurve.position(std::min(s, 1.0))).norm();
+        d[k] = setup.projector.project(setup.start[k]) - mCurve.position(std::min(s, 1.0));
+        mean += d[k] / setup.nodeCount;
     }
+    double sum = 0;
+    for (int k = 0; k < setup.nodeCount; ++k)
+        sum += (shapeOnly ? Vec2(d[k] - mean) : d[k]).norm();
     return sum / (setup.nodeCount * setup.scale);
 }
 
@@ -147,6 +155,7 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
                     continue;
             }
             c.viewDistance = viewDistance(c.setup);
+            c.shapeDistance = viewDistance(c.setup, c.setup.moveRoot);
             mCandidates.push_back(c);
         }
     }
@@ -167,11 +176,49 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
     return {};
 }
 
+void StrokeSolver::alignRoot(Candidate &c) const
+{
+    // A stroke beside the character: fitting bends and the root shift at once, the first steps
+    // turned the line end over end towards the stroke as readily as they moved it there, and
+    // a character could land upside down beside where it stood. The shift alone comes first.
+    const LineSetup &s = c.setup;
+    if (!s.moveRoot || !(mOptions.alignRootBeyond < std::numeric_limits<double>::infinity()))
+        return;
+    const std::span<const Vec2> q = mSolver.samples(s);
+    const int n = mOptions.solver.samplesPerBone;
+    Vec2 offset = Vec2::Zero();
+    double weight = 0;
+    for (int i = 0; i < s.boneCount; ++i) {
+        const LineSetup::Bone &bone = s.bones[i];
+        if (!bone.active)
+            continue;
+        const double w0 = c.state.warp[2 * bone.warp], w1 = c.state.warp[2 * bone.warp + 1];
+        for (int j = 0; j <= n; ++j) {
+            offset += bone.wx * (mCurve.position(w0 + double(j) / n * (w1 - w0)) / s.scale - q[bone.firstSample + j]);
+            weight += bone.wx;
+        }
+    }
+    if (!(weight > 0) || (offset /= weight).norm() < mOptions.alignRootBeyond)
+        return;
+    // Pixels (over the stroke's length) to (u, v) at the depth of the line's common ancestor.
+    const Eigen::Matrix<double, 2, 3> P = s.projector.jacobian(s.start[s.lcaNode]) / s.scale;
+    Eigen::Matrix2d M;
+    M << P * s.right, P * s.up;
+    if (std::abs(M.determinant()) < 1e-12)
+        return;
+    const Vec2 uv = M.inverse() * offset;
+    c.state.u = uv.x();
+    c.state.v = uv.y();
+}
+
 double StrokeSolver::poseChange(const Candidate &c) const
 {
+    // Modulo a full turn: a joint that spun round once has not turned at all.
     double sum = 0;
-    for (int k = 0; k < c.setup.slotCount; ++k)
-        sum += c.state.theta[k] * c.state.theta[k];
+    for (int k = 0; k < c.setup.slotCount; ++k) {
+        const double a = std::remainder(c.state.theta[k], 2 * M_PI);
+        sum += a * a;
+    }
     return sum;
 }
 
@@ -191,6 +238,19 @@ void StrokeSolver::score(Candidate &c)
     c.score = e * std::exp(mOptions.viewPrior * c.viewDistance);
     if (mOptions.warpScoreWeight > 0)
         c.score += mOptions.warpScoreWeight * mSolver.warpRegularisation(c.setup, c.state);
+}
+
+double StrokeSolver::torsoTurn(const Candidate &c)
+{
+    if (mTorso.first < 0)
+        return 0;
+    mCandidateWorld.resize(mWorld.size());
+    mSolver.worldTransforms(c.setup, c.state, mCandidateWorld);
+    const Vec3 before = mWorld[mTorso.second].translation - mWorld[mTorso.first].translation;
+    const Vec3 after = mCandidateWorld[mTorso.second].translation - mCandidateWorld[mTorso.first].translation;
+    if (before.norm() < 1e-12 || after.norm() < 1e-12)
+        return 0;
+    return std::acos(std::clamp(before.normalized().dot(after.normalized()), -1.0, 1.0));
 }
 
 int StrokeSolver::chooseDirection(int chosen, const IterationCallback &callback)
@@ -215,9 +275,12 @@ int StrokeSolver::chooseDirection(int chosen, const IterationCallback &callback)
     if (sibling < 0)
         return chosen;
     Candidate &other = mCandidates[sibling];
-    const double tie = mOptions.directionTie * std::max(winner.viewDistance, other.viewDistance);
-    const bool tied = std::abs(other.viewDistance - winner.viewDistance) <= tie;
-    if (!tied && !(other.viewDistance < winner.viewDistance - 1e-9))
+    // A line of action compares shapes (shapeDistance): of a stroke drawn beside the character,
+    // both directions lie about as far, and the offset the root shift takes up hid which one
+    // stands the character up (the other turned it upside down beside where it stood).
+    const double tie = mOptions.directionTie * std::max(winner.shapeDistance, other.shapeDistance);
+    const bool tied = std::abs(other.shapeDistance - winner.shapeDistance) <= tie;
+    if (!tied && !(other.shapeDistance < winner.shapeDistance - 1e-9))
         return chosen;
     if (!other.refined) {
         mSolver.iterate(other.setup, other.state, mOptions.solver.maxIterations, callback);
@@ -230,7 +293,12 @@ int StrokeSolver::chooseDirection(int chosen, const IterationCallback &callback)
         return sibling;
     // Seen so that both directions lie about as near the stroke (a hand-to-hand line from the
     // side, its two hands on one spot), the view cannot tell them apart: the direction the pose
-    // reaches with less turning wins (the other one turns the line end over end).
+    // reaches with less turning wins (the other one turns the line end over end). First the
+    // torso's: a foot-to-foot line drawn up the whole body splits the legs either way, and the
+    // way with a little less turning in the joints had stood the character on its head.
+    const double torsoOther = torsoTurn(other), torsoWinner = torsoTurn(winner);
+    if (std::abs(torsoOther - torsoWinner) > kTorsoTieRad)
+        return torsoOther < torsoWinner ? sibling : chosen;
     return poseChange(other) < poseChange(winner) ? sibling : chosen;
 }
 
@@ -255,6 +323,9 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     if (Status s = checkStray(character, stroke); !s)
         return s.error();
     mPrincipal = principalBones(character);
+    mTorso = {-1, -1};
+    if (character.humanoid && character.humanoid->root >= 0 && character.humanoid->joint(Extremity::Head) >= 0)
+        mTorso = {character.humanoid->root, character.humanoid->joint(Extremity::Head)};
     mSolver.options() = mOptions.solver;
     findHolds(character, stroke, start);
     if (Status s = buildCandidates(character, stroke, start, primaryLine); !s)
@@ -267,6 +338,7 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     const int coarse = count <= refine ? 0 : fixedLine ? mOptions.fixedCoarseIterations : mOptions.coarseIterations;
     for (Candidate &c : mCandidates) {
         mSolver.start(c.setup, c.state);
+        alignRoot(c);
         if (coarse > 0)
             mSolver.iterate(c.setup, c.state, coarse);
         score(c);

@@ -41,7 +41,15 @@ struct SolveOptions {
     double allTangentScoreWeight = 3.0;
     double pruneRatio = 2.5;      ///< drop lines whose in-plane length differs from the stroke's by more
     int minFreeSlots = 2;         ///< secondary strokes: a candidate keeps at least this many free joints
-    double minFreeFraction = 0.5; ///< ... and this fraction of its rotating joints
+    /// ... and this fraction of its rotating joints. 0: the other leg's lines (head to the other
+    /// foot, foot to foot) keep 4-5 free joints of 9-12, and at 0.5 Auto could never take them:
+    /// their strokes went to an arm, swung down to the leg (bench: sec_auto_right 64 % at 0.5,
+    /// 99.5 % at 0, over 300 secondary strokes on three rigs).
+    double minFreeFraction = 0.0;
+    /// A line of action whose line lies farther from the stroke than this (the mean offset of
+    /// its samples from their stroke points, over the stroke's length) first moves the root by
+    /// that offset, then bends (StrokeSolver::alignRoot; infinity: never).
+    double alignRootBeyond = 0.25;
     bool floor = true; ///< no joint below y = 0 (Project::floor)
     /// Refuse a stroke that lies farther than this many character heights (on screen) from
     /// every joint: a stroke in empty space beside the character is a slip, not a pose.
@@ -99,6 +107,7 @@ private:
         LineSetup setup;
         LineState state;
         double viewDistance = 0;
+        double shapeDistance = 0; ///< line of action: viewDistance less the mean offset
         bool refined = false; ///< iterated to convergence
         double score = 0; ///< energy (1), weighed by viewPrior (+ warp terms): what the choice compares
     };
@@ -113,16 +122,22 @@ private:
     void plantHolds(const Character &character, std::span<const int> path, const Vec3 &axis, Pose &out,
                     std::vector<std::string> &contacts) const;
     Status checkStray(const Character &character, const Stroke &stroke) const;
-    double viewDistance(const LineSetup &setup) const;
+    double viewDistance(const LineSetup &setup, bool shapeOnly = false) const;
     void score(Candidate &c);
     double poseChange(const Candidate &c) const; ///< sum of the squared angles its solve turned
+    void alignRoot(Candidate &c) const;
+    /// Angle (radians) its solve turned the pelvis-to-head direction (0 without a humanoid map).
+    double torsoTurn(const Candidate &c);
+    /// Directions whose torsos turn within this of each other are a tie for chooseDirection.
+    static constexpr double kTorsoTieRad = 30.0 * M_PI / 180.0;
     int chooseDirection(int chosen, const IterationCallback &callback);
 
     SolveOptions mOptions;
     PoseSolver mSolver;
     PreparedStroke mPrepared;
     ArcLengthCurve mCurve;
-    std::vector<RigidTransform> mWorld;
+    std::vector<RigidTransform> mWorld, mCandidateWorld;
+    std::pair<int, int> mTorso{-1, -1}; ///< the humanoid's root and head joints
     std::vector<unsigned char> mPrincipal, mLocked, mFloorSkip;
     struct Hold {
         Limb limb;
