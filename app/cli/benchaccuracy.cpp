@@ -150,17 +150,19 @@ void putSecondary(nlohmann::ordered_json &out, const std::vector<Rig> &rigs, int
     turnedOver += f.turnedOverUnasked + a.turnedOverUnasked;
 }
 
-/** Random strokes over, beside and around the character, solved as the app would (Auto and a line asked for). */
-TurnOverCount randomTurnOvers(const std::vector<Rig> &rigs, int perRig, bool verbose)
+/** Random strokes over, beside and around the character, solved as the app would: Auto, or a line picked. */
+TurnOverCount randomTurnOvers(const std::vector<Rig> &rigs, int perRig, bool pickedLines, bool verbose)
 {
     TurnOverCount all;
     StrokeSolver solver;
     for (size_t r = 0; r < rigs.size(); ++r) {
         const Character &ch = rigs[r].character;
-        const TurnOverCount c = countTurnOvers(solver, ch, randomStrokes(ch, perRig, 1414u + unsigned(r)), true, 7u + unsigned(r));
+        const TurnOverCount c =
+            countTurnOvers(solver, ch, randomStrokes(ch, perRig, 1414u + unsigned(r)), pickedLines, 7u + unsigned(r));
         if (verbose)
-            std::cerr << rigs[r].name << " random strokes: " << c.solved << " solved, " << c.refused << " refused, "
-                      << c.turnedOver << " turned over, " << c.unasked << " of them unasked\n";
+            std::cerr << rigs[r].name << " random strokes" << (pickedLines ? ", a line picked: " : ", Auto: ")
+                      << c.solved << " solved, " << c.refused << " refused, " << c.turnedOver << " turned over, "
+                      << c.unasked << " of them unasked\n";
         all.solved += c.solved;
         all.refused += c.refused;
         all.turnedOver += c.turnedOver;
@@ -214,10 +216,15 @@ void benchAccuracy(const BenchOptions &options, nlohmann::ordered_json &out)
     // (the app's solver: the grounded pass, the secondary strokes, random strokes).
     int turnedOver = gf.turnedOverUnasked + ga.turnedOverUnasked;
     putSecondary(out, rigs, perRig, options.verbose, turnedOver);
-    const TurnOverCount random = randomTurnOvers(rigs, perRig, options.verbose);
+    const TurnOverCount random = randomTurnOvers(rigs, 2 * perRig, false, options.verbose);
     out["upside_down"] = turnedOver + random.unasked;
     out["upside_down_strokes"] = gf.cases + ga.cases + int(out["sec_cases"]) * 2 + random.solved;
     out["random_strokes_refused"] = random.refused;
+    // The same random strokes on a line picked at random: a foot-to-foot line asked of a stroke
+    // drawn up the whole body can only split the legs, the torso across.
+    const TurnOverCount picked = randomTurnOvers(rigs, 2 * perRig, true, options.verbose);
+    out["upside_down_line_picked"] = picked.unasked;
+    out["upside_down_line_picked_strokes"] = picked.solved;
 
     // Real poses: CMU 01_03 on 01_01's skeleton, Boxing_Toes on its own.
     std::vector<std::pair<const Character *, Pose>> targets;

@@ -179,7 +179,7 @@ std::vector<Stroke> randomStrokes(const Character &ch, int count, unsigned seed,
 }
 
 TurnOverCount countTurnOvers(StrokeSolver &solver, const Character &ch, const std::vector<Stroke> &strokes,
-                             bool fixedLines, unsigned seed)
+                             bool pickedLines, unsigned seed)
 {
     TurnOverCount count;
     if (ch.bodyLines.empty())
@@ -190,22 +190,17 @@ TurnOverCount countTurnOvers(StrokeSolver &solver, const Character &ch, const st
     for (Stroke stroke : strokes) {
         const bool secondary = stroke.kind == StrokeKind::Secondary;
         const std::string primary = !secondary ? "" : rng() % 2 ? "head-left_foot" : "head-right_foot";
-        std::vector<std::string> asked{"auto"};
-        if (fixedLines)
-            asked.push_back(ch.bodyLines[rng() % ch.bodyLines.size()].id);
-        for (const std::string &line : asked) {
-            stroke.bodyLine = line;
-            auto r = solver.solve(ch, stroke, rest, primary, solved);
-            if (!r) {
-                ++count.refused;
-                continue;
-            }
-            ++count.solved;
-            if (torsoTurnDeg(ch, rest, solved) > kTurnedOverDeg) {
-                ++count.turnedOver;
-                if (!strokeAsksToTurnOver(ch, stroke, rest, r->result))
-                    ++count.unasked;
-            }
+        stroke.bodyLine = pickedLines ? ch.bodyLines[rng() % ch.bodyLines.size()].id : "auto";
+        auto r = solver.solve(ch, stroke, rest, primary, solved);
+        if (!r) {
+            ++count.refused;
+            continue;
+        }
+        ++count.solved;
+        if (torsoTurnDeg(ch, rest, solved) > kTurnedOverDeg) {
+            ++count.turnedOver;
+            if (!strokeAsksToTurnOver(ch, stroke, rest, r->result))
+                ++count.unasked;
         }
     }
     return count;

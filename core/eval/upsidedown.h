@@ -3,6 +3,7 @@
 // it" (issue 12, section 4), measured on any solve, and random strokes to measure it on.
 
 #include "character/character.h"
+#include "solve/bodylinechoice.h"
 #include "stroke/stroke.h"
 
 #include <random>
@@ -58,11 +59,10 @@ struct TurnOverCount {
 };
 
 /**
- * Solves every stroke from the rest pose (secondary ones with `primaryLine` locked), Auto as
- * drawn and, when `fixedLines`, also on a random body line picked for it, and counts.
+ * Solves every stroke from the rest pose (secondary ones with a head-to-foot line locked) with
+ * Auto, or when `pickedLines` on a body line picked at random for each, and counts.
  */
-class StrokeSolver;
 TurnOverCount countTurnOvers(StrokeSolver &solver, const Character &character, const std::vector<Stroke> &strokes,
-                             bool fixedLines, unsigned seed);
+                             bool pickedLines, unsigned seed);
 
 } // namespace linea
