@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numeric>
 
 namespace linea {
@@ -176,41 +175,6 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
     return {};
 }
 
-void StrokeSolver::alignRoot(Candidate &c) const
-{
-    // A stroke beside the character: fitting bends and the root shift at once, the first steps
-    // turned the line end over end towards the stroke as readily as they moved it there, and
-    // a character could land upside down beside where it stood. The shift alone comes first.
-    const LineSetup &s = c.setup;
-    if (!s.moveRoot || !(mOptions.alignRootBeyond < std::numeric_limits<double>::infinity()))
-        return;
-    const std::span<const Vec2> q = mSolver.samples(s);
-    const int n = mOptions.solver.samplesPerBone;
-    Vec2 offset = Vec2::Zero();
-    double weight = 0;
-    for (int i = 0; i < s.boneCount; ++i) {
-        const LineSetup::Bone &bone = s.bones[i];
-        if (!bone.active)
-            continue;
-        const double w0 = c.state.warp[2 * bone.warp], w1 = c.state.warp[2 * bone.warp + 1];
-        for (int j = 0; j <= n; ++j) {
-            offset += bone.wx * (mCurve.position(w0 + double(j) / n * (w1 - w0)) / s.scale - q[bone.firstSample + j]);
-            weight += bone.wx;
-        }
-    }
-    if (!(weight > 0) || (offset /= weight).norm() < mOptions.alignRootBeyond)
-        return;
-    // Pixels (over the stroke's length) to (u, v) at the depth of the line's common ancestor.
-    const Eigen::Matrix<double, 2, 3> P = s.projector.jacobian(s.start[s.lcaNode]) / s.scale;
-    Eigen::Matrix2d M;
-    M << P * s.right, P * s.up;
-    if (std::abs(M.determinant()) < 1e-12)
-        return;
-    const Vec2 uv = M.inverse() * offset;
-    c.state.u = uv.x();
-    c.state.v = uv.y();
-}
-
 double StrokeSolver::poseChange(const Candidate &c) const
 {
     // Modulo a full turn: a joint that spun round once has not turned at all.
@@ -238,19 +202,6 @@ void StrokeSolver::score(Candidate &c)
     c.score = e * std::exp(mOptions.viewPrior * c.viewDistance);
     if (mOptions.warpScoreWeight > 0)
         c.score += mOptions.warpScoreWeight * mSolver.warpRegularisation(c.setup, c.state);
-}
-
-double StrokeSolver::torsoTurn(const Candidate &c)
-{
-    if (mTorso.first < 0)
-        return 0;
-    mCandidateWorld.resize(mWorld.size());
-    mSolver.worldTransforms(c.setup, c.state, mCandidateWorld);
-    const Vec3 before = mWorld[mTorso.second].translation - mWorld[mTorso.first].translation;
-    const Vec3 after = mCandidateWorld[mTorso.second].translation - mCandidateWorld[mTorso.first].translation;
-    if (before.norm() < 1e-12 || after.norm() < 1e-12)
-        return 0;
-    return std::acos(std::clamp(before.normalized().dot(after.normalized()), -1.0, 1.0));
 }
 
 int StrokeSolver::chooseDirection(int chosen, const IterationCallback &callback)
@@ -366,6 +317,8 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
             chosen = mOrder[r];
     }
     chosen = chooseDirection(chosen, callback);
+    chosen = preferUpright(chosen);
+    holdTorso(chosen, character);
     const Candidate &winner = mCandidates[chosen];
     mSolver.writePose(winner.setup, winner.state, start, out);
     summary.result = {character.bodyLines[winner.line].id, winner.reversed, winner.state.energy, {}};

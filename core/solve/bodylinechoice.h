@@ -130,6 +130,13 @@ private:
     double torsoTurn(const Candidate &c);
     /// Directions whose torsos turn within this of each other are a tie for chooseDirection.
     static constexpr double kTorsoTieRad = 30.0 * M_PI / 180.0;
+    /// A torso turned more than this (pelvis to head, from the start) is upside down.
+    static constexpr double kTurnedOverRad = 120.0 * M_PI / 180.0;
+    void holdTorso(int chosen, const Character &character);
+    /// The winner turned the torso over: the best few others are converged, and the first that
+    /// keeps it up with a score within the choice margin wins instead.
+    int preferUpright(int chosen);
+    static constexpr int kUprightTries = 4;
     int chooseDirection(int chosen, const IterationCallback &callback);
 
     SolveOptions mOptions;

@@ -1,0 +1,125 @@
+// StrokeSolver's guards against turning the character over (issue 12, section 4: "no single
+// stroke turns the character upside down unless the stroke's own shape asks for it"): a line of
+// action drawn beside the character is moved under it before it bends, and a winning solve that
+// stood the character on its head gives way to one that keeps it up and fits about as well.
+#include "solve/bodylinechoice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace linea {
+
+namespace {
+
+bool isAncestorOrSelf(const Skeleton &sk, int ancestor, int j)
+{
+    for (; j >= 0; j = sk.parents[j])
+        if (j == ancestor)
+            return true;
+    return false;
+}
+
+} // namespace
+
+void StrokeSolver::alignRoot(Candidate &c) const
+{
+    // A stroke beside the character: fitting bends and the root shift at once, the first steps
+    // turned the line end over end towards the stroke as readily as they moved it there, and
+    // a character could land upside down beside where it stood. The shift alone comes first.
+    const LineSetup &s = c.setup;
+    if (!s.moveRoot || !(mOptions.alignRootBeyond < std::numeric_limits<double>::infinity()))
+        return;
+    const std::span<const Vec2> q = mSolver.samples(s);
+    const int n = mOptions.solver.samplesPerBone;
+    Vec2 offset = Vec2::Zero();
+    double weight = 0;
+    for (int i = 0; i < s.boneCount; ++i) {
+        const LineSetup::Bone &bone = s.bones[i];
+        if (!bone.active)
+            continue;
+        const double w0 = c.state.warp[2 * bone.warp], w1 = c.state.warp[2 * bone.warp + 1];
+        for (int j = 0; j <= n; ++j) {
+            offset += bone.wx * (mCurve.position(w0 + double(j) / n * (w1 - w0)) / s.scale - q[bone.firstSample + j]);
+            weight += bone.wx;
+        }
+    }
+    if (!(weight > 0) || (offset /= weight).norm() < mOptions.alignRootBeyond)
+        return;
+    // Pixels (over the stroke's length) to (u, v) at the depth of the line's common ancestor.
+    const Eigen::Matrix<double, 2, 3> P = s.projector.jacobian(s.start[s.lcaNode]) / s.scale;
+    Eigen::Matrix2d M;
+    M << P * s.right, P * s.up;
+    if (std::abs(M.determinant()) < 1e-12)
+        return;
+    const Vec2 uv = M.inverse() * offset;
+    c.state.u = uv.x();
+    c.state.v = uv.y();
+}
+
+double StrokeSolver::torsoTurn(const Candidate &c)
+{
+    if (mTorso.first < 0)
+        return 0;
+    mCandidateWorld.resize(mWorld.size());
+    mSolver.worldTransforms(c.setup, c.state, mCandidateWorld);
+    const Vec3 before = mWorld[mTorso.second].translation - mWorld[mTorso.first].translation;
+    const Vec3 after = mCandidateWorld[mTorso.second].translation - mCandidateWorld[mTorso.first].translation;
+    if (before.norm() < 1e-12 || after.norm() < 1e-12)
+        return 0;
+    return std::acos(std::clamp(before.normalized().dot(after.normalized()), -1.0, 1.0));
+}
+
+int StrokeSolver::preferUpright(int chosen)
+{
+    // A solve that turned the character over stands only if no candidate that keeps it up fits
+    // about as well: a stroke beside the character once went to a head-to-hand line spun round
+    // under the shoulders when the other arm's line, never converged, fitted it better upright.
+    if (mTorso.first < 0 || torsoTurn(mCandidates[chosen]) <= kTurnedOverRad)
+        return chosen;
+    const double limit = mCandidates[chosen].score * (1 + mOptions.choiceMargin);
+    int tries = 0;
+    for (int i : mOrder) {
+        Candidate &c = mCandidates[i];
+        if (i == chosen || c.score > limit * 4 || tries >= kUprightTries)
+            continue;
+        if (!c.refined) {
+            ++tries;
+            mSolver.iterate(c.setup, c.state, mOptions.solver.maxIterations);
+            c.refined = true;
+            score(c);
+        }
+        if (c.score <= limit && torsoTurn(c) <= kTurnedOverRad)
+            return i;
+    }
+    return chosen;
+}
+
+void StrokeSolver::holdTorso(int chosen, const Character &character)
+{
+    // A line without the head (hand to hand, foot to foot) says nothing of where the torso goes,
+    // yet its common ancestor (the chest, the hips) carries it: seen from the side, a hand-to-hand
+    // line fitted as well with the chest spun round and the arms swapped, the head under the
+    // pelvis. Such a solve is done again with that joint held; it wins if it fits about as well.
+    Candidate &c = mCandidates[chosen];
+    const int head = mTorso.second;
+    if (head < 0 || torsoTurn(c) <= kTurnedOverRad)
+        return;
+    const std::vector<int> &joints = character.bodyLines[c.line].joints;
+    const int lcaSlot = c.setup.slot[c.setup.lcaNode];
+    if (lcaSlot < 0 || !c.setup.slotFree[lcaSlot] || c.setup.freeSlots < 2 ||
+        std::any_of(joints.begin(), joints.end(), [&](int j) { return isAncestorOrSelf(character.skeleton, head, j); }))
+        return;
+    Candidate held = c;
+    held.setup.slotFree[lcaSlot] = 0;
+    --held.setup.freeSlots;
+    mSolver.start(held.setup, held.state);
+    alignRoot(held);
+    mSolver.iterate(held.setup, held.state, mOptions.solver.maxIterations);
+    held.refined = true;
+    score(held);
+    if (torsoTurn(held) < kTurnedOverRad && held.score <= c.score * (1 + mOptions.choiceMargin))
+        c = std::move(held);
+}
+
+} // namespace linea
