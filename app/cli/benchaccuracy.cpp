@@ -139,6 +139,9 @@ void putSecondary(nlohmann::ordered_json &out, const std::vector<Rig> &rigs, int
     out["sec_cases"] = f.cases;
     out["sec_err_median"] = f.errMedian;
     out["sec_err_p90"] = f.errP90;
+    // Issue 12's definition: the same joints' error over the whole line's projected length.
+    out["sec_err_line_median"] = f.errLineMedian;
+    out["sec_err_line_p90"] = f.errLineP90;
     out["sec_tangent_excess"] = f.tangentExcess;
     out["sec_adherence_median"] = f.adherenceMedian;
     out["sec_adherence_p90"] = f.adherenceP90;

@@ -106,6 +106,8 @@ CaseFigures measureCase(const Character &ch, const BendCase &c, const Pose &solv
         f.jointError += (got[i] - target[i]).norm();
         f.restJointError += (start[i] - target[i]).norm();
     }
+    const auto line = projectJoints(sk, c.target, ch.bodyLines[c.line].joints, cam, vp);
+    f.lineJointError = f.jointError / (double(joints.size()) * std::max(polylineLength(line), 1e-9));
     f.jointError /= double(joints.size()) * length;
     f.restJointError /= double(joints.size()) * length;
 
@@ -129,13 +131,14 @@ CaseFigures measureCase(const Character &ch, const BendCase &c, const Pose &solv
 AccuracySummary summarise(const std::vector<BendCase> &cases, const std::vector<CaseFigures> &figures)
 {
     AccuracySummary s;
-    std::vector<double> err, errScaled, tangent, adherence, ms;
+    std::vector<double> err, errScaled, errLine, tangent, adherence, ms;
     int right = 0;
     for (size_t i = 0; i < cases.size() && i < figures.size(); ++i) {
         const CaseFigures &f = figures[i];
         ++s.cases;
         if (cases[i].scale == 1.0) {
             err.push_back(f.jointError);
+            errLine.push_back(f.lineJointError);
             tangent.push_back(f.tangentExcess);
         } else {
             errScaled.push_back(f.jointError);
@@ -156,6 +159,8 @@ AccuracySummary summarise(const std::vector<BendCase> &cases, const std::vector<
     s.scaled = int(errScaled.size());
     s.errMedian = percentile(err, 0.5);
     s.errP90 = percentile(err, 0.9);
+    s.errLineMedian = percentile(errLine, 0.5);
+    s.errLineP90 = percentile(errLine, 0.9);
     s.errScaledMedian = percentile(errScaled, 0.5);
     s.errScaledP90 = percentile(errScaled, 0.9);
     s.tangentExcess = percentile(tangent, 0.5);

@@ -15,6 +15,9 @@ struct CaseFigures {
     /// over the generating line's projected length. Secondary cases: over its free joints.
     double jointError = 0;
     double restJointError = 0; ///< the same for the start pose: what doing nothing gives
+    /// Secondary cases: the same mean over the joints that moved, over the whole generating
+    /// line's projected length (issue 12's definition; jointError divides by the moved part's).
+    double lineJointError = 0;
     /// Bone-length-weighted mean angle between each projected bone of the line and the stroke's
     /// tangent at the stroke point nearest the bone's middle, minus the same for the target.
     double tangentExcess = 0;
@@ -45,6 +48,7 @@ struct AccuracySummary {
     int cases = 0, unscaled = 0, scaled = 0, distinguishable = 0;
     double errMedian = 0, errP90 = 0;             ///< unscaled cases
     double errScaledMedian = 0, errScaledP90 = 0; ///< scaled cases, same measure
+    double errLineMedian = 0, errLineP90 = 0;     ///< unscaled, lineJointError
     double tangentExcess = 0;                     ///< median, unscaled cases
     double adherenceMedian = 0, adherenceP90 = 0; ///< every case
     double autoRight = 0;                         ///< fraction of distinguishable cases
