@@ -4,6 +4,8 @@
 // Accuracy only: nothing here depends on time.
 #include "eval/accuracy.h"
 #include "eval/bendcases.h"
+#include "eval/reach.h"
+#include "io/bvhreader.h"
 #include "solvetestutil.h"
 
 #include <catch2/catch.hpp>
@@ -152,4 +154,41 @@ TEST_CASE("Fig. 4's S-curve from head to foot, front view, gives the stance that
         INFO(asked << ": mean joint error " << 100 * meanPixelError(got, drawn) / length << " % of the line");
         CHECK(meanPixelError(got, drawn) <= 0.01 * length);
     }
+}
+
+TEST_CASE("six strokes bring real mocap frames within reach, better than the plain reference", "[solver][accuracy]")
+{
+    // Issue 12, "Reach real poses": CMU 01_03 on 01_01's skeleton and Boxing_Toes, twelve frames
+    // each, six strokes (the bench's reach_err_6: 3.95 % median, 21 of 24 within 5 %, with gcc;
+    // the bounds leave room for another compiler's rounding, which moves single targets).
+    std::vector<std::pair<Character, std::vector<Pose>>> rigs;
+    for (const auto &[rigFile, clipFile] : {std::pair<std::string, std::string>{"BVH/01_01.bvh", "BVH/01_03.bvh"},
+                                            {"BVH/Boxing_Toes.bvh", "BVH/Boxing_Toes.bvh"}}) {
+        std::optional<Character> ch = loadRig(rigFile);
+        auto clip = readBvh(std::string(LINEA_ASSIMP_MODELS) + "/" + clipFile);
+        if (!ch || !clip) {
+            WARN("skipped: " << rigFile << " or " << clipFile << " is missing (Debian package assimp-testmodels)");
+            return;
+        }
+        std::vector<Pose> targets = mocapTargets(*ch, *clip, 12);
+        rigs.emplace_back(std::move(*ch), std::move(targets));
+    }
+    SolveOptions referenceOptions = SolveOptions::reference();
+    referenceOptions.floor = false;
+    StrokeSolver ours(lineOnly()), plain(referenceOptions);
+    std::vector<double> finals, plainFinals;
+    for (const auto &[ch, targets] : rigs)
+        for (const Pose &target : targets) {
+            finals.push_back(reachTarget(ours, ch, target).finalError());
+            plainFinals.push_back(reachTarget(plain, ch, target).finalError());
+        }
+    REQUIRE(finals.size() == 24);
+    const double median = percentile(finals, 0.5), plainMedian = percentile(plainFinals, 0.5);
+    const double within = double(std::count_if(finals.begin(), finals.end(), [](double e) { return e <= 0.05; })) /
+                          double(finals.size());
+    INFO("median " << 100 * median << " % of the height (reference " << 100 * plainMedian << " %), "
+                   << 100 * within << " % within 5 %");
+    CHECK(median <= 0.043);
+    CHECK(within >= 0.75);
+    CHECK(median < plainMedian);
 }
