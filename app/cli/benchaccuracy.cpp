@@ -230,6 +230,27 @@ void benchAccuracy(const BenchOptions &options, nlohmann::ordered_json &out)
     out["upside_down_line_picked"] = picked.unasked;
     out["upside_down_line_picked_strokes"] = picked.solved;
 
+    // Limb lines (issue 15): bends of one limb from rest, the same figures as full lines.
+    Pass limbs, limbsReference;
+    for (size_t r = 0; r < rigs.size(); ++r) {
+        const Character &ch = rigs[r].character;
+        const auto cases = makeLimbCases(ch, std::max(1, perRig / 2), 77u + unsigned(r));
+        appendPass(limbs, runPass(free, ch, cases));
+        appendPass(limbsReference, runPass(freeReference, ch, cases));
+    }
+    const AccuracySummary lf = summarise(limbs.cases, limbs.fixed), la = summarise(limbs.cases, limbs.chosen);
+    const AccuracySummary lr = summarise(limbsReference.cases, limbsReference.fixed);
+    out["limb_cases"] = lf.cases;
+    put(out, "limb_", lf, la.autoRight);
+    put(out, "limb_ref_", lr, summarise(limbsReference.cases, limbsReference.chosen).autoRight);
+    out["limb_outside_move_max"] = lf.outsideMoveMax;
+    out["limb_solve_fixed_ms"] = lf.msMedian;
+    out["limb_solve_auto_ms"] = la.msMedian;
+    if (options.verbose)
+        std::cerr << "limb lines: err " << 100 * lf.errMedian << " % / p90 " << 100 * lf.errP90 << " %, auto right "
+                  << 100 * la.autoRight << " % of " << la.distinguishable << ", reference " << 100 * lr.errMedian
+                  << " %\n";
+
     // Real poses: CMU 01_03 on 01_01's skeleton, Boxing_Toes on its own.
     std::vector<std::pair<const Character *, Pose>> targets;
     for (const Rig &rig : rigs) {

@@ -37,14 +37,18 @@ nlohmann::ordered_json chainsJson(const Character &character, const std::string 
                 skeleton.names[character.humanoid->extremities[e]];
         out["extremities"] = extremities;
     }
-    nlohmann::ordered_json lines = nlohmann::ordered_json::array();
-    for (const BodyLine &line : character.bodyLines) {
-        nlohmann::ordered_json names = nlohmann::ordered_json::array();
-        for (int j : line.joints)
-            names.push_back(skeleton.names[j]);
-        lines.push_back({{"id", line.id}, {"joints", names}});
-    }
-    out["body_lines"] = lines;
+    auto listed = [&](const std::vector<BodyLine> &from) {
+        nlohmann::ordered_json lines = nlohmann::ordered_json::array();
+        for (const BodyLine &line : from) {
+            nlohmann::ordered_json names = nlohmann::ordered_json::array();
+            for (int j : line.joints)
+                names.push_back(skeleton.names[j]);
+            lines.push_back({{"id", line.id}, {"joints", names}});
+        }
+        return lines;
+    };
+    out["body_lines"] = listed(character.bodyLines);
+    out["limb_lines"] = listed(character.limbLines); // issue 15: a stroke's body_line may name one
     return out;
 }
 

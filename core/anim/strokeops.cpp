@@ -13,7 +13,7 @@ namespace {
 std::string lastLineOfAction(const Keyframe &key)
 {
     for (auto it = key.strokes.rbegin(); it != key.strokes.rend(); ++it)
-        if (it->kind == StrokeKind::LineOfAction && it->result)
+        if (it->kind == StrokeKind::LineOfAction && it->result && !isLimbLineId(it->result->bodyLine))
             return it->result->bodyLine;
     return {};
 }

@@ -14,6 +14,9 @@ const BodyLine *Character::findBodyLine(std::string_view id) const
     for (const BodyLine &line : bodyLines)
         if (line.id == id)
             return &line;
+    for (const BodyLine &line : limbLines)
+        if (line.id == id)
+            return &line;
     return nullptr;
 }
 
@@ -93,6 +96,8 @@ Status finishCharacter(Character &character, const std::map<std::string, std::st
         character.humanoid ? humanoidBodyLines(skeleton, *character.humanoid) : leafBodyLines(skeleton);
     if (character.bodyLines.empty())
         return makeError(character.spec + ": the skeleton has no bones to pose (a single joint)");
+    character.limbLines =
+        character.humanoid ? humanoidLimbLines(skeleton, *character.humanoid) : leafLimbLines(skeleton);
     std::erase_if(character.meshes, [](const SkinnedMesh &mesh) { return mesh.standIn; });
     standOnFloor(character);
     const Eigen::AlignedBox3d box = restBox(character);

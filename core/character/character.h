@@ -20,6 +20,9 @@ struct Character {
     std::vector<SkinnedMesh> meshes;
     std::optional<HumanoidMap> humanoid; ///< nullopt for non-humanoid rigs
     std::vector<BodyLine> bodyLines;     ///< ten for a humanoid, leaf-to-leaf chains otherwise
+    /// Limb lines (issue 15): one limb or the spine without a maximal line; never in Auto's
+    /// list of lines, chosen when a stroke starts at their first joint or by name.
+    std::vector<BodyLine> limbLines;
     double height = 0;                   ///< rest-pose height in the character's units
     double restExtent = 0;               ///< the rest pose's largest side (a rig lying down: its length)
     /**
@@ -33,6 +36,7 @@ struct Character {
     /// 0 for a rig that already stands there; CMU's 01_01.bvh gets about +17 (its units).
     double floorOffset = 0;
 
+    /** A body line or a limb line by id; nullptr when the character has none. */
     const BodyLine *findBodyLine(std::string_view id) const;
 };
 

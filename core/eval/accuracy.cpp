@@ -3,6 +3,7 @@
 #include "eval/secondary.h"
 #include "eval/upsidedown.h"
 
+#include "solve/limblines.h"
 #include "stroke/hermitefit.h"
 #include "stroke/strokeprep.h"
 
@@ -17,7 +18,7 @@ namespace {
 /** Joints the case measures: the whole line, or for a secondary case the line's free joints. */
 std::vector<int> measuredJoints(const Character &ch, const BendCase &c)
 {
-    const std::vector<int> &path = ch.bodyLines[c.line].joints;
+    const std::vector<int> &path = caseLine(ch, c).joints;
     if (c.primaryLine.empty())
         return path;
     const auto start = worldPositions(ch.skeleton, c.start), target = worldPositions(ch.skeleton, c.target);
@@ -111,15 +112,24 @@ CaseFigures measureCase(const Character &ch, const BendCase &c, const Pose &solv
     f.jointError /= double(joints.size()) * length;
     f.restJointError /= double(joints.size()) * length;
 
-    const std::vector<int> &path = ch.bodyLines[c.line].joints;
+    const std::vector<int> &path = caseLine(ch, c).joints;
     if (auto prepared = prepareStroke(c.stroke.points)) {
         const ArcLengthCurve curve(fitLoaCurve(prepared->samples));
         f.tangentExcess = meanTangentAngle(projectJoints(sk, solved, path, cam, vp), curve) -
                           meanTangentAngle(projectJoints(sk, c.target, path, cam, vp), curve);
     }
     f.adherence = strokeAdherence(ch, path, solved, c.stroke);
-    f.lineRight = solvedLine == ch.bodyLines[c.line].id;
+    f.lineRight = solvedLine == caseLine(ch, c).id;
 
+    // Joints that must stay: for a limb line every joint but the ones below its first joint.
+    if (c.limb) {
+        std::vector<unsigned char> locked;
+        limbLocks(sk, caseLine(ch, c).joints, locked);
+        const auto before = worldPositions(sk, c.start), after = worldPositions(sk, solved);
+        for (int j = 0; j < sk.size(); ++j)
+            if (locked[j])
+                f.outsideMove = std::max(f.outsideMove, (before[j] - after[j]).norm() / std::max(ch.height, 1e-12));
+    }
     // Secondary strokes: nothing outside the chain they move moves, no shoulder shrugs into the head.
     if (!c.primaryLine.empty() && !solvedLine.empty()) {
         f.outsideMove = outsideChainMove(ch, solvedLine, c.primaryLine, c.start, solved);
@@ -179,7 +189,7 @@ std::vector<CaseFigures> solveCases(StrokeSolver &solver, const Character &ch, c
     Pose solved;
     for (const BendCase &c : cases) {
         Stroke stroke = c.stroke;
-        stroke.bodyLine = autoLine ? "auto" : ch.bodyLines[c.line].id;
+        stroke.bodyLine = autoLine ? "auto" : caseLine(ch, c).id;
         const auto t0 = std::chrono::steady_clock::now();
         auto s = solver.solve(ch, stroke, c.start, c.primaryLine, solved);
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

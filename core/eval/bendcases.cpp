@@ -1,5 +1,6 @@
 #include "eval/bendcases.h"
 
+#include "solve/limblines.h"
 #include "stroke/strokeprep.h"
 
 #include <algorithm>
@@ -133,7 +134,7 @@ CaseView randomView(const Character &ch, const BendCaseOptions &o, std::mt19937 
 void traceCase(const Character &ch, BendCase &c, const Camera &camera, double scale, bool reversed,
                const BendCaseOptions &o, std::mt19937 &rng)
 {
-    const BodyLine &line = ch.bodyLines[c.line];
+    const BodyLine &line = caseLine(ch, c);
     const auto target = projectJoints(ch.skeleton, c.target, line.joints, camera, o.viewport);
     TraceStyle style = o.trace;
     style.scale = scale;
@@ -145,8 +146,18 @@ void traceCase(const Character &ch, BendCase &c, const Camera &camera, double sc
     c.stroke.bodyLine = "auto";
     c.stroke.points = traceThrough(target, style, rng);
     const double length = polylineLength(target);
-    c.distinguishable = true;
-    for (int other = 0; other < int(ch.bodyLines.size()); ++other) {
+    c.distinguishable = !(c.limb && reversed);
+    // Two limbs that lie on each other as posed now (the legs from the side) are one on screen:
+    // whichever was bent, Auto cannot tell which one the stroke meant.
+    for (int other = 0; c.limb && other < int(ch.limbLines.size()); ++other) {
+        if (other == c.line)
+            continue;
+        const auto mine = projectJoints(ch.skeleton, c.start, line.joints, camera, o.viewport);
+        const auto px = projectJoints(ch.skeleton, c.start, ch.limbLines[other].joints, camera, o.viewport);
+        if (polylineDistance(px, mine) < 0.05 * polylineLength(mine))
+            c.distinguishable = false;
+    }
+    for (int other = 0; !c.limb && other < int(ch.bodyLines.size()); ++other) {
         if (other == c.line)
             continue;
         const auto px = projectJoints(ch.skeleton, c.target, ch.bodyLines[other].joints, camera, o.viewport);
@@ -328,6 +339,56 @@ std::vector<BendCase> makeSecondaryCases(const Character &ch, int count, unsigne
         c.primaryLine = primaryId;
         c.stroke.kind = StrokeKind::Secondary;
         traceCase(ch, c, v.camera, 1.0, unit(rng) < o.reversedFraction, o, rng);
+        cases.push_back(std::move(c));
+    }
+    return cases;
+}
+
+const BodyLine &caseLine(const Character &character, const BendCase &c)
+{
+    return c.limb ? character.limbLines[c.line] : character.bodyLines[c.line];
+}
+
+std::vector<BendCase> makeLimbCases(const Character &ch, int count, unsigned seed, const BendCaseOptions &o)
+{
+    std::vector<BendCase> cases;
+    if (ch.limbLines.empty())
+        return cases;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const Skeleton &sk = ch.skeleton;
+    const Pose rest = Pose::rest(sk);
+    const auto restPos = worldPositions(sk, rest);
+    for (int i = 0; i < count; ++i) {
+        BendCase c;
+        c.limb = true;
+        c.line = i % int(ch.limbLines.size());
+        const std::vector<int> &path = ch.limbLines[c.line].joints;
+        CaseView v = randomView(ch, o, rng);
+        for (int tries = 0; tries < 20 && inPlaneShare(restPos, path, v.camera) < o.minInPlaneShare; ++tries)
+            v = randomView(ch, o, rng);
+        c.view = v.view;
+        // Every joint of the limb that may turn (the first one too, unless it carries joints off
+        // the limb) takes part of the bend; the first joint's turn swings the whole limb.
+        std::vector<unsigned char> locked;
+        limbLocks(sk, path, locked);
+        const auto free = freeJoints(sk, locked);
+        std::vector<int> nodes;
+        for (int k = 0; k + 1 < int(path.size()); ++k)
+            if (free[path[k]] && boneLength(restPos, path[k], path[k + 1]) > 1e-9)
+                nodes.push_back(k);
+        c.sShape = rng() % 2;
+        c.bendDeg = o.minBendDeg + (o.maxBendDeg - o.minBendDeg) * unit(rng);
+        const Vec3 axis = viewingPlaneAxis(v.camera);
+        const auto turning = spreadBend(nodes, nodeArc(restPos, path, axis), c.bendDeg * kDeg, c.sShape, rng);
+        std::vector<double> angles(sk.size(), 0.0);
+        for (int k : nodes)
+            angles[path[k]] = turning[k];
+        c.start = rest;
+        c.target = rotateAboutAxis(sk, rest, axis, angles);
+        const double scale = randomScale(o, rng);
+        const bool reversed = unit(rng) < o.reversedFraction;
+        traceCase(ch, c, v.camera, scale, reversed, o, rng);
         cases.push_back(std::move(c));
     }
     return cases;

@@ -31,7 +31,8 @@ struct BendCaseOptions {
 
 /** One stroke traced through a known pose, and what solving it should give. */
 struct BendCase {
-    int line = 0;                 ///< index of the generating line in character.bodyLines
+    int line = 0;                 ///< index of the generating line in character.bodyLines (limbLines)
+    bool limb = false;            ///< a limb line (issue 15): `line` indexes character.limbLines
     ViewKind view = ViewKind::Front;
     bool sShape = false;
     double bendDeg = 0;
@@ -60,6 +61,17 @@ std::vector<BendCase> makeBendCases(const Character &character, int count, unsig
  */
 std::vector<BendCase> makeSecondaryCases(const Character &character, int count, unsigned seed,
                                          const BendCaseOptions &options = {});
+
+/**
+ * `count` limb-line cases (issue 15): a C or S bend of one limb line's joints from rest, the rest
+ * of the body still, drawn from the limb's first joint out (or, reversed, from its tip: Auto is
+ * then not asked to find it, `distinguishable` false).
+ */
+std::vector<BendCase> makeLimbCases(const Character &character, int count, unsigned seed,
+                                    const BendCaseOptions &options = {});
+
+/** The line a case was drawn along: a body line, or a limb line. */
+const BodyLine &caseLine(const Character &character, const BendCase &c);
 
 /**
  * Per joint: the angle (radians, about the view axis) that bends `line` by `turning` at each of

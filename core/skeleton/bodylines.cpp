@@ -142,4 +142,87 @@ std::vector<BodyLine> leafBodyLines(const Skeleton &skeleton)
     return lines;
 }
 
+namespace {
+
+/** The joint `bones` non-zero bones above `joint` (zero-length bones, as CMU's, do not count). */
+int bonesAbove(const Skeleton &skeleton, const std::vector<RigidTransform> &world, int joint, int bones)
+{
+    int j = joint;
+    while (bones > 0 && j >= 0) {
+        const int p = skeleton.parents[j];
+        if (p < 0)
+            return -1;
+        if ((world[j].translation - world[p].translation).norm() > 1e-9)
+            --bones;
+        j = p;
+    }
+    return j;
+}
+
+bool isAncestor(const Skeleton &skeleton, int ancestor, int joint)
+{
+    for (int j = joint; j >= 0; j = skeleton.parents[j])
+        if (j == ancestor)
+            return true;
+    return false;
+}
+
+} // namespace
+
+std::vector<BodyLine> humanoidLimbLines(const Skeleton &skeleton, const HumanoidMap &map)
+{
+    std::vector<BodyLine> lines;
+    if (!map.complete())
+        return lines;
+    const auto world = restWorldTransforms(skeleton);
+    auto add = [&](const char *id, int first, int end) {
+        const int tip = extremityTip(skeleton, end);
+        if (first < 0 || tip < 0 || first == tip || !isAncestor(skeleton, first, tip))
+            return;
+        lines.push_back({id, jointPath(skeleton, first, tip)});
+    };
+    add("left_arm", bonesAbove(skeleton, world, map.joint(Extremity::LeftHand), 2), map.joint(Extremity::LeftHand));
+    add("right_arm", bonesAbove(skeleton, world, map.joint(Extremity::RightHand), 2), map.joint(Extremity::RightHand));
+    add("left_leg", bonesAbove(skeleton, world, map.joint(Extremity::LeftFoot), 2), map.joint(Extremity::LeftFoot));
+    add("right_leg", bonesAbove(skeleton, world, map.joint(Extremity::RightFoot), 2), map.joint(Extremity::RightFoot));
+    // The neck starts below the joint where the arms leave the spine (the chest).
+    const int head = map.joint(Extremity::Head);
+    const std::vector<int> toArm = jointPath(skeleton, head, map.joint(Extremity::LeftHand));
+    size_t lca = 0;
+    while (lca + 1 < toArm.size() && skeleton.parents[toArm[lca]] == toArm[lca + 1])
+        ++lca;
+    const int neck = lca > 0 ? toArm[lca - 1] : -1; // toArm[lca]: the chest; its child on the head's side
+    add("neck", neck, head);
+    add("spine", map.root, head);
+    return lines;
+}
+
+std::vector<BodyLine> leafLimbLines(const Skeleton &skeleton)
+{
+    const auto children = skeleton.children();
+    std::vector<int> ends;
+    for (int j = 0; j < skeleton.size(); ++j)
+        if (children[j].empty() && skeleton.parents[j] >= 0)
+            ends.push_back(j);
+    keepFarthestEnds(skeleton, ends);
+    std::vector<BodyLine> lines;
+    for (int end : ends) {
+        int first = end;
+        while (skeleton.parents[first] >= 0 && children[skeleton.parents[first]].size() < 2)
+            first = skeleton.parents[first];
+        if (skeleton.parents[first] < 0 || first == end)
+            continue; // a single chain (its maximal line is the limb), or a one-joint branch
+        lines.push_back({"limb:" + skeleton.names[first], jointPath(skeleton, first, end)});
+    }
+    return lines;
+}
+
+bool isLimbLineId(std::string_view id)
+{
+    for (std::string_view limb : {"left_arm", "right_arm", "left_leg", "right_leg", "neck", "spine"})
+        if (id == limb)
+            return true;
+    return id.rfind("limb:", 0) == 0;
+}
+
 } // namespace linea

@@ -1,4 +1,5 @@
 #include "solve/bodylinechoice.h"
+#include "solve/limblines.h"
 
 #include <algorithm>
 #include <cmath>
@@ -93,18 +94,25 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
 {
     const Skeleton &sk = character.skeleton;
     mCandidates.clear();
-    std::vector<int> lines;
+    std::vector<int> lines, limbs;
     if (stroke.bodyLine != "auto") {
         for (size_t i = 0; i < character.bodyLines.size(); ++i)
             if (character.bodyLines[i].id == stroke.bodyLine)
                 lines.push_back(static_cast<int>(i));
-        if (lines.empty())
+        for (size_t i = 0; lines.empty() && i < character.limbLines.size(); ++i)
+            if (character.limbLines[i].id == stroke.bodyLine)
+                limbs.push_back(static_cast<int>(i));
+        if (lines.empty() && limbs.empty())
             return makeError("unknown body line '" + stroke.bodyLine + "' for this character; use auto or an id from 'linea-cli chains'");
     } else {
+        // A stroke that starts at a limb's first joint may pose that limb alone: the limb lines
+        // there join the body lines, and the choice decides (a hand-to-hand line seen from the
+        // side can start over a hip too).
+        limbs = limbsAtStart(character, stroke);
         lines.resize(character.bodyLines.size());
         std::iota(lines.begin(), lines.end(), 0);
     }
-    if (lines.empty())
+    if (lines.empty() && limbs.empty())
         return makeError("the character has no body lines");
     const bool secondary = stroke.kind == StrokeKind::Secondary;
     mLocked.clear();
@@ -120,44 +128,53 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
     problem.startWorld = mWorld;
     problem.startRoot = start.root;
     problem.principal = mPrincipal;
-    problem.locked = mLocked;
     problem.camera = stroke.camera;
     problem.viewport = stroke.viewport;
     problem.curve = &mCurve;
-    problem.moveRoot = !secondary;
     problem.floor = mOptions.floor;
     problem.height = character.height;
     std::string firstError;
-    for (int line : lines) {
-        for (bool reversed : {false, true}) {
-            const std::vector<int> &joints = character.bodyLines[line].joints;
-            mPath.assign(joints.begin(), joints.end());
-            if (reversed)
-                std::reverse(mPath.begin(), mPath.end());
-            problem.path = mPath;
-            markHolds(mPath);
-            problem.floorSkip = mFloorSkip;
-            problem.held = mHeld;
-            problem.tethers = mTethers;
-            Candidate c;
-            c.line = line;
-            c.reversed = reversed;
-            if (Status s = mSolver.prepare(problem, c.setup); !s) {
-                if (firstError.empty())
-                    firstError = s.message();
-                continue;
-            }
-            if (secondary && stroke.bodyLine == "auto" && !mLocked.empty()) {
-                const int need = std::max(mOptions.minFreeSlots,
-                                          int(std::ceil(mOptions.minFreeFraction * c.setup.slotCount)));
-                if (c.setup.freeSlots < need)
-                    continue;
-            }
-            c.viewDistance = viewDistance(c.setup);
-            c.shapeDistance = viewDistance(c.setup, c.setup.moveRoot);
-            mCandidates.push_back(c);
+    auto add = [&](int line, bool limb, bool reversed) {
+        const std::vector<int> &joints = limb ? character.limbLines[line].joints : character.bodyLines[line].joints;
+        mPath.assign(joints.begin(), joints.end());
+        if (reversed)
+            std::reverse(mPath.begin(), mPath.end());
+        problem.path = mPath;
+        // A limb line turns only what hangs below its first joint, whatever the stroke's kind.
+        if (limb)
+            limbLocks(sk, joints, mLimbLocked);
+        problem.locked = limb ? std::span<const unsigned char>(mLimbLocked) : std::span<const unsigned char>(mLocked);
+        problem.moveRoot = !secondary && !limb;
+        markHolds(mPath);
+        problem.floorSkip = mFloorSkip;
+        problem.held = mHeld;
+        problem.tethers = mTethers;
+        Candidate c;
+        c.line = line;
+        c.limb = limb;
+        c.reversed = reversed;
+        if (Status s = mSolver.prepare(problem, c.setup); !s) {
+            if (firstError.empty())
+                firstError = s.message();
+            return;
         }
-    }
+        if (!limb && secondary && stroke.bodyLine == "auto" && !mLocked.empty()) {
+            const int need = std::max(mOptions.minFreeSlots, int(std::ceil(mOptions.minFreeFraction * c.setup.slotCount)));
+            if (c.setup.freeSlots < need)
+                return;
+        }
+        c.viewDistance = viewDistance(c.setup);
+        c.shapeDistance = viewDistance(c.setup, c.setup.moveRoot);
+        mCandidates.push_back(c);
+    };
+    for (int line : lines)
+        for (bool reversed : {false, true})
+            add(line, false, reversed);
+    // Auto found the limb by where the stroke starts: drawn from its first joint out.
+    for (int limb : limbs)
+        for (bool reversed : {false, true})
+            if (!reversed || stroke.bodyLine != "auto")
+                add(limb, true, reversed);
     if (mCandidates.empty())
         return makeError(!firstError.empty() ? firstError
                                              : "no body line keeps enough free bones for this secondary stroke");
@@ -221,7 +238,7 @@ int StrokeSolver::chooseDirection(int chosen, const IterationCallback &callback)
     const Candidate &winner = mCandidates[chosen];
     int sibling = -1;
     for (int i = 0; i < static_cast<int>(mCandidates.size()); ++i)
-        if (i != chosen && mCandidates[i].line == winner.line)
+        if (i != chosen && mCandidates[i].line == winner.line && mCandidates[i].limb == winner.limb)
             sibling = i;
     if (sibling < 0)
         return chosen;
@@ -321,8 +338,9 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     holdTorso(chosen, character);
     const Candidate &winner = mCandidates[chosen];
     mSolver.writePose(winner.setup, winner.state, start, out);
-    summary.result = {character.bodyLines[winner.line].id, winner.reversed, winner.state.energy, {}};
-    plantHolds(character, character.bodyLines[winner.line].joints, winner.setup.axis, out, summary.result.contacts);
+    const BodyLine &line = lineOf(character, winner);
+    summary.result = {line.id, winner.reversed, winner.state.energy, {}};
+    plantHolds(character, line.joints, winner.setup.axis, out, summary.result.contacts);
     summary.iterations = winner.state.iterations;
     summary.converged = winner.state.converged;
     summary.candidates = count;

@@ -54,6 +54,14 @@ struct SolveOptions {
     /// Refuse a stroke that lies farther than this many character heights (on screen) from
     /// every joint: a stroke in empty space beside the character is a slip, not a pose.
     double strayDistance = 1.0;
+    /// Auto takes a limb line (issue 15: "left_arm", "spine", ...) when the stroke starts within
+    /// this fraction of the character's height on screen (at least limbStartPixels) of the
+    /// limb's first joint (shoulder, hip, neck, pelvis) and nearer it than any body line's end.
+    double limbStartRadius = 0.06;
+    double limbStartPixels = 12;
+    /// ... and when the stroke is at most this many times the limb's on-screen length (its
+    /// length in the viewing plane, or as seen now if longer).
+    double limbLengthRatio = 1.4;
 
     /** The plain reference solver (PoseSolverOptions::reference()) with the same choice rules. */
     static SolveOptions reference()
@@ -102,7 +110,8 @@ public:
 
 private:
     struct Candidate {
-        int line = 0;
+        int line = 0;      ///< index in character.bodyLines, or in limbLines when `limb`
+        bool limb = false;
         bool reversed = false;
         LineSetup setup;
         LineState state;
@@ -122,6 +131,9 @@ private:
     void plantHolds(const Character &character, std::span<const int> path, const Vec3 &axis, Pose &out,
                     std::vector<std::string> &contacts) const;
     Status checkStray(const Character &character, const Stroke &stroke) const;
+    /// limblines.cpp: the limb lines whose first joint the stroke starts at (Auto).
+    std::vector<int> limbsAtStart(const Character &character, const Stroke &stroke) const;
+    const BodyLine &lineOf(const Character &character, const Candidate &c) const;
     double viewDistance(const LineSetup &setup, bool shapeOnly = false) const;
     void score(Candidate &c);
     double poseChange(const Candidate &c) const; ///< sum of the squared angles its solve turned
@@ -145,7 +157,7 @@ private:
     ArcLengthCurve mCurve;
     std::vector<RigidTransform> mWorld, mCandidateWorld;
     std::pair<int, int> mTorso{-1, -1}; ///< the humanoid's root and head joints
-    std::vector<unsigned char> mPrincipal, mLocked, mFloorSkip;
+    std::vector<unsigned char> mPrincipal, mLocked, mFloorSkip, mLimbLocked;
     struct Hold {
         Limb limb;
         RigidTransform end;            ///< where the limb's end joint is held (world)

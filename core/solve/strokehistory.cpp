@@ -112,8 +112,8 @@ Status solveKeyframe(Project &project, const Character &character, int k, Stroke
             return makeError(where + ".strokes[" + std::to_string(s) + "]: " + summary.message());
         stroke.result = summary->result;
         planted = summary->result.contacts;
-        if (stroke.kind == StrokeKind::LineOfAction)
-            lastLineOfAction = summary->result.bodyLine;
+        if (stroke.kind == StrokeKind::LineOfAction && !isLimbLineId(summary->result.bodyLine))
+            lastLineOfAction = summary->result.bodyLine; // a limb line is no line of action
         current = next;
         if (progress) {
             info.energy = summary->result.energy;

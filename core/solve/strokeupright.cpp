@@ -105,7 +105,7 @@ void StrokeSolver::holdTorso(int chosen, const Character &character)
     const int head = mTorso.second;
     if (head < 0 || torsoTurn(c) <= kTurnedOverRad)
         return;
-    const std::vector<int> &joints = character.bodyLines[c.line].joints;
+    const std::vector<int> &joints = lineOf(character, c).joints;
     const int lcaSlot = c.setup.slot[c.setup.lcaNode];
     if (lcaSlot < 0 || !c.setup.slotFree[lcaSlot] || c.setup.freeSlots < 2 ||
         std::any_of(joints.begin(), joints.end(), [&](int j) { return isAncestorOrSelf(character.skeleton, head, j); }))

@@ -96,7 +96,7 @@ std::string StrokeController::primaryLineFor(const Stroke &stroke) const
     if (stroke.kind != StrokeKind::Secondary || !key)
         return {};
     for (auto it = key->strokes.rbegin(); it != key->strokes.rend(); ++it)
-        if (it->kind == StrokeKind::LineOfAction && it->result)
+        if (it->kind == StrokeKind::LineOfAction && it->result && !isLimbLineId(it->result->bodyLine))
             return it->result->bodyLine;
     return {};
 }
