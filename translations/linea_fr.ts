@@ -42,6 +42,35 @@
         <extracomment>A body line between two extremities, e.g. &quot;Head – Left foot&quot;.</extracomment>
         <translation>%1 – %2</translation>
     </message>
+    <message>
+        <source>Left arm</source>
+        <translation>Bras gauche</translation>
+    </message>
+    <message>
+        <source>Right arm</source>
+        <translation>Bras droit</translation>
+    </message>
+    <message>
+        <source>Left leg</source>
+        <translation>Jambe gauche</translation>
+    </message>
+    <message>
+        <source>Right leg</source>
+        <translation>Jambe droite</translation>
+    </message>
+    <message>
+        <source>Neck</source>
+        <translation>Cou</translation>
+    </message>
+    <message>
+        <source>Spine</source>
+        <translation>Colonne</translation>
+    </message>
+    <message>
+        <source>Limb from %1</source>
+        <extracomment>A limb line of a rig without a humanoid map, from the named joint out to its tip.</extracomment>
+        <translation>Membre depuis %1</translation>
+    </message>
 </context>
 <context>
     <name>CanvasActions</name>
@@ -850,6 +879,10 @@
     <message>
         <source>The solver picks the body line closest to the stroke</source>
         <translation>Le solveur choisit la ligne du corps la plus proche du trait</translation>
+    </message>
+    <message>
+        <source>%1: poses this limb alone, from its first joint out; the rest of the body stays. Auto takes it when a stroke starts at that joint.</source>
+        <translation>%1 : pose ce membre seul, depuis sa première articulation ; le reste du corps ne bouge pas. Auto le prend quand un trait part de cette articulation.</translation>
     </message>
     <message>
         <source>The last stroke of this keyframe used this line</source>

@@ -37,6 +37,11 @@ void plantInViewPlane(const Skeleton &sk, const Limb &limb, const RigidTransform
 {
     std::vector<RigidTransform> world = worldTransforms(sk, pose);
     const Vec3 h = world[limb.upper].translation, k = world[limb.middle].translation, e = world[limb.end].translation;
+    // A limb the solve left where it was held (a limb line elsewhere, the root still) stays
+    // exactly as it is: solving its triangle again would only round its angles.
+    if ((e - end.translation).norm() <= 1e-12 * std::max((k - h).norm() + (e - k).norm(), 1e-12) &&
+        world[limb.end].rotation.angularDistance(end.rotation) <= 1e-12)
+        return;
     auto inPlane = [&](const Vec3 &v) { return Vec3(v - v.dot(a) * a); };
     const Vec3 toTarget = inPlane(end.translation - h);
     const double l1 = inPlane(k - h).norm(), l2 = inPlane(e - k).norm(), d = toTarget.norm();

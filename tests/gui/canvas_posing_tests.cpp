@@ -165,3 +165,37 @@ TEST_CASE("a tablet stroke is drawn with its pressure as width and solved on rel
     REQUIRE(f.document.project().keyframes.size() == 1);
     CHECK(f.document.project().keyframes[0].strokes.size() == 1);
 }
+
+TEST_CASE("a stroke from the shoulder out poses the arm alone; a limb picked by name poses that limb", "[canvas]")
+{
+    CanvasFixture f(makeMannequin());
+    SketchTool tool;
+    f.canvas.setSketchTool(&tool);
+    f.view(ViewPreset::Front);
+    const Skeleton &sk = f.document.character()->skeleton;
+    const Pose rest = f.document.pose();
+    drawThrough(f.canvas, bentLine(f, "left_arm", Vec3::UnitZ(), 0.5));
+    const Keyframe &key = f.document.project().keyframes.at(0);
+    REQUIRE(key.strokes.size() == 1);
+    REQUIRE(key.strokes[0].result);
+    CHECK(key.strokes[0].result->bodyLine == "left_arm");
+    const Pose afterArm = f.document.pose();
+    CHECK((afterArm.root - rest.root).norm() < 1e-12);
+    for (const char *name : {"Hips", "Spine", "Spine1", "Neck", "Head", "LeftShoulder", "RightArm", "LeftUpLeg"}) {
+        INFO(name);
+        const int j = sk.find(name);
+        REQUIRE(j >= 0);
+        CHECK(afterArm.rotations[j].angularDistance(rest.rotations[j]) < 1e-9);
+    }
+    const int hand = sk.find("LeftHand");
+    CHECK((worldPositions(sk, afterArm)[hand] - worldPositions(sk, rest)[hand]).norm() > 0.05);
+
+    tool.setBodyLine(QStringLiteral("right_leg"));
+    drawThrough(f.canvas, bentLine(f, "right_leg", Vec3::UnitZ(), 0.3));
+    REQUIRE(f.document.project().keyframes.at(0).strokes.size() == 2);
+    CHECK(f.document.project().keyframes.at(0).strokes[1].result->bodyLine == "right_leg");
+    CHECK((f.document.pose().root - rest.root).norm() < 1e-12);
+    f.document.undoStack()->undo();
+    f.document.undoStack()->undo();
+    CHECK(f.document.project().keyframes.empty());
+}

@@ -33,6 +33,22 @@ QString bodyLineName(const std::string &id)
             return QCoreApplication::translate("BodyLineNames", "%1 – %2")
                 .arg(extremityName(*first), extremityName(*second));
     }
+    // Limb lines (issue 15).
+    if (id == "left_arm")
+        return QCoreApplication::translate("BodyLineNames", "Left arm");
+    if (id == "right_arm")
+        return QCoreApplication::translate("BodyLineNames", "Right arm");
+    if (id == "left_leg")
+        return QCoreApplication::translate("BodyLineNames", "Left leg");
+    if (id == "right_leg")
+        return QCoreApplication::translate("BodyLineNames", "Right leg");
+    if (id == "neck")
+        return QCoreApplication::translate("BodyLineNames", "Neck");
+    if (id == "spine")
+        return QCoreApplication::translate("BodyLineNames", "Spine");
+    if (id.rfind("limb:", 0) == 0)
+        //: A limb line of a rig without a humanoid map, from the named joint out to its tip.
+        return QCoreApplication::translate("BodyLineNames", "Limb from %1").arg(QString::fromStdString(id.substr(5)));
     return QString::fromStdString(id);
 }
 

@@ -101,6 +101,13 @@ void BodyLinePanel::rebuild()
             item->setData(kIdRole, QString::fromStdString(line.id));
             item->setToolTip(QString::fromStdString(line.id));
         }
+        for (const BodyLine &line : character->limbLines) {
+            auto *item = new QListWidgetItem(bodyLineName(line.id), mList);
+            item->setData(kIdRole, QString::fromStdString(line.id));
+            item->setToolTip(tr("%1: poses this limb alone, from its first joint out; the rest of the body stays. "
+                                "Auto takes it when a stroke starts at that joint.")
+                                 .arg(QString::fromStdString(line.id)));
+        }
     }
     mTool->setHoveredBodyLine({});
     if (!itemFor(mTool->bodyLine()))
