@@ -166,7 +166,7 @@ TEST_CASE("a tablet stroke is drawn with its pressure as width and solved on rel
     CHECK(f.document.project().keyframes[0].strokes.size() == 1);
 }
 
-TEST_CASE("a stroke from the shoulder out poses the arm alone; a limb picked by name poses that limb", "[canvas]")
+TEST_CASE("a stroke from the shoulder out poses the arm alone, and a limb picked by name poses that limb", "[canvas]")
 {
     CanvasFixture f(makeMannequin());
     SketchTool tool;
