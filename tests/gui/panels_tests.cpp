@@ -134,19 +134,22 @@ std::string lastRequestedLine(const Document &document, int frame)
 
 } // namespace
 
-TEST_CASE("the body-line panel lists Auto and the mannequin's ten lines by name", "[panels]")
+TEST_CASE("the body-line panel lists Auto, the mannequin's ten lines and its six limb lines by name", "[panels]")
 {
     Document document;
     document.setCharacter(makeMannequin());
     SketchTool tool;
     BodyLinePanel panel(&document, &tool);
     const QStringList texts = rowTexts(panel);
-    REQUIRE(texts.size() == 11);
+    REQUIRE(texts.size() == 17);
     CHECK(texts[0] == QStringLiteral("Auto"));
     CHECK(texts.contains(QStringLiteral("Head – Left foot")));
     CHECK(texts.contains(QStringLiteral("Left hand – Right hand")));
     CHECK(texts.contains(QStringLiteral("Left foot – Right foot")));
+    CHECK(texts.mid(11) == QStringList{"Left arm", "Right arm", "Left leg", "Right leg", "Neck", "Spine"});
     for (const BodyLine &line : document.character()->bodyLines)
+        CHECK(panel.itemFor(QString::fromStdString(line.id)) != nullptr);
+    for (const BodyLine &line : document.character()->limbLines)
         CHECK(panel.itemFor(QString::fromStdString(line.id)) != nullptr);
     CHECK(panel.list()->currentItem() == panel.itemFor(QStringLiteral("auto")));
 }
@@ -160,19 +163,19 @@ TEST_CASE("the panel is rebuilt for an imported rig: CMU 01_01, then a two-chain
     tool.setBodyLine(QStringLiteral("head-left_hand"));
 
     importThroughDialog(document, kCmu);
-    REQUIRE(panel.list()->count() == 11);
+    REQUIRE(panel.list()->count() == 17); // Auto, ten lines, six limbs
     CHECK(rowTexts(panel).contains(QStringLiteral("Right hand – Right foot")));
     CHECK(tool.bodyLine() == QStringLiteral("head-left_hand")); // the CMU rig has that line too
 
     importThroughDialog(document, kTwoChains);
     const Character &twoChains = *document.character();
     REQUIRE_FALSE(twoChains.humanoid);
-    REQUIRE(panel.list()->count() == int(twoChains.bodyLines.size()) + 1);
+    REQUIRE(panel.list()->count() == int(twoChains.bodyLines.size() + twoChains.limbLines.size()) + 1);
     CHECK(rowTexts(panel).contains(QStringLiteral("Bone-Bone.006_end"))); // leaf lines by id
     CHECK(tool.bodyLine() == QStringLiteral("auto")); // the old choice is no line of this rig
 
     document.undoStack()->undo();
-    CHECK(panel.list()->count() == 11);
+    CHECK(panel.list()->count() == 17);
 }
 
 TEST_CASE("clicking a row chooses the line for new strokes, and the tool's choice selects the row", "[panels]")
