@@ -7,6 +7,7 @@
 #include "eval/secondary.h"
 #include "eval/upsidedown.h"
 #include "solvetestutil.h"
+#include "testrigs.h"
 
 #include <catch2/catch.hpp>
 
@@ -18,24 +19,6 @@ using namespace linea;
 using namespace linea::test;
 
 namespace {
-
-std::optional<Character> loadRig(const std::string &relative, const std::map<std::string, std::string> &extremities = {})
-{
-    const std::string path = std::string(LINEA_ASSIMP_MODELS) + "/" + relative;
-    if (!std::filesystem::exists(path))
-        return std::nullopt;
-    auto c = importCharacter(path);
-    REQUIRE(c.ok());
-    if (!extremities.empty())
-        REQUIRE(finishCharacter(*c, extremities).ok());
-    REQUIRE(c->humanoid);
-    return std::move(c.value());
-}
-
-// As solver_figures_tests.cpp gives them: Linea does not find this rig's extremities by itself.
-const std::map<std::string, std::string> kEpilepticExtremities = {
-    {"root", "B_LowerPelvis"},       {"head", "B_Root_Neck_H"},      {"left_hand", "B_Hand_Left"},
-    {"right_hand", "B_Hand_Right"}, {"left_foot", "B_Ankle_Left"}, {"right_foot", "B_Ankle_Right"}};
 
 std::vector<std::pair<std::string, Character>> rigs()
 {

@@ -7,6 +7,7 @@
 #include "eval/reach.h"
 #include "io/bvhreader.h"
 #include "solvetestutil.h"
+#include "testrigs.h"
 
 #include <catch2/catch.hpp>
 
@@ -18,25 +19,6 @@ using namespace linea;
 using namespace linea::test;
 
 namespace {
-
-std::optional<Character> loadRig(const std::string &relative, const std::map<std::string, std::string> &extremities = {})
-{
-    const std::string path = std::string(LINEA_ASSIMP_MODELS) + "/" + relative;
-    if (!std::filesystem::exists(path))
-        return std::nullopt;
-    auto c = importCharacter(path);
-    REQUIRE(c.ok());
-    if (!extremities.empty())
-        REQUIRE(finishCharacter(*c, extremities).ok());
-    REQUIRE(c->humanoid);
-    return std::move(c.value());
-}
-
-// Nobody tuned the solver on this one; Linea does not find its extremities by itself (the head
-// is a neck root, the feet have no end sites), so they are given as a project's "humanoid" would.
-const std::map<std::string, std::string> kEpilepticExtremities = {
-    {"root", "B_LowerPelvis"},       {"head", "B_Root_Neck_H"},      {"left_hand", "B_Hand_Left"},
-    {"right_hand", "B_Hand_Right"}, {"left_foot", "B_Ankle_Left"}, {"right_foot", "B_Ankle_Right"}};
 
 /** Cases and figures of several rigs, pooled as the bench pools them. */
 struct Pool {
