@@ -4,6 +4,8 @@
 #include "character/character.h"
 #include "solve/strokehistory.h"
 
+#include "bentstroke.h"
+
 #include <catch2/catch.hpp>
 
 using namespace linea;
@@ -19,25 +21,7 @@ const Character &mannequin()
 /** A front-view stroke through the mannequin's `lineId` bent by `bend` radians at every joint. */
 Stroke strokeThrough(const std::string &lineId, double bend, StrokeKind kind = StrokeKind::LineOfAction)
 {
-    const Character &c = mannequin();
-    const BodyLine *line = c.findBodyLine(lineId);
-    REQUIRE(line != nullptr);
-    Pose pose = Pose::rest(c.skeleton);
-    for (size_t i = 1; i + 1 < line->joints.size(); ++i)
-        pose.rotations[line->joints[i]] = Quat(Eigen::AngleAxisd(bend, Vec3::UnitZ()));
-    const auto world = worldPositions(c.skeleton, pose);
-    Stroke s;
-    s.kind = kind;
-    s.bodyLine = lineId;
-    s.camera.eye = {0, 0.9, 4.5};
-    s.camera.target = {0, 0.9, 0};
-    s.viewport = {1280, 720};
-    for (size_t i = 0; i + 1 < line->joints.size(); ++i)
-        for (int k = 0; k < 6; ++k)
-            s.points.push_back(projectToPixels(
-                s.camera, s.viewport,
-                world[line->joints[i]] + (world[line->joints[i + 1]] - world[line->joints[i]]) * (k / 6.0)));
-    return s;
+    return test::bentStroke(mannequin(), lineId, bend, kind);
 }
 
 Project twoKeys()
