@@ -192,3 +192,75 @@ TEST_CASE("a stroke drawn in empty space beside the character is refused, not so
     REQUIRE_FALSE(r.ok());
     CHECK(r.message().find("too far from the character") != std::string::npos);
 }
+
+TEST_CASE("a hand on the floor when a stroke starts is planted like a foot", "[solver][grounding]")
+{
+    const Character ch = makeMannequin();
+    const Skeleton &sk = ch.skeleton;
+    const double h = ch.height;
+    const Vec3 axis = viewingPlaneAxis(sideCamera());
+    const std::vector<int> hand = {sk.find("RightHand"), sk.find("RightHand_End")};
+    const std::vector<int> feet = {sk.find("LeftFoot"),  sk.find("LeftToeBase"),  sk.find("LeftToe_End"),
+                                   sk.find("RightFoot"), sk.find("RightToeBase"), sk.find("RightToe_End")};
+    const double sole = lowest(worldPositions(sk, Pose::rest(sk)), feet);
+    // A crouch, leaning forward, the right arm hanging straight down, deeper until its fingertips
+    // touch the floor; the feet stay flat on it.
+    auto crouch = [&](double t, double lean) {
+        std::map<std::string, double> angles = {{"Spine", -lean * t}, {"Spine1", -0.3 * t}, {"Neck", 0.4 * t}};
+        for (const std::string side : {"Left", "Right"}) {
+            angles[side + "UpLeg"] = t;
+            angles[side + "Leg"] = -2 * t;
+            angles[side + "Foot"] = t;
+        }
+        Pose pose = viewPlanePose(sk, axis, angles);
+        const int arm = sk.find("RightArm"), forearm = sk.find("RightForeArm");
+        const Quat armWorld = worldTransforms(sk, pose)[arm].rotation;
+        pose.rotations[arm] =
+            Quat::FromTwoVectors(sk.restTranslations[forearm], armWorld.conjugate() * Vec3(0, -1, 0));
+        return grounded(sk, pose, feet);
+    };
+    double lo = 0.6, hi = 1.6;
+    REQUIRE(lowest(worldPositions(sk, crouch(hi, 0.5)), hand) < sole);
+    for (int i = 0; i < 50; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (lowest(worldPositions(sk, crouch(mid, 0.5)), hand) > sole ? lo : hi) = mid;
+    }
+    const Pose start = crouch(hi, 0.5);
+    const auto startWorld = worldPositions(sk, start);
+    REQUIRE(std::abs(lowest(startWorld, hand) - sole) < 1e-6);
+    // From the side, a stroke that lifts the chest: the body moves, the hand has to stay.
+    const Pose target = crouch(hi, 0.3);
+    const Stroke stroke =
+        makeStroke(drawThrough(test::projectJoints(sk, target, ch.findBodyLine("head-left_foot")->joints,
+                                                   sideCamera(), testViewport()),
+                               {}),
+                   sideCamera(), testViewport(), "head-left_foot");
+    double driftWithout = 0;
+    for (bool floor : {true, false}) {
+        SolveOptions options;
+        options.floor = floor;
+        StrokeSolver solver(options);
+        Pose solved;
+        auto r = solver.solve(ch, stroke, start, "", solved);
+        REQUIRE(r.ok());
+        const auto world = worldPositions(sk, solved);
+        double drift = 0;
+        for (int j : hand)
+            drift = std::max(drift, (world[j] - startWorld[j]).norm() / h);
+        std::string planted;
+        for (const std::string &name : r->result.contacts)
+            planted += name + " ";
+        INFO("floor " << floor << ": the right hand moved " << 100 * drift << " % of the height; planted " << planted);
+        if (floor) {
+            CHECK(std::find(r->result.contacts.begin(), r->result.contacts.end(), "RightHand_End") !=
+                  r->result.contacts.end());
+            CHECK(drift <= 0.01);
+            for (int j : footJoints(sk, "Right"))
+                CHECK((world[j] - startWorld[j]).norm() <= 0.01 * h);
+        } else {
+            driftWithout = drift;
+        }
+    }
+    INFO("without the floor the hand moves " << 100 * driftWithout << " % of the height");
+    CHECK(driftWithout > 0.03); // without contacts the chest carries the hand away: the test can fail
+}
