@@ -75,24 +75,30 @@ inline void drawThrough(QWidget &w, const std::vector<Vec2> &points, Qt::Keyboar
  * turning each inner joint by `bend` about `axis` (world axes equal the mannequin's local ones
  * at rest): a stroke a user would draw to bend that line.
  */
-inline std::vector<Vec2> bentLine(const CanvasFixture &f, const std::string &id, const Vec3 &axis, double bend,
-                                  size_t skipInner = 0)
+inline std::vector<Vec2> bentLine(const Document &document, const SketchCanvas &canvas, const std::string &id,
+                                  const Vec3 &axis, double bend, size_t skipInner = 0)
 {
-    const Character &c = *f.document.character();
+    const Character &c = *document.character();
     const BodyLine *line = c.findBodyLine(id);
     REQUIRE(line != nullptr);
-    Pose pose = f.document.pose();
+    Pose pose = document.pose();
     for (size_t i = 1 + skipInner; i + 1 < line->joints.size(); ++i)
         pose.rotations[line->joints[i]] = pose.rotations[line->joints[i]] * Quat(Eigen::AngleAxisd(bend, axis));
     const auto world = worldPositions(c.skeleton, pose);
     std::vector<Vec2> pixels;
     for (size_t i = 0; i + 1 < line->joints.size(); ++i)
         for (int k = 0; k < 5; ++k)
-            pixels.push_back(projectToPixels(f.canvas.camera(), f.canvas.viewport(),
+            pixels.push_back(projectToPixels(canvas.camera(), canvas.viewport(),
                                              world[line->joints[i]] +
                                                  (world[line->joints[i + 1]] - world[line->joints[i]]) * (k / 5.0)));
-    pixels.push_back(projectToPixels(f.canvas.camera(), f.canvas.viewport(), world[line->joints.back()]));
+    pixels.push_back(projectToPixels(canvas.camera(), canvas.viewport(), world[line->joints.back()]));
     return pixels;
+}
+
+inline std::vector<Vec2> bentLine(const CanvasFixture &f, const std::string &id, const Vec3 &axis, double bend,
+                                  size_t skipInner = 0)
+{
+    return bentLine(f.document, f.canvas, id, axis, bend, skipInner);
 }
 
 /** Pixels for which pred holds. */
