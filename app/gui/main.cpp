@@ -1,6 +1,8 @@
 // linea: the desktop app. Parses the command line, loads the character, shows the main window.
 #include "mainwindow.h"
 
+#include "benchframes.h"
+
 #include "language.h"
 #include "settings.h"
 
@@ -8,10 +10,7 @@
 #include "document.h"
 #include "files/filecontroller.h"
 #include "files/projectfile.h"
-#include "canvas/framebench.h"
 #include "gl/glformat.h"
-#include "playbackbench.h"
-#include "canvas/sketchcanvas.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -20,37 +19,6 @@
 #include <cstring>
 
 namespace {
-
-// Hidden --bench-frames N: renders N frames of the mannequin at 1600x1000, prints median times,
-// then plays and scrubs it and prints the rates (figures to report; no test asserts them).
-int runFrameBench(linea::Document &document, int frames)
-{
-    linea::SketchCanvas canvas(&document);
-    canvas.resize(1600, 1000);
-    canvas.show();
-    if (!linea::waitForExposed(canvas))
-        return 1;
-    linea::paintNow(canvas); // the first frame compiles shaders and uploads the mesh
-    const linea::FrameBenchResult r = linea::benchFrames(canvas, frames);
-    std::printf("frames %d at 1600x1000: median paint %.2f ms (GL to glFinish), median frame %.2f ms (change to presented)\n",
-                r.frames, r.medianPaintMs, r.medianFrameMs);
-    std::printf("  by pass (medians): character %.2f, backdrop %.2f, antialiasing (%s) %.2f, overlay %.2f ms\n",
-                r.sceneMs, r.backdropMs, r.antialiasing, r.antialiasMs, r.overlayMs);
-    std::printf("  CPU time of a repaint, all threads: %.2f ms; still (antialiased) frame paint %.2f ms "
-                "(antialiasing %.2f)\n",
-                r.medianCpuMs, r.medianStillPaintMs, r.stillAntialiasMs);
-    std::printf("  scrubbing, camera still: median paint %.2f ms, median step (set frame to painted) %.2f ms\n",
-                r.medianScrubPaintMs, r.medianScrubFrameMs);
-    std::printf("    by pass (medians): character %.2f, backdrop %.2f, overlay %.2f ms; setCurrentFrame %.2f ms\n",
-                r.scrubSceneMs, r.scrubBackdropMs, r.scrubOverlayMs, r.medianScrubChangeMs);
-    const linea::PlaybackBenchResult p = linea::benchPlayback(canvas, 2.0);
-    std::printf("playback: canvas alone %.1f repaints/s, document sampling %.0f frames/s\n",
-                p.canvasRepaintsPerSecond, p.documentSamplesPerSecond);
-    std::printf("  playing at %.0f fps for 2 s: %.1f canvas updates/s, %d frames posed, %d shown and %d dropped\n",
-                p.fps, p.playUpdatesPerSecond, p.playFramesPosed, p.playShown, p.playDropped);
-    std::printf("  scrubbing as fast as it paints: %.1f canvas updates/s\n", p.scrubUpdatesPerSecond);
-    return 0;
-}
 
 void addOptions(QCommandLineParser &parser, QCommandLineOption &bench, const QCommandLineOption &play)
 {
@@ -81,6 +49,18 @@ void openStartupFile(linea::MainWindow &window, const QCommandLineParser &parser
         window.files()->openFile(path);
 }
 
+/**
+ * Where the window system sends no frame callbacks (X11 without a compositor's frame sync),
+ * QWindow::requestUpdate(), which schedules every canvas frame, first waits
+ * QT_QPA_UPDATE_IDLE_TIME, 5 ms by default: a third of a whole frame at 1600x1000 on llvmpipe
+ * (README, Speed). Input is still read between frames. A value the user set stays.
+ */
+void presentFramesWithoutIdleWait()
+{
+    if (!qEnvironmentVariableIsSet("QT_QPA_UPDATE_IDLE_TIME"))
+        qputenv("QT_QPA_UPDATE_IDLE_TIME", "0");
+}
+
 bool wantsInfoOnly(int argc, char **argv)
 {
     for (int i = 1; i < argc; ++i)
@@ -106,6 +86,7 @@ int main(int argc, char **argv)
         return 0;
     }
     linea::setDefaultSurfaceFormat();
+    presentFramesWithoutIdleWait();
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("Linea"));
     QApplication::setApplicationName(QStringLiteral("Linea"));
@@ -127,7 +108,7 @@ int main(int argc, char **argv)
             document.resetProject(std::move(loaded->project), std::move(loaded->character),
                                   parser.positionalArguments().first());
         }
-        return runFrameBench(document, std::max(parser.value(bench).toInt(), 1));
+        return linea::runFrameBench(document, std::max(parser.value(bench).toInt(), 1));
     }
 
     linea::MainWindow window(&document);
