@@ -55,10 +55,13 @@ if(LINEA_BUILD_GUI)
   # Tests tagged [focus] need the window to hold the X input focus. With no window manager, a
   # window another test process shows takes it (qWaitForWindowActive failed under ctest -j2), so
   # they run as one test, alone.
-  catch_discover_tests(gui_tests TEST_PREFIX "gui: " TEST_SPEC "~[focus]~[.]") # and not the hidden benches
+  # Tests tagged [screen] read back what the X server shows, where another process's window
+  # would cover theirs: alone too.
+  catch_discover_tests(gui_tests TEST_PREFIX "gui: " TEST_SPEC "~[focus]~[screen]~[.]") # and not the hidden benches
   add_test(NAME "gui: keyboard focus: shortcuts, fields and dialogs ([focus], run alone)" COMMAND gui_tests "[focus]")
+  add_test(NAME "gui: what the screen shows ([screen], run alone)" COMMAND gui_tests "[screen]")
   set_tests_properties("gui: keyboard focus: shortcuts, fields and dialogs ([focus], run alone)"
-    PROPERTIES RUN_SERIAL TRUE)
+    "gui: what the screen shows ([screen], run alone)" PROPERTIES RUN_SERIAL TRUE)
   # Fails while translations/linea_fr.ts leaves any string of app/gui or widgets/ untranslated.
   add_test(NAME "i18n: linea_fr.ts translates every string"
     COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt6::lupdate> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -1,7 +1,8 @@
 // The stroke overlay follows the canvas's size (issue 17: opening View > Undo History narrowed
 // the canvas and the drawn and faded strokes vanished until it closed). Read from the screen,
 // after the canvas presented its frames, not from grabFramebuffer(), which draws a fresh frame
-// with a fresh overlay and so could not see a stale one.
+// with a fresh overlay and so could not see a stale one. Tagged [screen]: it runs alone, since
+// another test's window shown over this one would be what the screen shows.
 #include "canvas_testutil.h"
 
 #include "actions.h"
@@ -124,7 +125,7 @@ QAction *undoHistoryToggle(const MainWindow &window)
 } // namespace
 
 TEST_CASE("the drawn and faded strokes stay drawn, in place, when View > Undo History narrows the canvas",
-          "[canvas]")
+          "[canvas][screen]")
 {
     QStandardPaths::setTestModeEnabled(true);
     Document document;
