@@ -43,6 +43,7 @@ Document::~Document() = default;
 void Document::setCharacter(Character character)
 {
     mCharacter = std::make_unique<Character>(std::move(character));
+    mCharacterMapping.reset();
     mProject.character = mCharacter->spec;
     mPose = Pose::rest(mCharacter->skeleton);
     mBakedValid = false; // baked for the old skeleton
@@ -55,6 +56,7 @@ void Document::resetProject(Project project, Character character, const QString 
     mUndoStack->clear(); // the commands point into the old project
     mProject = std::move(project);
     mCharacter = std::make_unique<Character>(std::move(character));
+    mCharacterMapping.reset();
     mBakedValid = false;
     mCurrentFrame = 0;
     setFilePath(filePath);
@@ -364,9 +366,11 @@ void Document::projectEdited()
     emit poseChanged();
 }
 
-std::unique_ptr<Character> Document::exchangeCharacter(std::unique_ptr<Character> character)
+std::unique_ptr<Character> Document::exchangeCharacter(std::unique_ptr<Character> character,
+                                                       std::optional<WorldMapping> mapping)
 {
     std::swap(mCharacter, character);
+    mCharacterMapping = mapping;
     mBakedValid = false; // baked for the other rig
     mPose = mCharacter ? Pose::rest(mCharacter->skeleton) : Pose{}; // never a pose of the other rig
     emit characterChanged();

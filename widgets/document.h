@@ -1,6 +1,7 @@
 #pragma once
 // The open document: the core project, its character, the current frame and pose, the undo stack.
 
+#include "math/worldmapping.h"
 #include "anim/sampler.h"
 #include "character/character.h"
 #include "project/project.h"
@@ -144,7 +145,14 @@ public:
      * For undo commands only: puts `character` (may be null) in place of the loaded one and returns
      * it. Edit the project for the new rig first; this emits characterChanged, then projectEdited().
      */
-    std::unique_ptr<Character> exchangeCharacter(std::unique_ptr<Character> character);
+    std::unique_ptr<Character> exchangeCharacter(std::unique_ptr<Character> character,
+                                                 std::optional<WorldMapping> mapping = std::nullopt);
+    /**
+     * How world space changed units at the last character change, when the new character was the old
+     * one's skeleton again (anim/characterchange.h): a view maps its camera by it, keeping what
+     * it showed, instead of framing a new character. Nullopt after any other change.
+     */
+    const std::optional<WorldMapping> &characterMapping() const { return mCharacterMapping; }
 
     /** Pushes an edit; returns the message it refused with (see refuse()), or "". */
     QString pushEdit(QUndoCommand *command);
@@ -173,6 +181,7 @@ signals:
 private:
     Project mProject;
     std::unique_ptr<Character> mCharacter;
+    std::optional<WorldMapping> mCharacterMapping;
     Pose mPose;
     int mCurrentFrame = 0;
     QUndoStack *mUndoStack;

@@ -71,7 +71,7 @@ void MainWindow::importCharacterFile(const QString &path)
     ImportCharacterDialog dialog(path, std::move(*imported), this); // a file that does not load is explained there
     if (dialog.exec() != QDialog::Accepted)
         return;
-    QApplication::setOverrideCursor(Qt::WaitCursor); // every keyframe is solved again
+    QApplication::setOverrideCursor(Qt::WaitCursor); // every keyframe is solved again (another rig)
     const QString error = mDocument->changeCharacter(dialog.takeCharacter(), dialog.humanoidOverride());
     QApplication::restoreOverrideCursor();
     if (!error.isEmpty()) {
@@ -81,7 +81,8 @@ void MainWindow::importCharacterFile(const QString &path)
                                  .arg(error));
         return;
     }
-    mCanvas->frameCharacter();
+    if (!mDocument->characterMapping()) // the same skeleton again keeps the view on its strokes
+        mCanvas->frameCharacter();
 }
 
 } // namespace linea

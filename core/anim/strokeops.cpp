@@ -78,33 +78,4 @@ Expected<Stroke> removeLastStroke(Project &project, const Character &character, 
     return removed;
 }
 
-Status changeCharacter(Project &project, const Character &character, const std::string &spec,
-                       const SolveOptions &options)
-{
-    Project changed = project;
-    changed.character = spec;
-    changed.humanoid.clear(); // it names the old rig's joints
-    for (Keyframe &key : changed.keyframes) {
-        key.basePose.reset(); // a pose of the old rig: its joints and proportions are not the new one's
-        if (!key.strokes.empty())
-            key.pose.reset();
-        key.pins.clear(); // the old rig's joints, at its size; contacts are found again
-        for (Stroke &stroke : key.strokes) {
-            stroke.result.reset();
-            stroke.pins.clear();
-        }
-        for (ReplacedHistory &history : key.replaced) { // kept as strokes; never replayed
-            history.basePose.reset();
-            for (Stroke &stroke : history.strokes) {
-                stroke.result.reset();
-                stroke.pins.clear();
-            }
-        }
-    }
-    if (Status s = solveKeyframes(changed, character, options); !s)
-        return s;
-    project = std::move(changed);
-    return {};
-}
-
 } // namespace linea

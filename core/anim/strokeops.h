@@ -37,12 +37,6 @@ Expected<Stroke> removeLastStroke(Project &project, const Character &character, 
  */
 Status replayKeyframe(Project &project, const Character &character, int index, StrokeSolver &solver);
 
-/**
- * Poses another character with the same strokes: sets project.character to `spec`, forgets the
- * old rig's base poses, poses, results, pins and humanoid override, and re-solves every keyframe in order. Keyframes
- * without strokes keep their stored pose (joints are matched by name). Changes nothing on error.
- */
-Status changeCharacter(Project &project, const Character &character, const std::string &spec,
-                       const SolveOptions &options = {});
+// changeCharacter (the same strokes on another rig, or the same rig again) is in anim/characterchange.h.
 
 } // namespace linea

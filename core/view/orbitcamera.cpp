@@ -136,6 +136,14 @@ OrbitCamera orbitFromCamera(const Camera &camera)
     return orbit;
 }
 
+OrbitCamera mappedOrbit(const OrbitCamera &orbit, const WorldMapping &mapping)
+{
+    OrbitCamera mapped = orbit;
+    mapped.target = mapping.apply(orbit.target);
+    mapped.distance = orbit.distance * mapping.scale;
+    return mapped;
+}
+
 bool sameCamera(const Camera &a, const Camera &b)
 {
     const auto close = [](const Vec3 &p, const Vec3 &q) { return (p - q).norm() <= 1e-9 * std::max(1.0, p.norm()); };

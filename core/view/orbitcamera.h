@@ -3,6 +3,7 @@
 // a window.
 
 #include "math/camera.h"
+#include "math/worldmapping.h"
 
 #include <Eigen/Geometry>
 
@@ -44,6 +45,12 @@ struct OrbitCamera {
  * clamped to kMaxPitchDeg, the roll dropped: an orbit camera's up is +Y).
  */
 OrbitCamera orbitFromCamera(const Camera &camera);
+
+/**
+ * The view of the same scene after world space changed units by `mapping` (the same skeleton
+ * in other units): target mapped, distance scaled, angles kept, so it shows the same pixels.
+ */
+OrbitCamera mappedOrbit(const OrbitCamera &orbit, const WorldMapping &mapping);
 
 /** True when two cameras are the same to rounding (their views then show the same pixels). */
 bool sameCamera(const Camera &a, const Camera &b);

@@ -1,3 +1,4 @@
+#include "anim/characterchange.h"
 #include "anim/keyframeops.h"
 #include "anim/posedata.h"
 #include "anim/strokeops.h"
@@ -120,7 +121,9 @@ TEST_CASE("the same strokes pose another character after a character change")
     const std::string spec = std::string(LINEA_ASSIMP_MODELS) + "/BVH/01_01.bvh";
     auto cmu = loadCharacter(spec, ".");
     REQUIRE(cmu.ok());
-    REQUIRE(changeCharacter(p, *cmu, spec).ok());
+    const auto change = changeCharacter(p, &mannequin(), *cmu, spec);
+    REQUIRE(change.ok());
+    CHECK_FALSE(change->sameSkeleton); // another rig: solved again
     CHECK(p.character == spec);
     CHECK(p.humanoid.empty());
     for (const Keyframe &key : p.keyframes) {

@@ -173,6 +173,17 @@ void CameraController::requestFraming(bool now)
         advance();
 }
 
+void CameraController::mapWorld(const WorldMapping &mapping)
+{
+    if (mNeedsFraming)
+        return; // never framed yet: the pending framing frames the new character
+    const OrbitCamera to = mappedOrbit(destination(), mapping); // a glide's end: where the user asked to be
+    mTransition.stop();
+    if (mPoseFraming)
+        mPoseFraming = mappedOrbit(*mPoseFraming, mapping);
+    moveTo(to);
+}
+
 void CameraController::advance()
 {
     if (mNeedsFraming && mDocument->character()) {

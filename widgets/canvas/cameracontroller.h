@@ -58,6 +58,11 @@ public:
      * viewport is final (`now`), else on the next advance().
      */
     void requestFraming(bool now);
+    /**
+     * World space changed units by `mapping` (the same character again): the view, a
+     * glide's end and the pose's framing move with it, so the screen shows what it showed.
+     */
+    void mapWorld(const WorldMapping &mapping);
 
     /**
      * Follow Character (a view setting, off by default): while on, each change of the current

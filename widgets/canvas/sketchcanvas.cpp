@@ -188,8 +188,13 @@ void SketchCanvas::onCharacterChanged()
 {
     const Character *character = mDocument->character();
     mRenderer->setCharacter(character, static_cast<float>(sceneUnit(character)));
-    // Framed now when the canvas has its size, else on its first frame (the viewport decides).
-    mCamera.requestFraming(isVisible() && width() > 0 && height() > 0);
+    // The same character again (another file of it, other units): the view moves with the world
+    // and keeps showing the poses on their strokes. Another one is framed now when the canvas
+    // has its size, else on its first frame (the viewport decides).
+    if (const std::optional<WorldMapping> &mapping = mDocument->characterMapping())
+        mCamera.mapWorld(*mapping);
+    else
+        mCamera.requestFraming(isVisible() && width() > 0 && height() > 0);
     mStroke.clearAnimation();
     mRestJoints.clear();
     if (character)

@@ -3,7 +3,7 @@
 #include "coremessages.h"
 #include "document.h"
 
-#include "anim/strokeops.h"
+#include "anim/characterchange.h"
 
 #include <QCoreApplication>
 
@@ -15,9 +15,10 @@ std::unique_ptr<ChangeCharacterCommand> ChangeCharacterCommand::create(Document 
 {
     Project changed = document->project();
     const std::string spec = character.spec;
-    if (Status solved = changeCharacter(changed, character, spec); !solved) {
+    const Expected<CharacterChange> change = changeCharacter(changed, document->character(), character, spec);
+    if (!change) {
         if (error)
-            *error = coreMessage(solved.message());
+            *error = coreMessage(change.message());
         return nullptr;
     }
     State after;
@@ -25,33 +26,34 @@ std::unique_ptr<ChangeCharacterCommand> ChangeCharacterCommand::create(Document 
     after.spec = spec;
     after.humanoid = std::move(humanoidOverride);
     after.keyframes = std::move(changed.keyframes);
-    return std::unique_ptr<ChangeCharacterCommand>(new ChangeCharacterCommand(document, std::move(after)));
+    return std::unique_ptr<ChangeCharacterCommand>(
+        new ChangeCharacterCommand(document, std::move(after), change->sameSkeleton));
 }
 
-ChangeCharacterCommand::ChangeCharacterCommand(Document *document, State other)
-    : mDocument(document), mOther(std::move(other))
+ChangeCharacterCommand::ChangeCharacterCommand(Document *document, State other, std::optional<WorldMapping> mapping)
+    : mDocument(document), mOther(std::move(other)), mMapping(mapping)
 {
     setText(QCoreApplication::translate("ChangeCharacterCommand", "Change Character"));
 }
 
-void ChangeCharacterCommand::swapWithDocument()
+void ChangeCharacterCommand::swapWithDocument(std::optional<WorldMapping> mapping)
 {
     // The project is edited first so that views hear characterChanged with a consistent document.
     Project &project = mDocument->projectForEdit();
     std::swap(project.character, mOther.spec);
     std::swap(project.humanoid, mOther.humanoid);
     std::swap(project.keyframes, mOther.keyframes);
-    mOther.character = mDocument->exchangeCharacter(std::move(mOther.character));
+    mOther.character = mDocument->exchangeCharacter(std::move(mOther.character), mapping);
 }
 
 void ChangeCharacterCommand::redo()
 {
-    swapWithDocument();
+    swapWithDocument(mMapping);
 }
 
 void ChangeCharacterCommand::undo()
 {
-    swapWithDocument();
+    swapWithDocument(mMapping ? std::optional<WorldMapping>(mMapping->inverse()) : std::nullopt);
 }
 
 } // namespace linea

@@ -1,6 +1,7 @@
 #pragma once
 // Undo commands over the Document, one class per file pair (Qt's undo framework).
 
+#include "math/worldmapping.h"
 #include "character/character.h"
 #include "project/project.h"
 
@@ -9,6 +10,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,9 +20,11 @@ class Document;
 
 /**
  * Puts another character under the project: its spec and humanoid override, and every keyframe
- * re-solved with the same strokes (anim/strokeops.h changeCharacter). The solve runs once, in
- * create(); redo and undo then swap the two states, so undo restores the previous character,
- * override and keyframes exactly.
+ * re-solved with the same strokes, or carried over unsolved when it is the same skeleton again
+ * (anim/characterchange.h). The work runs once, in create(); redo and undo then swap the two
+ * states, so undo restores the previous character, override and keyframes exactly. A carried
+ * over change hands the document its mapping of world space (the inverse on undo), so the views
+ * keep what they show.
  */
 class ChangeCharacterCommand : public QUndoCommand
 {
@@ -46,12 +50,13 @@ private:
         std::vector<Keyframe> keyframes;
     };
 
-    ChangeCharacterCommand(Document *document, State other);
+    ChangeCharacterCommand(Document *document, State other, std::optional<WorldMapping> mapping);
     /** Exchanges mOther with the document's state (redo and undo are the same swap). */
-    void swapWithDocument();
+    void swapWithDocument(std::optional<WorldMapping> mapping);
 
     Document *mDocument;
-    State mOther; ///< the state that is not in the document now
+    State mOther;                        ///< the state that is not in the document now
+    std::optional<WorldMapping> mMapping; ///< old world -> new world when the skeleton is the same
 };
 
 } // namespace linea

@@ -1,0 +1,300 @@
+// Changing a project's character: the same skeleton again (a BVH Linea exported of it, in
+// centimetres or metres, other rest rotations, other joint order) carries every pose and stroke
+// over; another rig is solved again (issue 16, item 4).
+#include "anim/characterchange.h"
+#include "anim/posedata.h"
+#include "anim/strokeops.h"
+#include "export/exportanimation.h"
+#include "project/projectio.h"
+#include "solve/strokehistory.h"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include <unistd.h>
+
+using namespace linea;
+
+namespace {
+
+Project jump()
+{
+    auto project = loadProject(LINEA_SOURCE_DIR "/resources/examples/jump.linea");
+    REQUIRE(project.ok());
+    return std::move(project.value());
+}
+
+const Character &mannequin()
+{
+    static const Character c = makeMannequin();
+    return c;
+}
+
+/** The rig of the BVH that `linea-cli export` writes of the project, in `units`, loaded as a character. */
+Character exportedRig(const Project &project, ExportUnits units)
+{
+    const auto path = std::filesystem::temp_directory_path() /
+                      (std::string("linea-samerig-") + unitsName(units) + "-" + std::to_string(::getpid()) + ".bvh");
+    ExportSettings settings;
+    settings.path = path;
+    settings.units = units;
+    settings.lastFrame = project.length - 1;
+    settings.fps = project.fps;
+    REQUIRE(exportAnimation(project, mannequin(), settings).ok());
+    auto rig = loadCharacter(path.string(), {});
+    std::filesystem::remove(path);
+    INFO(path << ": " << (rig ? std::string() : rig.message()));
+    REQUIRE(rig.ok());
+    return std::move(rig.value());
+}
+
+/** The mannequin built again with other rest rotations (and its joints in another order), posing alike. */
+Character turnedRests()
+{
+    const Skeleton &a = mannequin().skeleton;
+    const std::vector<RigidTransform> rest = restWorldTransforms(a);
+    const auto children = a.children();
+    Character c = mannequin();
+    c.skeleton = Skeleton();
+    std::vector<int> newIndex(a.names.size(), -1);
+    std::vector<Quat> world(a.names.size());
+    std::vector<int> stack{0};
+    while (!stack.empty()) { // depth first, the last child first: another joint order
+        const int j = stack.back();
+        stack.pop_back();
+        world[j] = Quat(Eigen::AngleAxisd(0.2 + 0.15 * j, Vec3(1, 2, 3 - j % 4).normalized()));
+        const int p = a.parents[j];
+        const Quat parentWorld = p < 0 ? Quat::Identity() : world[p];
+        const Vec3 offset = p < 0 ? rest[j].translation : Vec3(rest[j].translation - rest[p].translation);
+        newIndex[j] = c.skeleton.addJoint(a.names[j], p < 0 ? -1 : newIndex[p], parentWorld.conjugate() * offset,
+                                          parentWorld.conjugate() * world[j]);
+        for (int child : children[j])
+            stack.push_back(child);
+    }
+    c.meshes.clear(); // skinned to the old joint order
+    REQUIRE(finishCharacter(c).ok());
+    return c;
+}
+
+/** Every key's joints, on the new rig, where the mapping puts the old rig's. */
+void checkJointsMapped(const Project &before, const Project &after, const Character &from, const Character &to,
+                       const WorldMapping &mapping, double tolerance)
+{
+    REQUIRE(before.keyframes.size() == after.keyframes.size());
+    const auto match = matchSameSkeleton(from.skeleton, to.skeleton);
+    REQUIRE(match);
+    for (size_t k = 0; k < before.keyframes.size(); ++k) {
+        const Keyframe &b = before.keyframes[k], &a = after.keyframes[k];
+        REQUIRE(b.pose.has_value() == a.pose.has_value());
+        if (!b.pose)
+            continue;
+        const auto oldJoints = worldPositions(from.skeleton, toPose(from.skeleton, *b.pose));
+        const auto newJoints = worldPositions(to.skeleton, toPose(to.skeleton, *a.pose));
+        double worst = 0;
+        for (int j = 0; j < to.skeleton.size(); ++j)
+            worst = std::max(worst, (newJoints[j] - mapping.apply(oldJoints[match->fromJoint[j]])).norm());
+        INFO("frame " << b.frame << ": worst joint " << worst << " from where the old pose put it");
+        CHECK(worst <= tolerance);
+    }
+}
+
+/** Each stroke's drawn points and each pose's joints, seen through the stroke's camera, as before. */
+void checkStrokesOnPoses(const Project &before, const Project &after, const Character &from, const Character &to)
+{
+    const auto match = matchSameSkeleton(from.skeleton, to.skeleton);
+    REQUIRE(match);
+    for (size_t k = 0; k < before.keyframes.size(); ++k) {
+        const Keyframe &b = before.keyframes[k], &a = after.keyframes[k];
+        REQUIRE(a.strokes.size() == b.strokes.size());
+        if (!b.pose)
+            continue;
+        const auto oldJoints = worldPositions(from.skeleton, toPose(from.skeleton, *b.pose));
+        const auto newJoints = worldPositions(to.skeleton, toPose(to.skeleton, *a.pose));
+        for (size_t s = 0; s < b.strokes.size(); ++s) {
+            const Stroke &sb = b.strokes[s], &sa = a.strokes[s];
+            CHECK(sa.points == sb.points);
+            CHECK(sa.viewport.width == sb.viewport.width);
+            CHECK(sa.bodyLine == sb.bodyLine);
+            REQUIRE(sa.result);
+            CHECK(sa.result->bodyLine == sb.result->bodyLine);
+            double worst = 0;
+            for (int j = 0; j < to.skeleton.size(); ++j) {
+                const Vec2 was = projectToPixels(sb.camera, sb.viewport, oldJoints[match->fromJoint[j]]);
+                const Vec2 now = projectToPixels(sa.camera, sa.viewport, newJoints[j]);
+                worst = std::max(worst, (now - was).norm());
+            }
+            INFO("frame " << b.frame << " stroke " << s << ": a joint moved " << worst << " px on screen");
+            CHECK(worst < 1e-3);
+        }
+    }
+}
+
+} // namespace
+
+TEST_CASE("the same skeleton is matched by name, parents and rest positions up to units and placement")
+{
+    const Skeleton &a = mannequin().skeleton;
+    const auto same = matchSameSkeleton(a, a);
+    REQUIRE(same);
+    CHECK(same->mapping.isIdentity());
+    for (int j = 0; j < a.size(); ++j)
+        CHECK(same->fromJoint[j] == j);
+
+    Skeleton cm = a; // in centimetres, standing 3 cm lower at rest
+    for (Vec3 &t : cm.restTranslations)
+        t *= 100;
+    cm.restTranslations[0].y() -= 3;
+    cm.names[0] = "mixamorig:Hips";
+    Skeleton renamed = a;
+    renamed.names[0] = "mixamorig:Hips";
+    const auto scaled = matchSameSkeleton(renamed, cm);
+    REQUIRE(scaled);
+    CHECK(scaled->mapping.scale == 100);
+    // Linea's BVH export writes "mixamorig_Hips"; Assimp names an End Site "EndSite_<parent>".
+    cm.names[0] = "mixamorig_Hips";
+    cm.names[cm.find("HeadTop_End")] = "EndSite_Head";
+    CHECK(matchSameSkeleton(renamed, cm));
+
+    Skeleton longer = a; // a forearm 1 % longer: another rig
+    longer.restTranslations[a.find("LeftHand")] *= 1.01;
+    CHECK_FALSE(matchSameSkeleton(a, longer));
+    Skeleton other = a;
+    other.names[a.find("LeftHand")] = "LeftWrist";
+    CHECK_FALSE(matchSameSkeleton(a, other));
+    Skeleton reparented = a;
+    reparented.parents[a.find("LeftShoulder")] = a.find("Spine");
+    reparented.restTranslations[a.find("LeftShoulder")] += a.restTranslations[a.find("Spine1")];
+    CHECK_FALSE(matchSameSkeleton(a, reparented)); // the same positions, another hierarchy
+    Skeleton turned = a; // lying down: rest positions turned, not scaled
+    turned.restRotations[0] = Quat(Eigen::AngleAxisd(1.5707963, Vec3::UnitX()));
+    CHECK_FALSE(matchSameSkeleton(a, turned));
+    Skeleton fewer = a;
+    fewer.names.pop_back();
+    fewer.parents.pop_back();
+    fewer.restTranslations.pop_back();
+    fewer.restRotations.pop_back();
+    CHECK_FALSE(matchSameSkeleton(a, fewer));
+}
+
+TEST_CASE("the example jump on the BVH Linea exported of it, in centimetres or metres, keeps every pose on its strokes")
+{
+    const Project before = jump();
+    for (ExportUnits units : {ExportUnits::Centimetres, ExportUnits::Metres}) {
+        const Character rig = exportedRig(before, units);
+        const double scale = units == ExportUnits::Centimetres ? 100 : 1;
+        INFO(unitsName(units) << ": rig root at rest " << rig.skeleton.restTranslations[0].transpose());
+        Project after = before;
+        const auto change = changeCharacter(after, &mannequin(), rig, rig.spec);
+        REQUIRE(change.ok());
+        REQUIRE(change->sameSkeleton); // before the fix: re-solved, the head ~100 px off its stroke
+        const WorldMapping m = *change->sameSkeleton;
+        CHECK(m.scale == scale);
+        // At rest the rig stands on its toe joints, the mannequin on its soles (2 cm lower):
+        // the poses keep their height over the floor all the same.
+        CHECK(rig.skeleton.restTranslations[0].y() == Approx(0.93 * scale));
+        CHECK(after.character == rig.spec);
+        checkJointsMapped(before, after, mannequin(), rig, m, 1e-5 * rig.height);
+        checkStrokesOnPoses(before, after, mannequin(), rig);
+        for (size_t k = 0; k < before.keyframes.size(); ++k) {
+            const Keyframe &b = before.keyframes[k], &a = after.keyframes[k];
+            // Rotations kept bit for bit (both rests are unrotated); end sites renamed.
+            REQUIRE(a.pose->rotations.size() == b.pose->rotations.size());
+            CHECK(a.pose->rotations.at("Head").coeffs() == b.pose->rotations.at("Head").coeffs());
+            CHECK(a.pose->rotations.count("EndSite_Head") == 1);
+            CHECK(a.pose->root == scale * b.pose->root);
+            REQUIRE(a.basePose.has_value() == b.basePose.has_value());
+            REQUIRE(a.contacts.size() == b.contacts.size());
+            for (size_t i = 0; i < a.contacts.size(); ++i)
+                CHECK(a.contacts[i].position == scale * b.contacts[i].position);
+        }
+    }
+}
+
+TEST_CASE("the same character again changes nothing, and other rest rotations and joint order pose alike")
+{
+    const Project before = jump();
+    Project again = before;
+    const auto same = changeCharacter(again, &mannequin(), mannequin(), kMannequinSpec);
+    REQUIRE(same.ok());
+    REQUIRE(same->sameSkeleton);
+    CHECK(same->sameSkeleton->isIdentity());
+    for (size_t k = 0; k < before.keyframes.size(); ++k) {
+        CHECK(again.keyframes[k].pose->root == before.keyframes[k].pose->root);
+        CHECK(again.keyframes[k].pose->rotations == before.keyframes[k].pose->rotations);
+        CHECK(again.keyframes[k].strokes.front().camera.eye == before.keyframes[k].strokes.front().camera.eye);
+    }
+
+    const Character turned = turnedRests();
+    Project after = before;
+    const auto change = changeCharacter(after, &mannequin(), turned, "turned");
+    REQUIRE(change.ok());
+    REQUIRE(change->sameSkeleton);
+    CHECK(change->sameSkeleton->isIdentity());
+    CHECK(turned.floorOffset != mannequin().floorOffset); // no mesh now: it stands on its toe joints
+    checkJointsMapped(before, after, mannequin(), turned, *change->sameSkeleton, 1e-9);
+    checkStrokesOnPoses(before, after, mannequin(), turned);
+}
+
+TEST_CASE("a rig with other proportions or other extremities is another rig, and its strokes are solved again")
+{
+    Project project = jump();
+    Character longer = mannequin();
+    longer.skeleton.restTranslations[longer.skeleton.find("LeftLeg")] *= 1.05;
+    REQUIRE(finishCharacter(longer).ok());
+    const Project before = project;
+    const auto change = changeCharacter(project, &mannequin(), longer, "longer");
+    REQUIRE(change.ok());
+    CHECK_FALSE(change->sameSkeleton);
+    CHECK(project.keyframes[1].pose->rotations != before.keyframes[1].pose->rotations); // solved again
+
+    // The same skeleton with the left hand's extremity moved up the arm: strokes mean other lines.
+    Character otherHand = mannequin();
+    REQUIRE(finishCharacter(otherHand, {{"left_hand", "LeftForeArm"}}).ok());
+    CHECK(matchSameSkeleton(mannequin().skeleton, otherHand.skeleton));
+    CHECK_FALSE(matchSameCharacter(mannequin(), otherHand));
+    CHECK_FALSE(changeCharacter(project, nullptr, mannequin(), kMannequinSpec)->sameSkeleton);
+}
+
+namespace {
+
+/** How far (in pixels of the last stroke's view) replaying keyframe `index` moves its joints. */
+double replayMove(Project project, const Character &character, int index)
+{
+    const Keyframe carried = project.keyframes[index];
+    StrokeSolver solver(projectSolveOptions(project));
+    REQUIRE(replayKeyframe(project, character, index, solver).ok());
+    const Skeleton &sk = character.skeleton;
+    const auto was = worldPositions(sk, toPose(sk, *carried.pose));
+    const auto now = worldPositions(sk, toPose(sk, *project.keyframes[index].pose));
+    const Stroke &last = carried.strokes.back();
+    double worst = 0;
+    for (size_t j = 0; j < was.size(); ++j)
+        worst = std::max(worst, (projectToPixels(last.camera, last.viewport, now[j]) -
+                                 projectToPixels(last.camera, last.viewport, was[j]))
+                                    .norm());
+    return worst;
+}
+
+} // namespace
+
+TEST_CASE("after a change to the same rig in centimetres or metres, replaying a key's strokes solves as before")
+{
+    // Undoing a stroke, or a later edit, replays the key's strokes on the new rig: the solve is
+    // in pixels and the floor stays the floor, so without floor contacts it gives what the old
+    // rig's replay gave. (With them, the rig's toe joints stand 2 cm higher than the mannequin's
+    // at rest, so its feet are found planted otherwise: docs/project-format.md.)
+    Project project = jump();
+    project.floor = false;
+    for (ExportUnits units : {ExportUnits::Centimetres, ExportUnits::Metres}) {
+        const Character rig = exportedRig(project, units);
+        Project changed = project;
+        REQUIRE(changeCharacter(changed, &mannequin(), rig, rig.spec).ok());
+        for (int index = 0; index < int(project.keyframes.size()); ++index) {
+            const double was = replayMove(project, mannequin(), index), now = replayMove(changed, rig, index);
+            INFO(unitsName(units) << " key " << index << ": replayed, a joint moves " << was
+                                  << " px on the mannequin, " << now << " px on the rig");
+            CHECK(std::abs(now - was) < 1e-3);
+        }
+    }
+}
