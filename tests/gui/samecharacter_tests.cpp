@@ -119,7 +119,7 @@ TEST_CASE("importing the BVH Linea exported of the character keeps the pose on i
     settle(canvas);
 
     const Stroke &stroke = document.project().keyframes.at(0).strokes.back();
-    CHECK(stroke.camera.eye.isApprox(100 * viewBefore.eye + Vec3(0, -2, 0), 1e-9)); // cm, on its toes
+    CHECK(stroke.camera.eye == 100 * viewBefore.eye); // the same view in centimetres
     CHECK(sameCamera(canvas.camera(), stroke.camera)); // before: the view was framed anew
     const double moved = largestMove(jointsBefore, jointPixels(canvas, document));
     INFO("a joint moved " << moved << " px on screen");
