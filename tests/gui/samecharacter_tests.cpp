@@ -7,6 +7,7 @@
 #include "files/autosave.h"
 #include "mainwindow.h"
 
+#include "anim/sameskeleton.h"
 #include "export/exportanimation.h"
 #include "view/orbitcamera.h"
 
@@ -54,12 +55,13 @@ std::vector<Vec2> jointPixels(const SketchCanvas &canvas, const Document &docume
     return pixels;
 }
 
-double largestMove(const std::vector<Vec2> &a, const std::vector<Vec2> &b)
+/** The largest distance between a joint of `a` and the same joint in `b` (`bJoint`: b's joint -> a's). */
+double largestMove(const std::vector<Vec2> &a, const std::vector<Vec2> &b, const std::vector<int> &bJoint)
 {
     REQUIRE(a.size() == b.size());
     double worst = 0;
-    for (size_t i = 0; i < a.size(); ++i)
-        worst = std::max(worst, (a[i] - b[i]).norm());
+    for (size_t i = 0; i < b.size(); ++i)
+        worst = std::max(worst, (a[bJoint[i]] - b[i]).norm());
     return worst;
 }
 
@@ -121,7 +123,9 @@ TEST_CASE("importing the BVH Linea exported of the character keeps the pose on i
     const Stroke &stroke = document.project().keyframes.at(0).strokes.back();
     CHECK(stroke.camera.eye == 100 * viewBefore.eye); // the same view in centimetres
     CHECK(sameCamera(canvas.camera(), stroke.camera)); // before: the view was framed anew
-    const double moved = largestMove(jointsBefore, jointPixels(canvas, document));
+    const auto match = matchSameSkeleton(makeMannequin().skeleton, document.character()->skeleton);
+    REQUIRE(match); // the file lists the joints in another order
+    const double moved = largestMove(jointsBefore, jointPixels(canvas, document), match->fromJoint);
     INFO("a joint moved " << moved << " px on screen");
     CHECK(moved < 0.01); // before: the pose was solved again, the head ~100 px off
     const int redAfter = countPixels(canvas.grabFramebuffer(), isCurveRed);
@@ -132,7 +136,9 @@ TEST_CASE("importing the BVH Linea exported of the character keeps the pose on i
     settle(canvas);
     CHECK(document.character()->spec == kMannequinSpec);
     CHECK(sameCamera(canvas.camera(), viewBefore));
-    CHECK(largestMove(jointsBefore, jointPixels(canvas, document)) < 1e-6);
+    const auto same = matchSameSkeleton(makeMannequin().skeleton, document.character()->skeleton);
+    REQUIRE(same);
+    CHECK(largestMove(jointsBefore, jointPixels(canvas, document), same->fromJoint) < 1e-6);
     CHECK(countPixels(canvas.grabFramebuffer(), isCurveRed) > redBefore * 8 / 10);
     window.autosave()->finish();
 }
