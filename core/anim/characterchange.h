@@ -45,10 +45,10 @@ struct CharacterChange {
 /**
  * Puts the character `to` (spec `spec`) under a project posed for `from` (nullptr: unknown, so
  * another rig). The same skeleton again (another file of it, in other units, standing at rest on
- * another lowest point): the project is carried over (carryOverProject). Another rig: the same strokes pose it; the old
- * rig's base poses, poses, results, pins and humanoid override are forgotten and every keyframe
- * is re-solved in order, keyframes without strokes keeping their stored pose (joints matched by
- * name). Changes nothing on error.
+ * another lowest point): the project is carried over (carryOverProject). Another rig: the same
+ * strokes pose it; the old rig's base poses, poses, results, pins and humanoid override are
+ * forgotten and every keyframe is re-solved in order, keyframes without strokes keeping their
+ * stored pose (joints matched by name). Changes nothing on error.
  */
 Expected<CharacterChange> changeCharacter(Project &project, const Character *from, const Character &to,
                                           const std::string &spec, const SolveOptions &options = {});
