@@ -1,9 +1,9 @@
 #pragma once
 // The open document: the core project, its character, the current frame and pose, the undo stack.
 
-#include "math/worldmapping.h"
 #include "anim/sampler.h"
 #include "character/character.h"
+#include "math/worldmapping.h"
 #include "project/project.h"
 #include "skeleton/skeleton.h"
 #include "solve/bodylinechoice.h"

@@ -45,7 +45,8 @@ class Carrier
 {
 public:
     Carrier(const Character &from, const Character &to, const CharacterMatch &match)
-        : mLines(match.lineIds), mMapping(match.skeleton.mapping), mIdentity(match.skeleton.mapping.isIdentity())
+        : mLines(match.lineIds), mMapping(match.skeleton.mapping),
+          mIdentity(match.skeleton.mapping.isIdentity())
     {
         const Skeleton &a = from.skeleton, &b = to.skeleton;
         const std::vector<RigidTransform> restA = restWorldTransforms(a), restB = restWorldTransforms(b);
@@ -86,7 +87,8 @@ public:
         for (const auto &[name, q] : data.rotations)
             if (const auto it = mFromIndex.find(name); it != mFromIndex.end()) {
                 const std::optional<Quat> &c = mTurn[it->second];
-                out.rotations.emplace(mToName[it->second], c ? Quat((c->conjugate() * q * *c).normalized()) : q);
+                out.rotations.emplace(mToName[it->second],
+                                      c ? Quat((c->conjugate() * q * *c).normalized()) : q);
             }
         for (const auto &[name, q] : data.rotations) // kept, as a file keeps them: they pose nothing
             if (!mFromIndex.count(name))
@@ -178,7 +180,8 @@ std::optional<CharacterMatch> matchSameCharacter(const Character &from, const Ch
     return CharacterMatch{std::move(*skeleton), std::move(*lines)};
 }
 
-void carryOverProject(Project &project, const Character &from, const Character &to, const CharacterMatch &match)
+void carryOverProject(Project &project, const Character &from, const Character &to,
+                      const CharacterMatch &match)
 {
     const Carrier carrier(from, to, match);
     for (Keyframe &key : project.keyframes)

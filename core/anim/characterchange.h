@@ -32,7 +32,8 @@ std::optional<CharacterMatch> matchSameCharacter(const Character &from, const Ch
  * contacts are scaled alike, so each stroke projects where it did onto the pose it posed. Joint
  * names and line ids become the new rig's. Nothing is solved.
  */
-void carryOverProject(Project &project, const Character &from, const Character &to, const CharacterMatch &match);
+void carryOverProject(Project &project, const Character &from, const Character &to,
+                      const CharacterMatch &match);
 
 /** What a character change did. */
 struct CharacterChange {

@@ -71,7 +71,8 @@ double snappedScale(double scale)
  * The scale of from's rest joint positions onto to's, measured from each rig's root, when one
  * scale gives them all. Where each root stands at rest (its floor offset) is not compared.
  */
-std::optional<WorldMapping> restMapping(const Skeleton &from, const Skeleton &to, const std::vector<int> &fromJoint)
+std::optional<WorldMapping> restMapping(const Skeleton &from, const Skeleton &to,
+                                        const std::vector<int> &fromJoint)
 {
     const std::vector<RigidTransform> a = restWorldTransforms(from), b = restWorldTransforms(to);
     const Vec3 a0 = a[0].translation, b0 = b[0].translation;

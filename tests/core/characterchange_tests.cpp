@@ -34,8 +34,9 @@ const Character &mannequin()
 /** The rig of the BVH that `linea-cli export` writes of the project, in `units`, loaded as a character. */
 Character exportedRig(const Project &project, ExportUnits units)
 {
-    const auto path = std::filesystem::temp_directory_path() /
-                      (std::string("linea-samerig-") + unitsName(units) + "-" + std::to_string(::getpid()) + ".bvh");
+    const auto path =
+        std::filesystem::temp_directory_path() /
+        (std::string("linea-samerig-") + unitsName(units) + "-" + std::to_string(::getpid()) + ".bvh");
     ExportSettings settings;
     settings.path = path;
     settings.units = units;
@@ -67,8 +68,9 @@ Character turnedRests()
         const int p = a.parents[j];
         const Quat parentWorld = p < 0 ? Quat::Identity() : world[p];
         const Vec3 offset = p < 0 ? rest[j].translation : Vec3(rest[j].translation - rest[p].translation);
-        newIndex[j] = c.skeleton.addJoint(a.names[j], p < 0 ? -1 : newIndex[p], parentWorld.conjugate() * offset,
-                                          parentWorld.conjugate() * world[j]);
+        newIndex[j] =
+            c.skeleton.addJoint(a.names[j], p < 0 ? -1 : newIndex[p], parentWorld.conjugate() * offset,
+                                parentWorld.conjugate() * world[j]);
         for (int child : children[j])
             stack.push_back(child);
     }
@@ -78,8 +80,8 @@ Character turnedRests()
 }
 
 /** Every key's joints, on the new rig, where the mapping puts the old rig's. */
-void checkJointsMapped(const Project &before, const Project &after, const Character &from, const Character &to,
-                       const WorldMapping &mapping, double tolerance)
+void checkJointsMapped(const Project &before, const Project &after, const Character &from,
+                       const Character &to, const WorldMapping &mapping, double tolerance)
 {
     REQUIRE(before.keyframes.size() == after.keyframes.size());
     const auto match = matchSameSkeleton(from.skeleton, to.skeleton);
@@ -100,7 +102,8 @@ void checkJointsMapped(const Project &before, const Project &after, const Charac
 }
 
 /** Each stroke's drawn points and each pose's joints, seen through the stroke's camera, as before. */
-void checkStrokesOnPoses(const Project &before, const Project &after, const Character &from, const Character &to)
+void checkStrokesOnPoses(const Project &before, const Project &after, const Character &from,
+                         const Character &to)
 {
     const auto match = matchSameSkeleton(from.skeleton, to.skeleton);
     REQUIRE(match);
@@ -166,7 +169,7 @@ TEST_CASE("the same skeleton is matched by name, parents and rest positions up t
     reparented.parents[a.find("LeftShoulder")] = a.find("Spine");
     reparented.restTranslations[a.find("LeftShoulder")] += a.restTranslations[a.find("Spine1")];
     CHECK_FALSE(matchSameSkeleton(a, reparented)); // the same positions, another hierarchy
-    Skeleton turned = a; // lying down: rest positions turned, not scaled
+    Skeleton turned = a;                           // lying down: rest positions turned, not scaled
     turned.restRotations[0] = Quat(Eigen::AngleAxisd(1.5707963, Vec3::UnitX()));
     CHECK_FALSE(matchSameSkeleton(a, turned));
     Skeleton fewer = a;
@@ -177,7 +180,8 @@ TEST_CASE("the same skeleton is matched by name, parents and rest positions up t
     CHECK_FALSE(matchSameSkeleton(a, fewer));
 }
 
-TEST_CASE("the example jump on the BVH Linea exported of it, in centimetres or metres, keeps every pose on its strokes")
+TEST_CASE("the example jump on the BVH Linea exported of it, in centimetres or metres, keeps every pose on "
+          "its strokes")
 {
     const Project before = jump();
     for (ExportUnits units : {ExportUnits::Centimetres, ExportUnits::Metres}) {
@@ -222,7 +226,8 @@ TEST_CASE("the same character again changes nothing, and other rest rotations an
     for (size_t k = 0; k < before.keyframes.size(); ++k) {
         CHECK(again.keyframes[k].pose->root == before.keyframes[k].pose->root);
         CHECK(again.keyframes[k].pose->rotations == before.keyframes[k].pose->rotations);
-        CHECK(again.keyframes[k].strokes.front().camera.eye == before.keyframes[k].strokes.front().camera.eye);
+        CHECK(again.keyframes[k].strokes.front().camera.eye ==
+              before.keyframes[k].strokes.front().camera.eye);
     }
 
     const Character turned = turnedRests();
@@ -236,7 +241,8 @@ TEST_CASE("the same character again changes nothing, and other rest rotations an
     checkStrokesOnPoses(before, after, mannequin(), turned);
 }
 
-TEST_CASE("a rig with other proportions or other extremities is another rig, and its strokes are solved again")
+TEST_CASE(
+    "a rig with other proportions or other extremities is another rig, and its strokes are solved again")
 {
     Project project = jump();
     Character longer = mannequin();
@@ -278,7 +284,8 @@ double replayMove(Project project, const Character &character, int index)
 
 } // namespace
 
-TEST_CASE("after a change to the same rig in centimetres or metres, replaying a key's strokes solves as before")
+TEST_CASE(
+    "after a change to the same rig in centimetres or metres, replaying a key's strokes solves as before")
 {
     // Undoing a stroke, or a later edit, replays the key's strokes on the new rig: the solve is
     // in pixels and the floor stays the floor, so without floor contacts it gives what the old

@@ -75,7 +75,8 @@ void settle(SketchCanvas &canvas)
 
 } // namespace
 
-TEST_CASE("importing the BVH Linea exported of the character keeps the pose on its stroke and the curve on screen, undo too",
+TEST_CASE("importing the BVH Linea exported of the character keeps the pose on its stroke and the curve on "
+          "screen, undo too",
           "[canvas]")
 {
     QStandardPaths::setTestModeEnabled(true);
@@ -121,7 +122,7 @@ TEST_CASE("importing the BVH Linea exported of the character keeps the pose on i
     settle(canvas);
 
     const Stroke &stroke = document.project().keyframes.at(0).strokes.back();
-    CHECK(stroke.camera.eye == 100 * viewBefore.eye); // the same view in centimetres
+    CHECK(stroke.camera.eye == 100 * viewBefore.eye);  // the same view in centimetres
     CHECK(sameCamera(canvas.camera(), stroke.camera)); // before: the view was framed anew
     const auto match = matchSameSkeleton(makeMannequin().skeleton, document.character()->skeleton);
     REQUIRE(match); // the file lists the joints in another order

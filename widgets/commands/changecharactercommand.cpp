@@ -30,7 +30,8 @@ std::unique_ptr<ChangeCharacterCommand> ChangeCharacterCommand::create(Document 
         new ChangeCharacterCommand(document, std::move(after), change->sameSkeleton));
 }
 
-ChangeCharacterCommand::ChangeCharacterCommand(Document *document, State other, std::optional<WorldMapping> mapping)
+ChangeCharacterCommand::ChangeCharacterCommand(Document *document, State other,
+                                               std::optional<WorldMapping> mapping)
     : mDocument(document), mOther(std::move(other)), mMapping(mapping)
 {
     setText(QCoreApplication::translate("ChangeCharacterCommand", "Change Character"));

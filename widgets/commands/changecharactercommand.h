@@ -1,8 +1,8 @@
 #pragma once
 // Undo commands over the Document, one class per file pair (Qt's undo framework).
 
-#include "math/worldmapping.h"
 #include "character/character.h"
+#include "math/worldmapping.h"
 #include "project/project.h"
 
 #include <QString>
@@ -55,7 +55,7 @@ private:
     void swapWithDocument(std::optional<WorldMapping> mapping);
 
     Document *mDocument;
-    State mOther;                        ///< the state that is not in the document now
+    State mOther;                         ///< the state that is not in the document now
     std::optional<WorldMapping> mMapping; ///< old world -> new world when the skeleton is the same
 };
 
