@@ -613,6 +613,17 @@
     </message>
 </context>
 <context>
+    <name>SetShotCameraCommand</name>
+    <message>
+        <source>Set Shot Camera</source>
+        <translation>Définir la caméra du plan</translation>
+    </message>
+    <message>
+        <source>Clear Shot Camera</source>
+        <translation>Retirer la caméra du plan</translation>
+    </message>
+</context>
+<context>
     <name>SetSequenceLengthCommand</name>
     <message numerus="yes">
         <source>Set Length to %n Frame(s)</source>
@@ -624,6 +635,38 @@
 </context>
 <context>
     <name>linea::Actions</name>
+    <message>
+        <source>Shot Ca&amp;mera</source>
+        <translation>Caméra du p&amp;lan</translation>
+    </message>
+    <message>
+        <source>Shot</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Back to the shot camera, the view the shot is seen from (0)</source>
+        <translation>Revenir à la caméra du plan, la vue d’où le plan est vu (0)</translation>
+    </message>
+    <message>
+        <source>Set Shot &amp;Camera</source>
+        <translation>Définir la &amp;caméra du plan</translation>
+    </message>
+    <message>
+        <source>Make the current view the shot camera: turn the view for depth and come back to it with 0 (Ctrl+0)</source>
+        <translation>Faire de la vue actuelle la caméra du plan : tournez la vue pour la profondeur et revenez-y avec 0 (Ctrl+0)</translation>
+    </message>
+    <message>
+        <source>Clear Shot Camera</source>
+        <translation>Retirer la caméra du plan</translation>
+    </message>
+    <message>
+        <source>&amp;Play From Shot Camera</source>
+        <translation>&amp;Lire depuis la caméra du plan</translation>
+    </message>
+    <message>
+        <source>Starting playback moves the view to the shot camera</source>
+        <translation>Lancer la lecture ramène la vue à la caméra du plan</translation>
+    </message>
     <message>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
@@ -1538,6 +1581,13 @@
     <message>
         <source>Ctrl + click on the joint</source>
         <translation>Ctrl + clic sur l’articulation</translation>
+    </message>
+</context>
+<context>
+    <name>linea::ShotCameraActions</name>
+    <message>
+        <source>This view is the shot camera; press 0 to come back to it.</source>
+        <translation>Cette vue est la caméra du plan ; appuyez sur 0 pour y revenir.</translation>
     </message>
 </context>
 <context>

@@ -36,6 +36,7 @@ Actions::Actions(QObject *parent) : QObject(parent)
     createPoseActions();
     createHelpActions();
     createCanvasActions();
+    createShotCameraActions();
     mViewPresets = {
         {ViewPreset::Front, makeAction(tr("F&ront"), Qt::Key_1)},
         {ViewPreset::Side, makeAction(tr("&Side"), Qt::Key_2)},
@@ -126,6 +127,22 @@ void Actions::createCanvasActions()
     mLoadFrameReferenceImage = makeAction(tr("Load Reference Image for This &Frame…"), {});
     mReferenceImageOpacity = makeAction(tr("Reference Image &Opacity…"), {});
     mRemoveReferenceImage = makeAction(tr("Remove Reference Image"), {});
+}
+
+void Actions::createShotCameraActions()
+{
+    mShotCamera = makeAction(tr("Shot Ca&mera"), Qt::Key_0);
+    mShotCamera->setIconText(tr("Shot"));
+    mShotCamera->setToolTip(tr("Back to the shot camera, the view the shot is seen from (0)"));
+    mShotCamera->setEnabled(false);
+    mSetShotCamera = makeAction(tr("Set Shot &Camera"), QKeySequence(Qt::CTRL | Qt::Key_0));
+    mSetShotCamera->setToolTip(tr("Make the current view the shot camera: turn the view for depth and come "
+                                  "back to it with 0 (Ctrl+0)"));
+    mClearShotCamera = makeAction(tr("Clear Shot Camera"), {});
+    mClearShotCamera->setEnabled(false);
+    mPlayFromShotCamera = makeAction(tr("&Play From Shot Camera"), {});
+    mPlayFromShotCamera->setCheckable(true);
+    mPlayFromShotCamera->setToolTip(tr("Starting playback moves the view to the shot camera"));
 }
 
 std::vector<QAction *> Actions::playbackActions() const

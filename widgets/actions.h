@@ -87,6 +87,15 @@ public:
     QAction *loadFrameReferenceImage() const { return mLoadFrameReferenceImage; }
     QAction *referenceImageOpacity() const { return mReferenceImageOpacity; }
     QAction *removeReferenceImage() const { return mRemoveReferenceImage; }
+    // View menu: the shot camera (canvas/shotcameraactions.h wires them)
+    /** Ctrl+0: stores the current view as the project's shot camera (an undo step). */
+    QAction *setShotCamera() const { return mSetShotCamera; }
+    /** 0: moves the view to the shot camera (a view action, no undo step); disabled without one. */
+    QAction *shotCamera() const { return mShotCamera; }
+    /** Removes the project's shot camera (an undo step); disabled without one. */
+    QAction *clearShotCamera() const { return mClearShotCamera; }
+    /** Checkable: starting playback moves the view to the shot camera (a view setting). */
+    QAction *playFromShotCamera() const { return mPlayFromShotCamera; }
     /** The view presets in menu order, each with its preset. */
     const std::vector<std::pair<ViewPreset, QAction *>> &viewPresets() const { return mViewPresets; }
 
@@ -96,6 +105,7 @@ private:
     void createHelpActions();
     void createCanvasActions();
     void createPoseActions();
+    void createShotCameraActions();
 
     QAction *mQuit;
     QAction *mNewProject;
@@ -118,6 +128,10 @@ private:
     QAction *mLoadFrameReferenceImage;
     QAction *mReferenceImageOpacity;
     QAction *mRemoveReferenceImage;
+    QAction *mSetShotCamera;
+    QAction *mShotCamera;
+    QAction *mClearShotCamera;
+    QAction *mPlayFromShotCamera;
     QAction *mRemoveLastStroke;
     QAction *mInsertKeyframe;
     QAction *mDeleteKeyframes;

@@ -15,6 +15,7 @@
 #include "commands/setinterpolationcommand.h"
 #include "commands/setreferenceimagecommand.h"
 #include "commands/setsequencelengthcommand.h"
+#include "commands/setshotcameracommand.h"
 
 #include "anim/breakdown.h"
 #include "anim/contacts.h"
@@ -222,6 +223,11 @@ QString Document::togglePin(const std::string &joint)
 QString Document::setFloorLimit(bool floor)
 {
     return pushEdit(new SetFloorCommand(this, floor));
+}
+
+QString Document::setShotCamera(std::optional<ShotCamera> shot)
+{
+    return pushEdit(new SetShotCameraCommand(this, std::move(shot)));
 }
 
 QString Document::pastePose(const PoseData &data, bool mirrored)

@@ -105,6 +105,11 @@ public:
     QString togglePin(const std::string &joint);
     /** Turns the floor limit of the solve on or off (Project::floor). */
     QString setFloorLimit(bool floor);
+    /**
+     * Stores the camera the shot is seen from (Project::shotCamera), or clears it (nullopt).
+     * Moving the view is no edit: only this is an undo step.
+     */
+    QString setShotCamera(std::optional<ShotCamera> shot);
 
     // Whole poses on the current frame (issue 15): a key is added there when it has none, and the
     // key's strokes are kept as replaced history (anim/poseops.h). One undo step each.
@@ -177,6 +182,8 @@ signals:
     void filePathChanged(const QString &filePath);
     /** Project::floor changed (SetFloorCommand). */
     void floorChanged(bool floor);
+    /** Project::shotCamera was set or cleared (SetShotCameraCommand); projectReset covers a new project. */
+    void shotCameraChanged();
 
 private:
     Project mProject;

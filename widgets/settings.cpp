@@ -59,6 +59,8 @@ void Settings::setAutosaveSeconds(int seconds)
 
 bool Settings::followCharacter() const { return mSettings->value("view/followCharacter", false).toBool(); }
 void Settings::setFollowCharacter(bool on) { mSettings->setValue("view/followCharacter", on); }
+bool Settings::playFromShotCamera() const { return mSettings->value("view/playFromShotCamera", true).toBool(); }
+void Settings::setPlayFromShotCamera(bool on) { mSettings->setValue("view/playFromShotCamera", on); }
 
 bool Settings::onionEnabled() const { return mSettings->value("onion/enabled", false).toBool(); }
 void Settings::setOnionEnabled(bool enabled) { mSettings->setValue("onion/enabled", enabled); }

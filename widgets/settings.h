@@ -49,6 +49,10 @@ public:
     bool followCharacter() const;
     void setFollowCharacter(bool on);
 
+    /** View > Play From Shot Camera: starting playback moves the view to the shot camera (on by default). */
+    bool playFromShotCamera() const;
+    void setPlayFromShotCamera(bool on);
+
     /** Most recent first, at most kMaxRecentFiles. */
     QStringList recentFiles() const;
     void addRecentFile(const QString &path);

@@ -2,6 +2,7 @@
 
 #include "actions.h"
 #include "canvas/canvasactions.h"
+#include "canvas/shotcameraactions.h"
 #include "document.h"
 #include "keyboardfocus.h"
 #include "poseedits.h"
@@ -67,6 +68,10 @@ void MainWindow::createMenus()
     for (const auto &entry : mActions->viewPresets())
         view->addAction(entry.second);
     view->addSeparator();
+    for (QAction *action : {mActions->shotCamera(), mActions->setShotCamera(), mActions->clearShotCamera(),
+                            mActions->playFromShotCamera()})
+        view->addAction(action);
+    view->addSeparator();
     view->addAction(mActions->frameCharacter());
     view->addAction(mActions->followCharacter());
     view->addSeparator();
@@ -77,6 +82,9 @@ void MainWindow::createMenus()
                             mActions->referenceImageOpacity(), mActions->removeReferenceImage()})
         view->addAction(action);
     connectCanvasActions(*mActions, mCanvas, mDocument, this);
+    mShotCamera = new ShotCameraActions(*mActions, mCanvas, mDocument, mSettings.get(), this);
+    connect(mShotCamera, &ShotCameraActions::message, statusBar(),
+            [this](const QString &message) { statusBar()->showMessage(message, 6000); });
     createTimeline(edit, view);
     edit->addSeparator(); // grounding: pins on the current key, the floor as a limit of the solve
     edit->addAction(mActions->pinJoint());

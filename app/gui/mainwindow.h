@@ -18,6 +18,7 @@ class Document;
 class FileController;
 class PoseEdits;
 class Settings;
+class ShotCameraActions;
 class SketchCanvas;
 class TimelinePanel;
 class SketchTool;
@@ -39,6 +40,7 @@ public:
     SketchTool *sketchTool() const { return mTool; }
     BodyLinePanel *bodyLinePanel() const { return mBodyLinePanel; }
     PoseEdits *poseEdits() const { return mPoseEdits; }
+    ShotCameraActions *shotCamera() const { return mShotCamera; }
     /** How Help > Documentation opens a file (QDesktopServices by default; tests record the URL). */
     void setUrlOpener(std::function<bool(const QUrl &)> open) { mOpenUrl = std::move(open); }
 
@@ -100,6 +102,7 @@ private:
     SketchTool *mTool = nullptr;
     BodyLinePanel *mBodyLinePanel = nullptr;
     PoseEdits *mPoseEdits = nullptr;
+    ShotCameraActions *mShotCamera = nullptr;
     std::function<bool(const QUrl &)> mOpenUrl;
 };
 

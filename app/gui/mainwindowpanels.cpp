@@ -34,6 +34,7 @@ void MainWindow::setupSketching()
     toolbar->addSeparator();
     for (const auto &entry : mActions->viewPresets())
         toolbar->addAction(entry.second);
+    toolbar->addAction(mActions->shotCamera());
     toolbar->addAction(mActions->frameCharacter());
 
     connect(mActions->secondaryLine(), &QAction::toggled, mTool, &SketchTool::setSecondary);

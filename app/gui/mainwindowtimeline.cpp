@@ -41,6 +41,8 @@ void MainWindow::createTimeline(QMenu *edit, QMenu *view)
             playback->addSeparator();
         playback->addAction(actions[i]);
     }
+    playback->addSeparator();
+    playback->addAction(mActions->playFromShotCamera());
     view->addSeparator();
     view->addAction(timelineDock->toggleViewAction());
     view->addAction(historyDock->toggleViewAction());

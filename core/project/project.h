@@ -78,6 +78,16 @@ struct ReferenceImage {
     bool operator==(const ReferenceImage &) const = default;
 };
 
+/**
+ * The camera the shot is seen from (View > Set Shot Camera): the view the animator judges the
+ * sequence in, kept apart from the view they turn for depth edits. `viewport` is the view's size
+ * when it was set: the shot's frame, which the reference image is fitted into.
+ */
+struct ShotCamera {
+    Camera camera;
+    Viewport viewport;
+};
+
 /** The whole .linea document. Keyframes are kept sorted by frame, frames unique. */
 struct Project {
     std::string character = "builtin:mannequin";
@@ -89,6 +99,7 @@ struct Project {
     /// The floor (y = 0) is a limit of every solve: no joint goes below it. Off for a character
     /// on a ledge or a rig that does not stand.
     bool floor = true;
+    std::optional<ShotCamera> shotCamera; ///< optional "shot_camera"
 };
 
 constexpr int kProjectFormatVersion = 1;

@@ -293,6 +293,16 @@ ReferenceImage readReferenceImage(const json &v, const Path &p)
     return r;
 }
 
+ShotCamera readShotCamera(const json &v, const Path &p)
+{
+    object(v, p);
+    ShotCamera shot;
+    shot.camera = readCamera(required(v, p, "camera"), p["camera"]);
+    const Vec2 viewport = vector<2>(required(v, p, "viewport"), p["viewport"], "[width, height] in pixels");
+    shot.viewport = {viewport.x(), viewport.y()};
+    return shot;
+}
+
 void readHeader(const json &doc, const Path &root)
 {
     const json *format = optional(doc, "format");
@@ -324,6 +334,8 @@ Project readProject(const json &doc)
     p.length = integer(required(doc, root, "length"), root["length"]);
     if (const json *f = optional(doc, "floor"))
         p.floor = boolean(*f, root["floor"]);
+    if (const json *shot = optional(doc, "shot_camera"))
+        p.shotCamera = readShotCamera(*shot, root["shot_camera"]);
     const json &keys = array(required(doc, root, "keyframes"), root["keyframes"]);
     p.keyframes.reserve(keys.size());
     for (size_t i = 0; i < keys.size(); ++i)

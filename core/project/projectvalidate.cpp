@@ -67,14 +67,18 @@ void checkJointPins(const std::vector<JointPin> &pins, const std::string &path)
     }
 }
 
+void checkViewport(const Viewport &v, const std::string &path)
+{
+    if (!std::isfinite(v.width) || !std::isfinite(v.height) || v.width <= 0 || v.height <= 0)
+        fail(path, "expected a positive [width, height] in pixels, got [" + number(v.width) + ", " +
+                       number(v.height) + "]");
+}
+
 void checkStroke(const Stroke &s, const std::string &path)
 {
     if (s.bodyLine.empty())
         fail(path + ".body_line", "expected \"auto\" or a body-line id");
-    const Viewport &v = s.viewport;
-    if (!std::isfinite(v.width) || !std::isfinite(v.height) || v.width <= 0 || v.height <= 0)
-        fail(path + ".viewport", "expected a positive [width, height] in pixels, got [" + number(v.width) +
-                                     ", " + number(v.height) + "]");
+    checkViewport(s.viewport, path + ".viewport");
     checkCamera(s.camera, path + ".camera");
     for (size_t i = 0; i < s.points.size(); ++i)
         if (!s.points[i].allFinite())
@@ -162,6 +166,10 @@ void checkProject(const Project &p)
         if (!fresh)
             fail(path + ".frame", std::to_string(p.keyframes[i].frame) + " is already used by keyframes" +
                                       jsonpath::index(it->second));
+    }
+    if (p.shotCamera) {
+        checkCamera(p.shotCamera->camera, "shot_camera.camera");
+        checkViewport(p.shotCamera->viewport, "shot_camera.viewport");
     }
     for (size_t i = 0; i < p.referenceImages.size(); ++i)
         checkReferenceImage(p.referenceImages[i], "reference_images" + jsonpath::index(i), p.length);

@@ -301,6 +301,16 @@ void writeReferenceImages(Writer &w, const std::vector<ReferenceImage> &images)
     w.newline(1);
 }
 
+void writeShotCamera(Writer &w, const ShotCamera &shot)
+{
+    w.raw("\"shot_camera\": {\"camera\": ");
+    writeCamera(w, shot.camera);
+    w.raw(", \"viewport\": ");
+    w.vector(Vec2(shot.viewport.width, shot.viewport.height));
+    w.raw("},");
+    w.newline(1);
+}
+
 // About 40 bytes a point and 1 KB a keyframe's other fields: one allocation for typical files.
 size_t estimateSize(const Project &p)
 {
@@ -344,6 +354,8 @@ std::string serializeProject(const Project &project)
         w.raw("\"floor\": false,");
         w.newline(1);
     }
+    if (project.shotCamera)
+        writeShotCamera(w, *project.shotCamera);
     if (!project.referenceImages.empty())
         writeReferenceImages(w, project.referenceImages);
     w.raw("\"keyframes\": [");

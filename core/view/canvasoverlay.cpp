@@ -27,11 +27,36 @@ std::vector<Vec2> inThisView(const Stroke &s, std::span<const Vec2> points, cons
     return out;
 }
 
-void appendHistory(std::vector<OverlayVertex> &out, const std::vector<Stroke> &strokes,
-                   const CanvasOverlayInput &in, const Rgba &color)
+/** Where a stroke's line is in depth: its solved body line's joints as shown, else its camera's target. */
+Vec3 strokeAnchor(const Stroke &s, const CanvasOverlayInput &in)
 {
-    for (const Stroke &s : strokes)
-        appendPolyline(out, inThisView(s, s.points, in), kHistoryWidthPx, color);
+    const BodyLine *line = in.character && s.result ? in.character->findBodyLine(s.result->bodyLine) : nullptr;
+    Vec3 sum = Vec3::Zero();
+    int count = 0;
+    if (line)
+        for (const int j : line->joints)
+            if (j >= 0 && j < static_cast<int>(in.joints.size())) {
+                sum += in.joints[j];
+                ++count;
+            }
+    return count ? Vec3(sum / count) : s.camera.target;
+}
+
+void appendHistory(std::vector<OverlayVertex> &out, const std::vector<Stroke> &strokes,
+                   const CanvasOverlayInput &in)
+{
+    // From the shot camera the history is the shot's: strokes of depth edits drawn from other
+    // views are lifted into it, in another colour; any other view shows its own strokes only.
+    const bool fromShot = in.shot && isShotView(*in.shot, in.camera);
+    for (const Stroke &s : strokes) {
+        std::vector<Vec2> pixels = inThisView(s, s.points, in);
+        if (!pixels.empty() || !fromShot) {
+            appendPolyline(out, pixels, kHistoryWidthPx, overlaycolors::kHistory);
+            continue;
+        }
+        pixels = liftedStrokePixels(s, s.points, strokeAnchor(s, in), in.camera, in.viewport);
+        appendPolyline(out, pixels, kHistoryWidthPx, overlaycolors::kHistoryLifted);
+    }
 }
 
 /** The body line's joints on screen, as a polyline with a disc at every joint. */
@@ -135,7 +160,7 @@ std::vector<OverlayVertex> buildCanvasOverlay(const CanvasOverlayInput &in)
 {
     std::vector<OverlayVertex> out;
     if (in.keyframe && in.showHistory) {
-        appendHistory(out, in.keyframe->strokes, in, overlaycolors::kHistory);
+        appendHistory(out, in.keyframe->strokes, in);
     }
     if (in.keyframe && in.showLineOfAction)
         appendLineOfAction(out, in);

@@ -7,6 +7,7 @@
 #include "character/character.h"
 #include "project/project.h"
 #include "view/overlaygeometry.h"
+#include "view/shotcamera.h"
 
 #include <optional>
 #include <span>
@@ -45,7 +46,10 @@ struct CanvasOverlayInput {
     Viewport viewport;
     const Keyframe *keyframe = nullptr; ///< the current frame's keyframe, if any
     bool showLineOfAction = true;
-    bool showHistory = false;       ///< the keyframe's strokes drawn from this camera
+    /// The keyframe's strokes drawn from this camera; in the shot camera's view (`shot`), every
+    /// stroke of the key, those drawn from other views lifted into it (view/shotcamera.h).
+    bool showHistory = false;
+    const ShotCamera *shot = nullptr; ///< the project's shot camera, if it has one
     std::string hoveredLine;        ///< body line hovered in the panel, or empty
     std::span<const Vec3> pins;     ///< where the keyframe's pins hold their joints (world)
     std::span<const Vec3> contacts; ///< the keyframe's planted extremities (world)
@@ -60,6 +64,7 @@ constexpr Rgba kCurve{0.80f, 0.18f, 0.10f, 0.95f};
 constexpr Rgba kSolvedBones{1.0f, 0.86f, 0.05f, 0.95f}; ///< the paper's yellow
 constexpr Rgba kHoveredBones{0.15f, 0.80f, 1.0f, 0.95f};
 constexpr Rgba kHistory{0.20f, 0.24f, 0.45f, 0.35f};
+constexpr Rgba kHistoryLifted{0.20f, 0.45f, 0.42f, 0.35f}; ///< drawn from another view, seen from the shot
 constexpr Rgba kPin{0.86f, 0.10f, 0.40f, 1.0f};      ///< a pinned joint: a ring around a dot
 constexpr Rgba kContact{0.59f, 0.43f, 0.24f, 0.85f}; ///< a planted extremity (timeline's brown)
 constexpr Rgba kHoveredJoint{0.86f, 0.10f, 0.40f, 0.55f};

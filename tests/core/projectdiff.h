@@ -57,6 +57,12 @@ inline std::string diffPins(const std::vector<JointPin> &a, const std::vector<Jo
     return {};
 }
 
+inline bool sameCameraBits(const Camera &a, const Camera &b)
+{
+    return sameBits(a.eye, b.eye) && sameBits(a.target, b.target) && sameBits(a.up, b.up) &&
+           sameBits(a.fovDeg, b.fovDeg);
+}
+
 inline std::string diffStroke(const Stroke &a, const Stroke &b, const std::string &at)
 {
     if (a.kind != b.kind)
@@ -65,8 +71,7 @@ inline std::string diffStroke(const Stroke &a, const Stroke &b, const std::strin
         return at + ".body_line";
     if (!sameBits(a.viewport.width, b.viewport.width) || !sameBits(a.viewport.height, b.viewport.height))
         return at + ".viewport";
-    if (!sameBits(a.camera.eye, b.camera.eye) || !sameBits(a.camera.target, b.camera.target) ||
-        !sameBits(a.camera.up, b.camera.up) || !sameBits(a.camera.fovDeg, b.camera.fovDeg))
+    if (!sameCameraBits(a.camera, b.camera))
         return at + ".camera";
     if (a.points.size() != b.points.size())
         return at + ".points (count)";
@@ -135,6 +140,12 @@ inline std::string diffProjects(const Project &a, const Project &b)
         return "length";
     if (a.floor != b.floor)
         return "floor";
+    if (a.shotCamera.has_value() != b.shotCamera.has_value())
+        return "shot_camera (presence)";
+    if (a.shotCamera && (!sameCameraBits(a.shotCamera->camera, b.shotCamera->camera) ||
+                         !sameBits(a.shotCamera->viewport.width, b.shotCamera->viewport.width) ||
+                         !sameBits(a.shotCamera->viewport.height, b.shotCamera->viewport.height)))
+        return "shot_camera";
     if (a.keyframes.size() != b.keyframes.size())
         return "keyframes (count)";
     for (size_t i = 0; i < a.keyframes.size(); ++i)

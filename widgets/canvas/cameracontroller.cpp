@@ -122,6 +122,15 @@ void CameraController::setViewPreset(ViewPreset preset)
     setOrbit(framed(to), true);
 }
 
+bool CameraController::toShotCamera(bool animate)
+{
+    const std::optional<ShotCamera> &shot = mDocument->project().shotCamera;
+    if (!shot)
+        return false;
+    setOrbit(orbitFromCamera(shot->camera), animate);
+    return true;
+}
+
 namespace {
 bool sameOrbit(const OrbitCamera &a, const OrbitCamera &b)
 {

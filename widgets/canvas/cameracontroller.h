@@ -1,7 +1,7 @@
 #pragma once
 // The canvas's camera: turning, panning and zooming from input, eased moves to view presets and
 // framings, the automatic framing of a newly set character, and following the character's root
-// through playback and scrubbing. No GL, no widget: the canvas routes input here and redraws on
+// through playback and scrubbing, and going back to the project's shot camera. No GL, no widget: the canvas routes input here and redraws on
 // changed().
 
 #include "view/orbitcamera.h"
@@ -51,6 +51,11 @@ public:
     void stop() { mTransition.stop(); }
 
     void setViewPreset(ViewPreset preset);
+    /**
+     * Moves (or glides) the view to the project's shot camera (Project::shotCamera); false when
+     * it has none. A view move, never a document edit.
+     */
+    bool toShotCamera(bool animate = true);
     /** Frames the current pose; pressed again with the view unchanged, the whole sequence. */
     void frameCharacter();
     /**

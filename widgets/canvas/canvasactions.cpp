@@ -34,7 +34,7 @@ void showRefusal(QWidget *parent, const QString &message)
                              message);
 }
 
-void loadReference(Document *document, QWidget *parent, bool thisFrameOnly)
+void loadReference(Document *document, SketchCanvas *canvas, QWidget *parent, bool thisFrameOnly)
 {
     QStringList patterns;
     for (const QByteArray &format : QImageReader::supportedImageFormats())
@@ -53,7 +53,11 @@ void loadReference(Document *document, QWidget *parent, bool thisFrameOnly)
     ReferenceImage image{storedPath(file, *document), 0.5, std::nullopt};
     if (thisFrameOnly)
         image.frame = document->currentFrame();
-    showRefusal(parent, document->setReferenceImage(image));
+    const QString refused = document->setReferenceImage(image);
+    showRefusal(parent, refused);
+    // The image belongs to the shot camera, the only view that shows it: go there to see it.
+    if (refused.isEmpty())
+        canvas->cameraController().toShotCamera();
 }
 
 void askOpacity(Document *document, QWidget *parent)
@@ -96,9 +100,9 @@ void connectCanvasActions(const Actions &actions, SketchCanvas *canvas, Document
     actions.onionSkin()->setChecked(canvas->onionSkin().enabled);
     QObject::connect(actions.onionSkin(), &QAction::toggled, canvas, &SketchCanvas::setOnionSkinEnabled);
     QObject::connect(actions.loadReferenceImage(), &QAction::triggered, parent,
-                     [=] { loadReference(document, parent, false); });
+                     [=] { loadReference(document, canvas, parent, false); });
     QObject::connect(actions.loadFrameReferenceImage(), &QAction::triggered, parent,
-                     [=] { loadReference(document, parent, true); });
+                     [=] { loadReference(document, canvas, parent, true); });
     QObject::connect(actions.referenceImageOpacity(), &QAction::triggered, parent,
                      [=] { askOpacity(document, parent); });
     QObject::connect(actions.removeReferenceImage(), &QAction::triggered, parent,

@@ -195,8 +195,10 @@ void CanvasRenderer::drawCharacterPasses(const RenderFrame &frame, const CanvasV
     glClear(GL_DEPTH_BUFFER_BIT);
     updateGrid(view);
     mBackdrop.draw(frame, multisampled);
-    if (mImage.hasImage())
-        mImage.draw(frame, fitImageRect(mImageSize, QSizeF(frame.width, frame.height)), mImageOpacity);
+    if (mImage.hasImage() && !view.referenceFrame.isEmpty())
+        mImage.draw(frame,
+                    fitImageRect(mImageSize, view.referenceFrame.size()).translated(view.referenceFrame.topLeft()),
+                    mImageOpacity);
     lap(mTimes.backdrop);
     mMesh.draw(frame);
     for (const OnionGhost &ghost : mGhosts) {

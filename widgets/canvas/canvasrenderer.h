@@ -13,6 +13,7 @@
 
 #include <QOpenGLExtraFunctions>
 #include <QRect>
+#include <QRectF>
 #include <QSizeF>
 #include <QString>
 
@@ -30,6 +31,9 @@ struct CanvasView {
     bool still = true;            ///< nothing moved lately: software GL antialiases this frame
     std::span<const Vec3> joints; ///< the shown pose's joints (FXAA covers their bones)
     std::span<const int> parents;
+    /// Where the reference image is fitted (widget pixels, canvas/referenceimage.h referenceFrame);
+    /// empty: this view shows none.
+    QRectF referenceFrame;
 };
 
 class CanvasRenderer : protected QOpenGLExtraFunctions

@@ -1,5 +1,7 @@
 #include "canvas/referenceimage.h"
 
+#include "view/shotcamera.h"
+
 #include <QDir>
 #include <QFileInfo>
 
@@ -35,6 +37,16 @@ QRectF fitImageRect(const QSizeF &image, const QSizeF &viewport)
     const QSizeF size = image * scale;
     return {(viewport.width() - size.width()) / 2, (viewport.height() - size.height()) / 2, size.width(),
             size.height()};
+}
+
+QRectF referenceFrame(const Project &project, const Camera &camera, const Viewport &viewport)
+{
+    if (!project.shotCamera)
+        return {0, 0, viewport.width, viewport.height};
+    const std::optional<PixelRect> frame = shotFrameInView(*project.shotCamera, camera, viewport);
+    if (!frame)
+        return {};
+    return {frame->topLeft.x(), frame->topLeft.y(), frame->size.x(), frame->size.y()};
 }
 
 } // namespace linea

@@ -256,6 +256,7 @@ void SketchCanvas::rebuildOverlay(std::span<const Vec3> joints)
     in.keyframe = keyframeAt(mDocument->project(), mDocument->currentFrame());
     in.showLineOfAction = mShowLineOfAction && !mStroke.isDrawing();
     in.showHistory = mShowHistory;
+    in.shot = mDocument->project().shotCamera ? &*mDocument->project().shotCamera : nullptr;
     if (mTool)
         in.hoveredLine = mTool->hoveredBodyLine().toStdString();
     std::vector<Vec3> pins, contacts;
@@ -315,6 +316,7 @@ void SketchCanvas::drawFrame(unsigned target)
     view.unit = sceneUnit(mDocument->character());
     view.still = antialiasesNextFrame();
     view.joints = joints;
+    view.referenceFrame = referenceFrame(mDocument->project(), view.camera, view.viewport);
     if (const Character *character = mDocument->character())
         view.parents = character->skeleton.parents;
     if (!mRenderer->draw(target, view))

@@ -18,6 +18,7 @@ enum class CommandId : int {
     PinJoint,
     SetFloor,
     KeyframePose, ///< paste, mirror, breakdown: a whole pose on a key
+    SetShotCamera,
 };
 
 constexpr int commandId(CommandId id)
