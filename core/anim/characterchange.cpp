@@ -188,6 +188,10 @@ void carryOverProject(Project &project, const Character &from, const Character &
         carrier.keyframe(key);
     for (auto &entry : project.humanoid)
         entry.second = carrier.joint(entry.second);
+    if (project.shotCamera) { // the shot moves with the world, as the strokes' cameras: same pixels
+        project.shotCamera->camera.eye = carrier.point(project.shotCamera->camera.eye);
+        project.shotCamera->camera.target = carrier.point(project.shotCamera->camera.target);
+    }
 }
 
 Expected<CharacterChange> changeCharacter(Project &project, const Character *from, const Character &to,

@@ -183,7 +183,8 @@ TEST_CASE("the same skeleton is matched by name, parents and rest positions up t
 TEST_CASE("the example jump on the BVH Linea exported of it, in centimetres or metres, keeps every pose on "
           "its strokes")
 {
-    const Project before = jump();
+    Project before = jump();
+    before.shotCamera = ShotCamera{before.keyframes.front().strokes.front().camera, {1280, 720}};
     for (ExportUnits units : {ExportUnits::Centimetres, ExportUnits::Metres}) {
         const Character rig = exportedRig(before, units);
         const double scale = units == ExportUnits::Centimetres ? 100 : 1;
@@ -200,6 +201,10 @@ TEST_CASE("the example jump on the BVH Linea exported of it, in centimetres or m
         CHECK(after.character == rig.spec);
         checkJointsMapped(before, after, mannequin(), rig, m, 1e-5 * rig.height);
         checkStrokesOnPoses(before, after, mannequin(), rig);
+        REQUIRE(after.shotCamera); // the shot camera moves with the world, as the strokes' cameras
+        CHECK(after.shotCamera->camera.eye == scale * before.shotCamera->camera.eye);
+        CHECK(after.shotCamera->camera.target == scale * before.shotCamera->camera.target);
+        CHECK(after.shotCamera->viewport.height == before.shotCamera->viewport.height);
         for (size_t k = 0; k < before.keyframes.size(); ++k) {
             const Keyframe &b = before.keyframes[k], &a = after.keyframes[k];
             // Rotations kept bit for bit (both rests are unrotated); end sites renamed.
