@@ -41,8 +41,68 @@ double clipUnitScale(const Skeleton &character, const BvhClip &clip, const std::
     return ratio;
 }
 
+namespace {
+
+/** The 24 rotations that take world axes to world axes (signed permutations with determinant 1). */
+std::vector<Mat3> axisTurns()
+{
+    std::vector<Mat3> turns;
+    const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for (const auto &perm : perms)
+        for (int signs = 0; signs < 8; ++signs) {
+            Mat3 m = Mat3::Zero();
+            for (int r = 0; r < 3; ++r)
+                m(r, perm[r]) = (signs >> r & 1) ? -1.0 : 1.0;
+            if (m.determinant() > 0)
+                turns.push_back(m);
+        }
+    return turns;
+}
+
+} // namespace
+
+Quat clipTurn(const Skeleton &character, const BvhClip &clip, const std::vector<int> &clipJointOf)
+{
+    const std::vector<Vec3> ours = worldPositions(character, Pose::rest(character));
+    const std::vector<Vec3> theirs = worldPositions(clip.skeleton, Pose::rest(clip.skeleton));
+    // Bones both rigs have (a joint and its parent matched), as unit directions, weighted by length.
+    std::vector<std::pair<Vec3, Vec3>> bones;
+    std::vector<double> weights;
+    double total = 0;
+    for (int j = 0; j < character.size(); ++j) {
+        const int p = character.parents[j];
+        if (p < 0 || clipJointOf[j] < 0 || clipJointOf[p] < 0)
+            continue;
+        const Vec3 a = theirs[clipJointOf[j]] - theirs[clipJointOf[p]], b = ours[j] - ours[p];
+        if (a.norm() < 1e-12 || b.norm() < 1e-12)
+            continue;
+        bones.emplace_back(a.normalized(), b.normalized());
+        weights.push_back(b.norm());
+        total += b.norm();
+    }
+    auto score = [&](const Mat3 &m) {
+        double s = 0;
+        for (size_t i = 0; i < bones.size(); ++i)
+            s += weights[i] * (m * bones[i].first).dot(bones[i].second);
+        return s;
+    };
+    const double identity = score(Mat3::Identity());
+    Mat3 best = Mat3::Identity();
+    double bestScore = identity;
+    for (const Mat3 &m : axisTurns())
+        if (const double s = score(m); s > bestScore) {
+            best = m;
+            bestScore = s;
+        }
+    // Only a clear win turns the clip: proportions and rest poses that differ (a T-pose clip on an
+    // A-pose rig) move the score by far less than a quarter turn of the whole skeleton does.
+    if (bestScore - identity < 0.25 * total)
+        return Quat::Identity();
+    return Quat(best).normalized();
+}
+
 Pose retargetPose(const Skeleton &character, const BvhClip &clip, const std::vector<int> &clipJointOf,
-                  const Pose &clipPose, double clipScale)
+                  const Pose &clipPose, double clipScale, const Quat &turn)
 {
     const int n = character.size();
     const std::vector<RigidTransform> clipRest = restWorldTransforms(clip.skeleton);
@@ -58,17 +118,18 @@ Pose retargetPose(const Skeleton &character, const BvhClip &clip, const std::vec
             world[j] = parentWorld * character.restRotations[j];
             continue;
         }
-        // The clip joint's change of world orientation from rest, applied to our rest.
-        const Quat delta = clipWorld[c].rotation * clipRest[c].rotation.conjugate();
+        // The clip joint's change of world orientation from rest, in our axes, applied to our rest.
+        const Quat delta = turn * clipWorld[c].rotation * clipRest[c].rotation.conjugate() * turn.conjugate();
         world[j] = (delta * charRest[j].rotation).normalized();
         pose.rotations[j] =
             (character.restRotations[j].conjugate() * parentWorld.conjugate() * world[j]).normalized();
     }
     const int rootClip = clipJointOf.empty() ? -1 : clipJointOf[0];
     if (rootClip >= 0)
-        pose.root = clipWorld[rootClip].translation * clipScale;
+        pose.root = turn * clipWorld[rootClip].translation * clipScale;
     else
-        pose.root = character.restTranslations[0] + (clipPose.root - clip.skeleton.restTranslations[0]) * clipScale;
+        pose.root =
+            character.restTranslations[0] + turn * (clipPose.root - clip.skeleton.restTranslations[0]) * clipScale;
     return pose;
 }
 
@@ -101,13 +162,14 @@ Expected<ImportedMotion> motionToKeyframes(const Skeleton &character, const BvhC
         return makeError("the clip's unit scale must be a positive number (or 0 to find it)");
     result.clipScale = options.clipScale > 0 ? options.clipScale : clipUnitScale(character, clip, clipJointOf);
     result.fps = clip.fps() / options.every;
+    result.turn = clipTurn(character, clip, clipJointOf);
     int frame = options.firstKeyframe;
     for (int f = options.firstClipFrame; f <= last; f += options.every, ++frame) {
         Keyframe key;
         key.frame = frame;
         key.interpolation = options.interpolation;
         key.pose =
-            toPoseData(character, retargetPose(character, clip, clipJointOf, clip.frames[f], result.clipScale));
+            toPoseData(character, retargetPose(character, clip, clipJointOf, clip.frames[f], result.clipScale, result.turn));
         result.keyframes.push_back(std::move(key));
     }
     return result;

@@ -30,6 +30,7 @@ struct ImportedMotion {
     double fps = 24;                 ///< clip fps / every: plays the keys at the clip's speed
     int matchedJoints = 0;           ///< character joints that the clip drives (by name)
     double clipScale = 1;            ///< character units per clip unit the root positions took
+    Quat turn = Quat::Identity();    ///< clip axes to the character's (clipTurn); identity for most
 };
 
 /**
@@ -46,11 +47,21 @@ std::vector<int> matchClipJoints(const Skeleton &character, const BvhClip &clip)
 double clipUnitScale(const Skeleton &character, const BvhClip &clip, const std::vector<int> &clipJointOf);
 
 /**
+ * The rotation from the clip's axes to the character's: the one of the 24 axis-aligned turns that
+ * best takes the clip's rest bones (those both rigs have) onto the character's, when it beats
+ * identity by a quarter of the bones' length; identity otherwise. A clip recorded in the axes of a
+ * humanoid's file that Linea stood up (Character::uprightRotation, a Z-up BCN_Epileptic.X) gets
+ * that turn, so it plays upright; a clip Linea wrote for the standing rig gets identity.
+ */
+Quat clipTurn(const Skeleton &character, const BvhClip &clip, const std::vector<int> &clipJointOf);
+
+/**
  * Retargets a clip's frames onto a character skeleton by joint name and returns them as
  * keyframes. Each matched joint takes the clip joint's change of world orientation from its
  * rest, so rigs with other rest rotations (an FBX export of the same skeleton) get the same
  * motion; joints the clip does not have stay at rest. The root takes the clip root's position,
- * in the character's units (MotionImportOptions::clipScale).
+ * in the character's units (MotionImportOptions::clipScale). Rotations and positions are turned
+ * into the character's axes first (clipTurn, ImportedMotion::turn).
  * For the clip's own skeleton this reproduces the clip's forward kinematics exactly.
  */
 Expected<ImportedMotion> motionToKeyframes(const Skeleton &character, const BvhClip &clip,
@@ -60,8 +71,11 @@ Expected<ImportedMotion> motionToKeyframes(const Skeleton &character, const BvhC
 Expected<ImportedMotion> importBvhMotion(const Skeleton &character, const std::filesystem::path &path,
                                          const MotionImportOptions &options = {});
 
-/** The pose of one clip frame on the character (what motionToKeyframes stores per key). */
+/**
+ * The pose of one clip frame on the character (what motionToKeyframes stores per key); `turn`
+ * takes the clip's axes to the character's (clipTurn).
+ */
 Pose retargetPose(const Skeleton &character, const BvhClip &clip, const std::vector<int> &clipJointOf,
-                  const Pose &clipPose, double clipScale = 1.0);
+                  const Pose &clipPose, double clipScale = 1.0, const Quat &turn = Quat::Identity());
 
 } // namespace linea

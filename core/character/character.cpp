@@ -2,6 +2,7 @@
 #include "character/character.h"
 
 #include "character/bonemesh.h"
+#include "character/upright.h"
 
 #include <algorithm>
 #include <cmath>
@@ -99,6 +100,7 @@ Status finishCharacter(Character &character, const std::map<std::string, std::st
     character.limbLines =
         character.humanoid ? humanoidLimbLines(skeleton, *character.humanoid) : leafLimbLines(skeleton);
     std::erase_if(character.meshes, [](const SkinnedMesh &mesh) { return mesh.standIn; });
+    standUpright(character);
     standOnFloor(character);
     const Eigen::AlignedBox3d box = restBox(character);
     character.height = box.isEmpty() ? 0.0 : box.sizes().y();

@@ -35,6 +35,13 @@ struct Character {
     /// rest pose stands on the floor: its lowest point at y = 0 (docs/conventions.md, "World").
     /// 0 for a rig that already stands there; CMU's 01_01.bvh gets about +17 (its units).
     double floorOffset = 0;
+    /// The axis-aligned turn, about the file's origin, that stood a humanoid up whose file lays it
+    /// down (BCN_Epileptic.X, a Z-up 3ds Max rig: a quarter turn about X): applied to every root
+    /// joint's rest rotation and translation and to the bind-pose mesh before floorOffset lifts
+    /// it, so rest world = T(0, floorOffset, 0) * uprightRotation * the file's rest world.
+    /// Identity for a rig that stands (its head's direction within about 45 degrees of +Y) and for
+    /// a non-humanoid, whose up Linea cannot tell (docs/conventions.md, "World").
+    Quat uprightRotation = Quat::Identity();
 
     /** A body line or a limb line by id; nullptr when the character has none. */
     const BodyLine *findBodyLine(std::string_view id) const;
@@ -66,9 +73,10 @@ Expected<Character> loadCharacter(const std::string &spec, const std::filesystem
                                   const ImportOptions &importOptions = {});
 
 /**
- * Stands the character on the floor (floorOffset), then fills humanoid, bodyLines, height and
- * restExtent from the skeleton (and meshes). Idempotent: finishing a finished character (import,
- * then a humanoid override) changes nothing.
+ * Fills humanoid and bodyLines, stands a humanoid up that its file lays down (uprightRotation),
+ * stands the character on the floor (floorOffset), then fills height and restExtent from the
+ * skeleton (and meshes). Idempotent: finishing a finished character (import, then a humanoid
+ * override) changes nothing; an override that makes a lying rig a humanoid stands it up.
  */
 Status finishCharacter(Character &character, const std::map<std::string, std::string> &humanoidOverride = {});
 

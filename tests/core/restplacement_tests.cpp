@@ -59,16 +59,31 @@ TEST_CASE("standing characters' rest poses have their lowest joint on the floor,
     }
 }
 
-TEST_CASE("a humanoid lying in its file (BCN_Epileptic.X) lies on the floor, its back's lowest vertex at y = 0")
+TEST_CASE("a humanoid lying in its file (BCN_Epileptic.X) stands up on the floor once its extremities are known")
 {
-    // The file has the body along +Z with its back down (Assimp's own OBJ export shows the same),
-    // and imported rigs keep their file's axes: the spine is its lowest joint, 12 % of its 0.76
-    // thickness up. Before, the back hung 0.28 below the floor (lowest joint -24 %).
+    // The file has the body along -Z with its back down (Assimp's own OBJ export shows the same).
+    // Imported alone it is no humanoid Linea can tell, so it keeps its file's axes and lies on the
+    // floor: its spine 12 % of its 0.76 thickness up. With its extremities given (a project's
+    // "humanoid"), it stands up (upright_tests.cpp): on its toes, 1.6 % of its 1.91 height up.
     const Character x = imported("/X/BCN_Epileptic.X");
     CHECK(lowestVertex(x) == 0.0);
     CHECK(x.floorOffset == Approx(0.2759).margin(1e-3));
-    CHECK(lowestJoint(x) > 0);
-    CHECK(lowestJoint(x) / x.height < 0.13);
+    CHECK(lowestJoint(x) / x.height == Approx(0.123).margin(0.002));
+    CHECK(x.uprightRotation.coeffs() == Quat::Identity().coeffs());
+
+    Character standing = x;
+    REQUIRE(finishCharacter(standing, {{"root", "B_LowerPelvis"},
+                                       {"head", "B_Root_Neck_H"},
+                                       {"left_hand", "B_Hand_Left"},
+                                       {"right_hand", "B_Hand_Right"},
+                                       {"left_foot", "B_Ankle_Left"},
+                                       {"right_foot", "B_Ankle_Right"}})
+                .ok());
+    INFO("standing: lowest joint " << 100 * lowestJoint(standing) / standing.height << " % of " << standing.height);
+    CHECK(lowestVertex(standing) == 0.0);
+    CHECK(standing.height == Approx(x.restExtent).epsilon(1e-6));
+    CHECK(lowestJoint(standing) / standing.height >= -0.005);
+    CHECK(lowestJoint(standing) / standing.height <= 0.03);
 }
 
 TEST_CASE("a rig without a mesh stands on its lowest joint, end sites included")
