@@ -64,7 +64,8 @@ TEST_CASE("the paper's solver meets issue 12's bars on traced bends of every bod
         INFO(rigs[r].first << ": joint error median " << 100 * f.errMedian << " % (reference " << 100 * ref.errMedian
                            << " %), p90 " << 100 * f.errP90 << " % (reference " << 100 * ref.errP90 << " %)");
         // Every rig, the one nobody tuned on included (the bar, 1 %, is on the pooled median below):
-        // BCN_Epileptic.X, which Linea stands up from its file's back (docs/conventions.md), XXX.
+        // BCN_Epileptic.X, which Linea stands up from its file's back (docs/conventions.md), measures
+        // 0.95 % (1.16 % when it lay on the floor).
         CHECK(f.errMedian <= 0.012);
         CHECK(f.errP90 <= 0.03);
         CHECK(f.errMedian < ref.errMedian);
