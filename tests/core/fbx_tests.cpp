@@ -266,3 +266,45 @@ TEST_CASE("Blender imports the mannequin's FBX as one skinned armature of every 
     fs::remove(file);
     fs::remove(expected);
 }
+
+TEST_CASE("Blender imports a stood-up BCN_Epileptic.X's FBX standing, its joints where our FK puts them")
+{
+    const auto blender = linea::test::findProgram("blender");
+    if (!blender) {
+        WARN("skipped: Blender is not installed (apt-get install blender); CI installs it");
+        return;
+    }
+    // Its file lays it on its back; with its extremities given, Linea stands it up (the turn in
+    // its root's rest rotation and its bind-pose mesh). The re-export must open standing.
+    auto c = loadCharacter(std::string(LINEA_ASSIMP_MODELS) + "/X/BCN_Epileptic.X", ".",
+                           {{"root", "B_LowerPelvis"},
+                            {"head", "B_Root_Neck_H"},
+                            {"left_hand", "B_Hand_Left"},
+                            {"right_hand", "B_Hand_Right"},
+                            {"left_foot", "B_Ankle_Left"},
+                            {"right_foot", "B_Ankle_Right"}});
+    REQUIRE(c.ok());
+    REQUIRE(c->uprightRotation.angularDistance(Quat::Identity()) > 1.5);
+    std::vector<Pose> frames;
+    for (int f = 0; f < 12; ++f) {
+        Pose p = Pose::rest(c->skeleton);
+        p.root += Vec3(0.02 * f, 0, 0);
+        for (int j = 0; j < c->skeleton.size(); ++j)
+            p.rotations[j] = Quat(Eigen::AngleAxisd(0.1 * std::sin(f / 3.0 + j), Vec3(j % 3, 1, j % 2).normalized()));
+        frames.push_back(p);
+    }
+    // Standing in our Y-up world: the head above the feet.
+    const auto rest = worldPositions(c->skeleton, frames[0]);
+    CHECK(rest[c->humanoid->joint(Extremity::Head)].y() - rest[c->humanoid->joint(Extremity::LeftFoot)].y() >
+          0.7 * c->height);
+    const fs::path file = tempPath("epileptic.fbx"), expected = tempPath("epileptic.json");
+    REQUIRE(writeFbx({&*c, frames, 24}, file).ok());
+    writeExpected(*c, frames, 24, {0, 5, 11}, expected);
+    const auto run = linea::test::runBlenderScript(
+        *blender, std::string(LINEA_SOURCE_DIR) + "/tests/blender/check_fbx.py", {file.string(), expected.string()});
+    INFO(run.output);
+    CHECK(run.exitCode == 0);
+    CHECK(run.output.find("check_fbx: ok {\"bones\": " + std::to_string(c->skeleton.size())) != std::string::npos);
+    fs::remove(file);
+    fs::remove(expected);
+}
