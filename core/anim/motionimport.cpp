@@ -128,8 +128,8 @@ Pose retargetPose(const Skeleton &character, const BvhClip &clip, const std::vec
     if (rootClip >= 0)
         pose.root = turn * clipWorld[rootClip].translation * clipScale;
     else
-        pose.root =
-            character.restTranslations[0] + turn * (clipPose.root - clip.skeleton.restTranslations[0]) * clipScale;
+        pose.root = character.restTranslations[0] +
+                    turn * (clipPose.root - clip.skeleton.restTranslations[0]) * clipScale;
     return pose;
 }
 
@@ -168,8 +168,8 @@ Expected<ImportedMotion> motionToKeyframes(const Skeleton &character, const BvhC
         Keyframe key;
         key.frame = frame;
         key.interpolation = options.interpolation;
-        key.pose =
-            toPoseData(character, retargetPose(character, clip, clipJointOf, clip.frames[f], result.clipScale, result.turn));
+        key.pose = toPoseData(character, retargetPose(character, clip, clipJointOf, clip.frames[f],
+                                                      result.clipScale, result.turn));
         result.keyframes.push_back(std::move(key));
     }
     return result;

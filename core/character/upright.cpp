@@ -21,7 +21,8 @@ Vec3 nearestAxis(const Vec3 &v)
 Vec3 restLeftward(const std::vector<Vec3> &world, const HumanoidMap &map)
 {
     const Vec3 left = 0.5 * (world[map.joint(Extremity::LeftHand)] + world[map.joint(Extremity::LeftFoot)]);
-    const Vec3 right = 0.5 * (world[map.joint(Extremity::RightHand)] + world[map.joint(Extremity::RightFoot)]);
+    const Vec3 right =
+        0.5 * (world[map.joint(Extremity::RightHand)] + world[map.joint(Extremity::RightFoot)]);
     return left - right;
 }
 

@@ -23,7 +23,7 @@ const std::string kModels = LINEA_ASSIMP_MODELS;
 const std::string kEpileptic = kModels + "/X/BCN_Epileptic.X";
 
 const std::map<std::string, std::string> kEpilepticExtremities = {
-    {"root", "B_LowerPelvis"},       {"head", "B_Root_Neck_H"},      {"left_hand", "B_Hand_Left"},
+    {"root", "B_LowerPelvis"},      {"head", "B_Root_Neck_H"},     {"left_hand", "B_Hand_Left"},
     {"right_hand", "B_Hand_Right"}, {"left_foot", "B_Ankle_Left"}, {"right_foot", "B_Ankle_Right"}};
 
 /** BCN as importCharacter gives it: no humanoid found, so as its file lays it (on its back). */
@@ -80,7 +80,8 @@ Pose bentPose(const Skeleton &s, unsigned seed)
 
 } // namespace
 
-TEST_CASE("BCN_Epileptic.X with its extremities given stands upright on the floor, its toes 1.6 % of its height up, facing +Z")
+TEST_CASE("BCN_Epileptic.X with its extremities given stands upright on the floor, its toes 1.6 % of its "
+          "height up, facing +Z")
 {
     const Character lying = lyingEpileptic();
     const Character c = standingEpileptic();
@@ -90,7 +91,8 @@ TEST_CASE("BCN_Epileptic.X with its extremities given stands upright on the floo
                           << c.floorOffset);
     // The file has it along -Z, its back down: a quarter turn about X stands it up.
     CHECK(c.uprightRotation.angularDistance(Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()))) < 1e-12);
-    const Vec3 head = restJoint(c, Extremity::Head), hips = worldPositions(c.skeleton, Pose::rest(c.skeleton))[c.humanoid->root];
+    const Vec3 head = restJoint(c, Extremity::Head),
+               hips = worldPositions(c.skeleton, Pose::rest(c.skeleton))[c.humanoid->root];
     const Vec3 feet = 0.5 * (restJoint(c, Extremity::LeftFoot) + restJoint(c, Extremity::RightFoot));
     CHECK(head.y() > hips.y());
     CHECK(hips.y() > feet.y());
@@ -112,7 +114,8 @@ TEST_CASE("BCN_Epileptic.X with its extremities given stands upright on the floo
     CHECK(facing.z() > 0.99);
     const int toe = c.skeleton.find("B_Toe_Left");
     REQUIRE(toe >= 0);
-    const Vec3 toeAhead = worldPositions(c.skeleton, Pose::rest(c.skeleton))[toe] - restJoint(c, Extremity::LeftFoot);
+    const Vec3 toeAhead =
+        worldPositions(c.skeleton, Pose::rest(c.skeleton))[toe] - restJoint(c, Extremity::LeftFoot);
     CHECK(toeAhead.dot(facing) > 0);
 }
 
@@ -142,7 +145,8 @@ TEST_CASE("a posed standing-up humanoid skins its mesh as the lying one did, tur
         const Pose before = bentPose(lying.skeleton, seed);
         Pose after = before;
         after.root = standUp(lying, c, before.root);
-        const auto jointsBefore = worldPositions(lying.skeleton, before), jointsAfter = worldPositions(c.skeleton, after);
+        const auto jointsBefore = worldPositions(lying.skeleton, before),
+                   jointsAfter = worldPositions(c.skeleton, after);
         for (int j = 0; j < c.skeleton.size(); ++j)
             CHECK((jointsAfter[j] - standUp(lying, c, jointsBefore[j])).norm() < 1e-9 * c.height);
         double worst = 0;
@@ -150,7 +154,8 @@ TEST_CASE("a posed standing-up humanoid skins its mesh as the lying one did, tur
             const auto was = skinPositions(lying.meshes[m], skinningTransforms(lying.skeleton, before));
             const auto now = skinPositions(c.meshes[m], skinningTransforms(c.skeleton, after));
             for (size_t v = 0; v < was.size(); ++v)
-                worst = std::max(worst, (now[v].cast<double>() - standUp(lying, c, was[v].cast<double>())).norm());
+                worst = std::max(worst,
+                                 (now[v].cast<double>() - standUp(lying, c, was[v].cast<double>())).norm());
         }
         CHECK(worst < 1e-5 * c.height); // float vertices
     }
@@ -167,20 +172,24 @@ TEST_CASE("rigs that already stand (mannequin, CMU 01_01, Boxing_Toes) are not t
     }
 }
 
-TEST_CASE("the upright turn is a quarter turn for a lying humanoid, a half turn about its facing for one on its head")
+TEST_CASE("the upright turn is a quarter turn for a lying humanoid, a half turn about its facing for one on "
+          "its head")
 {
     const auto near = [](const Quat &a, const Quat &b) { return a.angularDistance(b) < 1e-12; };
     CHECK(near(uprightTurn(Vec3(0.3, 0.8, 0.2).normalized(), Vec3::UnitZ()), Quat::Identity()));
     CHECK(near(uprightTurn(Vec3(0, 0.2, 1).normalized(), Vec3::UnitY()),
                Quat(Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX()))));
-    CHECK((uprightTurn(Vec3(-1, 0.3, 0).normalized(), Vec3::UnitZ()) * Vec3(-1, 0, 0) - Vec3::UnitY()).norm() < 1e-12);
+    CHECK(
+        (uprightTurn(Vec3(-1, 0.3, 0).normalized(), Vec3::UnitZ()) * Vec3(-1, 0, 0) - Vec3::UnitY()).norm() <
+        1e-12);
     const Quat flip = uprightTurn(Vec3(0.1, -1, 0).normalized(), Vec3(0.2, 0, -1));
     CHECK((flip * Vec3(0, -1, 0) - Vec3::UnitY()).norm() < 1e-12);
     CHECK((flip * Vec3(0, 0, -1) - Vec3(0, 0, -1)).norm() < 1e-12); // still faces -Z
     CHECK(near(uprightTurn(Vec3::Zero(), Vec3::UnitZ()), Quat::Identity()));
 }
 
-TEST_CASE("a clip recorded in the axes of BCN's file plays upright on the stood-up rig, one Linea wrote for it as it is")
+TEST_CASE("a clip recorded in the axes of BCN's file plays upright on the stood-up rig, one Linea wrote for "
+          "it as it is")
 {
     const Character lying = lyingEpileptic(), c = standingEpileptic();
     // The clip: the file's skeleton and axes (a 3ds Max export would have them), bent frames.
@@ -194,11 +203,13 @@ TEST_CASE("a clip recorded in the axes of BCN's file plays upright on the stood-
     CHECK(motion->turn.angularDistance(c.uprightRotation) < 1e-12);
     for (size_t f = 0; f < clip.frames.size(); ++f) {
         const Pose pose = toPose(c.skeleton, *motion->keyframes[f].pose);
-        const auto ours = worldPositions(c.skeleton, pose), theirs = worldPositions(clip.skeleton, clip.frames[f]);
+        const auto ours = worldPositions(c.skeleton, pose),
+                   theirs = worldPositions(clip.skeleton, clip.frames[f]);
         // Rotations and the recorded root positions alike, turned into the rig's axes.
         for (int j = 0; j < c.skeleton.size(); ++j)
             CHECK((ours[j] - c.uprightRotation * theirs[j]).norm() < 1e-9 * c.height);
-        const Vec3 feet = 0.5 * (ours[c.humanoid->joint(Extremity::LeftFoot)] + ours[c.humanoid->joint(Extremity::RightFoot)]);
+        const Vec3 feet = 0.5 * (ours[c.humanoid->joint(Extremity::LeftFoot)] +
+                                 ours[c.humanoid->joint(Extremity::RightFoot)]);
         CHECK(ours[c.humanoid->joint(Extremity::Head)].y() - feet.y() > 0.7 * c.height);
     }
 
@@ -211,7 +222,8 @@ TEST_CASE("a clip recorded in the axes of BCN's file plays upright on the stood-
     REQUIRE(same.ok());
     CHECK(same->turn.coeffs() == Quat::Identity().coeffs());
     const Pose pose = toPose(c.skeleton, *same->keyframes[0].pose);
-    const auto ours = worldPositions(c.skeleton, pose), theirs = worldPositions(c.skeleton, standing.frames[0]);
+    const auto ours = worldPositions(c.skeleton, pose),
+               theirs = worldPositions(c.skeleton, standing.frames[0]);
     for (int j = 0; j < c.skeleton.size(); ++j)
         CHECK((ours[j] - theirs[j]).norm() < 1e-9 * c.height);
 }
