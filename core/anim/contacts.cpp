@@ -47,6 +47,21 @@ std::vector<Limb> humanoidLimbs(const Character &character)
     return limbs;
 }
 
+std::vector<double> footStandingHeights(const Character &character)
+{
+    const Skeleton &s = character.skeleton;
+    std::vector<double> heights(s.size(), 0.0);
+    const std::vector<Limb> limbs = humanoidLimbs(character);
+    if (limbs.empty())
+        return heights;
+    const std::vector<Vec3> rest = worldPositions(s, Pose::rest(s));
+    for (const Limb &limb : limbs)
+        if (isFoot(limb.extremity))
+            for (int j : limb.joints)
+                heights[j] = std::clamp(rest[j].y(), 0.0, 0.1 * character.height);
+    return heights;
+}
+
 std::vector<JointPin> plantedContacts(const Character &character, const Pose &pose, double tolerance)
 {
     std::vector<JointPin> contacts;
@@ -61,10 +76,10 @@ std::vector<JointPin> plantedContacts(const Character &character, const Pose &po
         sole = std::min(sole, p.y());
     sole = std::max(sole, 0.0);
     const double slack = tolerance * character.height;
+    const std::vector<double> standing = footStandingHeights(character);
     for (const Limb &limb : limbs)
         for (int j : limb.joints) {
-            const double ground =
-                isFoot(limb.extremity) ? std::clamp(rest[j].y(), 0.0, 0.1 * character.height) : sole;
+            const double ground = isFoot(limb.extremity) ? standing[j] : sole;
             if (posed[j].y() <= ground + slack)
                 contacts.push_back({s.names[j], posed[j]});
         }

@@ -42,6 +42,14 @@ std::vector<Limb> humanoidLimbs(const Character &character);
  */
 std::vector<JointPin> plantedContacts(const Character &character, const Pose &pose, double tolerance);
 
+/**
+ * Per joint, the height a foot joint has when the character stands on the floor: its rest height
+ * (the rest pose stands on it), capped at a tenth of the character's height; 0 for every other
+ * joint. It is where a foot joint touches the floor (plantedContacts) and the lowest the solve
+ * lets it go: the heel and sole are under the ankle, so an ankle on y = 0 is a heel through the floor.
+ */
+std::vector<double> footStandingHeights(const Character &character);
+
 /** The tolerance Linea plants with: 1 % of the height (issue 13's bars are 1 % too). */
 constexpr double kContactTolerance = 0.01;
 

@@ -147,6 +147,7 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
         problem.moveRoot = !secondary && !limb;
         markHolds(mPath);
         problem.floorSkip = mFloorSkip;
+        problem.floorHeights = mFloorHeights;
         problem.held = mHeld;
         problem.tethers = mTethers;
         Candidate c;
@@ -341,6 +342,7 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     const BodyLine &line = lineOf(character, winner);
     summary.result = {line.id, winner.reversed, winner.state.energy, {}};
     plantHolds(character, line.joints, winner.setup.axis, out, summary.result.contacts);
+    landFeet(character, line.joints, out);
     summary.iterations = winner.state.iterations;
     summary.converged = winner.state.converged;
     summary.candidates = count;

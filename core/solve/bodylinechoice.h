@@ -130,6 +130,8 @@ private:
     /// The second stage: planted limbs off the chosen line go back to where they were held.
     void plantHolds(const Character &character, std::span<const int> path, const Vec3 &axis, Pose &out,
                     std::vector<std::string> &contacts) const;
+    /// A foot on the chosen line whose ankle the solve put on the floor lands flat (landFeet).
+    void landFeet(const Character &character, std::span<const int> path, Pose &out) const;
     Status checkStray(const Character &character, const Stroke &stroke) const;
     /// limblines.cpp: the limb lines whose first joint the stroke starts at (Auto).
     std::vector<int> limbsAtStart(const Character &character, const Stroke &stroke) const;
@@ -158,12 +160,14 @@ private:
     std::vector<RigidTransform> mWorld, mCandidateWorld;
     std::pair<int, int> mTorso{-1, -1}; ///< the humanoid's root and head joints
     std::vector<unsigned char> mPrincipal, mLocked, mFloorSkip, mLimbLocked;
+    std::vector<double> mFloorHeights; ///< per joint, for LineProblem::floorHeights (findHolds)
     struct Hold {
         Limb limb;
         RigidTransform end;            ///< where the limb's end joint is held (world)
         std::vector<std::string> planted; ///< the joints that touched the floor (empty: a pin)
     };
     std::vector<Hold> mHolds;
+    std::vector<Limb> mFeet; ///< the humanoid's feet (findHolds), for landFeet
     std::vector<std::pair<int, Vec3>> mPins; ///< the stroke's pins (joint, world position)
     std::vector<std::pair<int, Vec3>> mHeld; ///< per candidate: the pins its line holds itself
     std::vector<LineProblem::Tether> mTethers; ///< per candidate: its planted limbs' upper joints

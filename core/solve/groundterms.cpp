@@ -1,7 +1,7 @@
 // PoseSolver's floor and pin terms of problem (1) (issue 13): the paper's first future work (§7),
 // "a foot or hand placement IK target ... an additional constraint in problem (1)". Every joint
-// that moves with the line is watched: one going under the floor (y < 0) pays a steep one-sided
-// penalty, and a held joint (a pin on the line, or riding with it) pays for leaving its place in
+// that moves with the line is watched: one going under the floor (y < 0; a foot's joints: under
+// their rest height, the heel being under the ankle) pays a steep one-sided penalty, and a held joint (a pin on the line, or riding with it) pays for leaving its place in
 // the viewing plane, the only directions the line's unknowns can move it.
 #include "solve/posesolver.h"
 
@@ -47,6 +47,7 @@ void PoseSolver::preparePoints(const LineProblem &problem, LineSetup &setup)
             if (!problem.floorSkip.empty() && problem.floorSkip[j])
                 continue;
             LineSetup::Point p = pointOf(j);
+            p.floor = problem.floorHeights.empty() ? 0.0 : problem.floorHeights[j];
             if (moves(p))
                 setup.points.push_back(p);
         }
@@ -78,7 +79,7 @@ bool PoseSolver::oneSidedViolated(const LineSetup &setup, const LineState &state
         if (point.kind == LineSetup::Point::Pin)
             continue;
         const Vec3 p = pointPosition(setup, state, point);
-        if (point.kind == LineSetup::Point::Floor ? p.y() < 0 : (p - point.target).norm() > point.reach)
+        if (point.kind == LineSetup::Point::Floor ? p.y() < point.floor : (p - point.target).norm() > point.reach)
             return true;
     }
     return false;
@@ -127,7 +128,7 @@ double PoseSolver::accumulatePoints(const LineSetup &setup, const LineState &sta
                 R.row(0) = pinC * (d / d.norm()).transpose();
             }
         } else {
-            const double under = std::max(0.0, -p.y());
+            const double under = std::max(0.0, point.floor - p.y());
             r.x() = floorC * under;
             if (under > 0)
                 R(0, 1) = -floorC;

@@ -35,6 +35,9 @@ struct LineProblem {
     /// except the ones marked in `floorSkip` (limbs a second stage plants, PlantedLimbs).
     bool floor = false;
     std::span<const unsigned char> floorSkip;   ///< optional, per joint
+    /// Optional, per joint: the lowest it may go. A foot's joints stand at their rest height (the
+    /// heel and sole are under the ankle: an ankle on y = 0 would put the heel through the floor).
+    std::span<const double> floorHeights;
     double height = 1;                          ///< the character's height: the floor's unit
     /// Joints held at a world position (pins on the line or riding with it): in-plane residuals.
     std::span<const std::pair<int, Vec3>> held;
@@ -90,6 +93,7 @@ struct LineSetup {
         enum Kind : unsigned char { Floor, Pin, Tether } kind = Floor;
         Vec3 target = Vec3::Zero();  ///< Pin: where it is held (in the viewing plane); Tether: the end's place
         double reach = 0;            ///< Tether: the farthest it may be from target
+        double floor = 0;            ///< Floor: the lowest it may go
     };
     std::vector<Point> points;       ///< built by prepare; the loop only reads it
     double pointScale = 1;           ///< 1 / the character's height

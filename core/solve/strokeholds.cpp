@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace linea {
 
@@ -78,6 +79,14 @@ void StrokeSolver::findHolds(const Character &character, const Stroke &stroke, c
         if (const int j = sk.find(pin.joint); j >= 0 && pin.position.allFinite())
             mPins.emplace_back(j, pin.position);
     const std::vector<Limb> limbs = humanoidLimbs(character);
+    mFeet.clear();
+    for (const Limb &limb : limbs)
+        if (limb.extremity == Extremity::LeftFoot || limb.extremity == Extremity::RightFoot)
+            mFeet.push_back(limb);
+    if (mOptions.floor)
+        mFloorHeights = footStandingHeights(character);
+    else
+        mFloorHeights.clear();
     const std::vector<JointPin> touching =
         mOptions.floor ? plantedContacts(character, start, kContactTolerance) : std::vector<JointPin>{};
     for (const Limb &limb : limbs) {
@@ -130,6 +139,112 @@ void StrokeSolver::plantHolds(const Character &character, std::span<const int> p
             continue;
         plantInViewPlane(character.skeleton, hold.limb, hold.end, axis, out);
         contacts.insert(contacts.end(), hold.planted.begin(), hold.planted.end());
+    }
+}
+
+namespace {
+
+/** World rotation that turns v1 onto v2 about their common normal (identity when parallel). */
+Quat turnOnto(const Vec3 &v1, const Vec3 &v2)
+{
+    return Quat::FromTwoVectors(v1, v2).normalized();
+}
+
+/** Sets joint j's local rotation so that its world rotation becomes `world` (parent as posed). */
+void setWorldRotation(const Skeleton &sk, const std::vector<RigidTransform> &posed, int j, const Quat &world, Pose &pose)
+{
+    const int parent = sk.parents[j];
+    const Quat p = parent >= 0 ? posed[parent].rotation : Quat::Identity();
+    pose.rotations[j] = (sk.restRotations[j].conjugate() * (p.conjugate() * world)).normalized();
+}
+
+} // namespace
+
+// A line drawn down a leg is shorter than hip-to-toes wherever the foot turns forward (from the
+// side, the body line bends at the ankle; the stroke does not): the solve folds the foot back up
+// to end the line on the stroke's end, toes towards the shin, far past what an ankle bends. Two
+// rules put the foot back where an animator would: the ankle bends up at most kDorsiflexion past
+// its rest angle to the shin (toes as at rest), and an ankle down at its standing height (within
+// the contact tolerance) lands its foot on the floor: flat, toes on the floor. Only there: a foot
+// put on the floor is planted by the next stroke, and a take-off foot an inch up must stay free
+// to leave.
+void StrokeSolver::landFeet(const Character &character, std::span<const int> path, Pose &out) const
+{
+    constexpr double kDorsiflexion = 20 * std::numbers::pi / 180;
+    const Skeleton &sk = character.skeleton;
+    const double h = character.height;
+    for (const Limb &foot : mFeet) {
+        if (!onPath(path, foot.end) || foot.joints.size() < 2)
+            continue;
+        std::vector<RigidTransform> world = worldTransforms(sk, out);
+        // A foot the solve left as it was (locked under a secondary stroke) is not the stroke's to turn.
+        if ((world[foot.end].translation - mWorld[foot.end].translation).norm() <= 1e-9 * h &&
+            world[foot.end].rotation.angularDistance(mWorld[foot.end].rotation) <= 1e-9)
+            continue;
+        const std::vector<RigidTransform> rest = restWorldTransforms(sk);
+        const int toe = foot.joints[1];
+        auto bones = [&](const std::vector<RigidTransform> &w) {
+            return std::pair<Vec3, Vec3>(w[foot.end].translation - w[foot.middle].translation,
+                                         w[toe].translation - w[foot.end].translation);
+        };
+        const auto [restShin, restFoot] = bones(rest);
+        const auto [shin, footDir] = bones(world);
+        if (restShin.norm() < 1e-9 || restFoot.norm() < 1e-9 || footDir.norm() < 1e-9)
+            continue;
+        const double restAngle = std::acos(std::clamp(restShin.normalized().dot(restFoot.normalized()), -1.0, 1.0));
+        const double angle = std::acos(std::clamp(shin.normalized().dot(footDir.normalized()), -1.0, 1.0));
+        // Toes towards the knee widen the shin-to-foot angle (a pointed foot closes it).
+        if (angle > restAngle + kDorsiflexion) {
+            // Back to the rest angle plus the limit, bent in the rest foot's own plane: turning the
+            // folded foot the short way could swing it past the shin, heel first.
+            const Vec3 lateral = rest[foot.end].rotation.conjugate() * restShin.cross(restFoot).normalized();
+            out.rotations[foot.end] = Quat(Eigen::AngleAxisd(kDorsiflexion, lateral));
+            for (size_t i = 1; i < foot.joints.size(); ++i)
+                out.rotations[foot.joints[i]] = Quat::Identity(); // toes as they are at rest
+            world = worldTransforms(sk, out);
+        }
+        if (!mOptions.floor || mFloorHeights.empty() ||
+            world[foot.end].translation.y() > mFloorHeights[foot.end] + kContactTolerance * h)
+            continue;
+        // Landing: flat (the rest foot turned to the heading the solve gave it), then pitched
+        // toes-down about the ankle until the lowest foot joint stands on the floor.
+        auto heading = [&](const std::vector<RigidTransform> &w) {
+            Vec3 v = w[foot.joints.back()].translation - w[foot.end].translation;
+            v.y() = 0;
+            return v;
+        };
+        const Vec3 restForward = heading(rest);
+        Vec3 forward = heading(world);
+        if (forward.norm() < 0.3 * restForward.norm())
+            forward = heading(mWorld); // the foot points up or down: keep its heading from before
+        if (restForward.norm() < 1e-9 || forward.norm() < 1e-9)
+            continue;
+        const Quat flat = turnOnto(restForward, forward) * rest[foot.end].rotation;
+        const Vec3 lateral = Vec3::UnitY().cross(forward).normalized();
+        const Vec3 ankle = world[foot.end].translation;
+        // The lowest foot joint over its standing height, the foot pitched down by a.
+        auto clearance = [&](double a) {
+            const Quat q = Quat(Eigen::AngleAxisd(a, lateral)) * flat;
+            double c = std::numeric_limits<double>::infinity();
+            for (size_t i = 1; i < foot.joints.size(); ++i) {
+                const int j = foot.joints[i];
+                const Vec3 p = ankle + q * (rest[foot.end].rotation.conjugate() *
+                                            (rest[j].translation - rest[foot.end].translation));
+                c = std::min(c, p.y() - mFloorHeights[j]);
+            }
+            return c;
+        };
+        double lo = 0, hi = 0;
+        if (clearance(0) > 0) {
+            hi = 70 * std::numbers::pi / 180;
+            for (int i = 0; i < 40; ++i) {
+                const double mid = 0.5 * (lo + hi);
+                (clearance(mid) > 0 ? lo : hi) = mid;
+            }
+        }
+        setWorldRotation(sk, world, foot.end, Quat(Eigen::AngleAxisd(hi, lateral)) * flat, out);
+        for (size_t i = 1; i < foot.joints.size(); ++i)
+            out.rotations[foot.joints[i]] = Quat::Identity();
     }
 }
 

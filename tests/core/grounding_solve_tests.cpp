@@ -3,6 +3,9 @@
 // far from the character refused. Mannequin (rest pose standing on the floor, 1.75 high), front view.
 #include "anim/contacts.h"
 #include "eval/bendcases.h"
+#include "anim/posedata.h"
+#include "project/projectio.h"
+#include "solve/strokehistory.h"
 #include "solve/bodylinechoice.h"
 #include "solvetestutil.h"
 
@@ -263,4 +266,43 @@ TEST_CASE("a hand on the floor when a stroke starts is planted like a foot", "[s
     }
     INFO("without the floor the hand moves " << 100 * driftWithout << " % of the height");
     CHECK(driftWithout > 0.03); // without contacts the chest carries the hand away: the test can fail
+}
+
+TEST_CASE("legs drawn down to the floor from the side land their feet flat (the example jump)", "[solver][grounding]")
+{
+    // A line of action drawn down a leg ends on the floor; hip to toes is longer than that
+    // wherever the foot turns forward, and the solve used to fold the foot back up: the ankle on
+    // the floor (the heel under it), the toes 9-14 cm in the air, on every grounded key; in the
+    // air (take-off, the tuck) the toes folded up towards the shin.
+    auto project = loadProject(LINEA_SOURCE_DIR "/resources/examples/jump.linea");
+    REQUIRE(project.ok());
+    const Character ch = makeMannequin();
+    const Skeleton &sk = ch.skeleton;
+    REQUIRE(solveKeyframes(*project, ch).ok());
+    const std::vector<double> standing = footStandingHeights(ch);
+    const auto rest = worldPositions(sk, Pose::rest(sk));
+    auto shinToFoot = [&](const std::vector<Vec3> &w, const std::vector<int> &foot) {
+        const Vec3 shin = w[foot[0]] - w[sk.parents[foot[0]]], toes = w[foot[1]] - w[foot[0]];
+        return std::acos(std::clamp(shin.normalized().dot(toes.normalized()), -1.0, 1.0));
+    };
+    int grounded = 0;
+    for (const Keyframe &key : project->keyframes) {
+        const auto world = worldPositions(sk, toPose(sk, *key.pose));
+        for (const char *side : {"Left", "Right"}) {
+            const std::vector<int> foot = footJoints(sk, side);
+            CAPTURE(key.frame, side);
+            CHECK(world[foot[0]].y() >= standing[foot[0]] - 0.005 * ch.height); // no heel through the floor
+            // An ankle bends the toes up towards the shin by 20 degrees past rest at most.
+            CHECK(shinToFoot(world, foot) <= shinToFoot(rest, foot) + 20.5 * std::acos(-1.0) / 180);
+            if (world[foot[0]].y() > standing[foot[0]] + 0.01 * ch.height)
+                continue; // a foot in the air
+            ++grounded;
+            for (int j : foot) {
+                INFO(sk.names[j] << " " << 100 * (world[j].y() - standing[j]) / ch.height
+                                 << " % of the height above where it stands");
+                CHECK(std::abs(world[j].y() - standing[j]) <= 0.01 * ch.height);
+            }
+        }
+    }
+    CHECK(grounded >= 4); // the crouch and the landing, both feet
 }
