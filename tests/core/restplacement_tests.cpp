@@ -2,32 +2,19 @@
 #include "character/character.h"
 #include "skeleton/skinning.h"
 
+#include "restheights.h"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 
 using namespace linea;
+using namespace linea::test;
 
 namespace {
 
 const std::string kModels = LINEA_ASSIMP_MODELS;
 
-double lowestJoint(const Character &c)
-{
-    double lowest = 1e300;
-    for (const Vec3 &p : worldPositions(c.skeleton, Pose::rest(c.skeleton)))
-        lowest = std::min(lowest, p.y());
-    return lowest;
-}
-
-double lowestVertex(const Character &c)
-{
-    double lowest = 1e300;
-    for (const SkinnedMesh &mesh : c.meshes)
-        for (const Vec3f &p : mesh.positions)
-            lowest = std::min(lowest, double(p.y()));
-    return lowest;
-}
 
 Character imported(const std::string &relative)
 {

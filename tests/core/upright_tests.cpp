@@ -11,11 +11,14 @@
 #include "project/projectio.h"
 #include "skeleton/skinning.h"
 
+#include "restheights.h"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 
 using namespace linea;
+using namespace linea::test;
 
 namespace {
 
@@ -44,22 +47,6 @@ Character standingEpileptic()
     return std::move(c).value();
 }
 
-double lowestJoint(const Character &c)
-{
-    double lowest = 1e300;
-    for (const Vec3 &p : worldPositions(c.skeleton, Pose::rest(c.skeleton)))
-        lowest = std::min(lowest, p.y());
-    return lowest;
-}
-
-double lowestVertex(const Character &c)
-{
-    double lowest = 1e300;
-    for (const SkinnedMesh &mesh : c.meshes)
-        for (const Vec3f &p : mesh.positions)
-            lowest = std::min(lowest, double(p.y()));
-    return lowest;
-}
 
 Vec3 restJoint(const Character &c, Extremity e)
 {

@@ -1,5 +1,6 @@
 #include "canvas/framebench.h"
 
+#include "canvas/processcpu.h"
 #include "canvas/sketchcanvas.h"
 #include "document.h"
 
@@ -10,22 +11,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <functional>
 #include <vector>
 
 namespace linea {
 
 namespace {
-// CPU time of the whole process, every thread: on software GL (llvmpipe's rasteriser threads)
-// this is the frame's real cost even when other processes share the cores.
-double processCpuMs()
-{
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
-}
-
 double msSince(std::chrono::steady_clock::time_point start)
 {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -1,5 +1,6 @@
 #include "canvas/wholeframebench.h"
 
+#include "canvas/processcpu.h"
 #include "canvas/sketchcanvas.h"
 
 #include <QCoreApplication>
@@ -8,19 +9,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <vector>
 
 namespace linea {
 
 namespace {
-
-double processCpuMs()
-{
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
-}
 
 double percentile(std::vector<double> v, double q)
 {
