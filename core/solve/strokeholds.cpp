@@ -171,6 +171,8 @@ void setWorldRotation(const Skeleton &sk, const std::vector<RigidTransform> &pos
 void StrokeSolver::landFeet(const Character &character, std::span<const int> path, Pose &out) const
 {
     constexpr double kDorsiflexion = 20 * std::numbers::pi / 180;
+    if (!mOptions.floor || mFloorHeights.empty())
+        return; // problem (1) alone (the accuracy bench's figures) stays problem (1)
     const Skeleton &sk = character.skeleton;
     const double h = character.height;
     for (const Limb &foot : mFeet) {
@@ -203,8 +205,7 @@ void StrokeSolver::landFeet(const Character &character, std::span<const int> pat
                 out.rotations[foot.joints[i]] = Quat::Identity(); // toes as they are at rest
             world = worldTransforms(sk, out);
         }
-        if (!mOptions.floor || mFloorHeights.empty() ||
-            world[foot.end].translation.y() > mFloorHeights[foot.end] + kContactTolerance * h)
+        if (world[foot.end].translation.y() > mFloorHeights[foot.end] + kContactTolerance * h)
             continue;
         // Landing: flat (the rest foot turned to the heading the solve gave it), then pitched
         // toes-down about the ankle until the lowest foot joint stands on the floor.
