@@ -1,6 +1,7 @@
 #include "eval/secondary.h"
 
 #include "anim/contacts.h"
+#include "skeleton/hierarchy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,14 +9,6 @@
 namespace linea {
 
 namespace {
-
-bool isAncestorOrSelf(const Skeleton &sk, int ancestor, int j)
-{
-    for (; j >= 0; j = sk.parents[j])
-        if (j == ancestor)
-            return true;
-    return false;
-}
 
 /** Joints from the base of the neck (the head's first joint below the arms' branch) to the head's tip. */
 std::vector<int> neckAndHead(const Character &ch, int shoulder)

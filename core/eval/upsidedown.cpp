@@ -3,6 +3,7 @@
 #include "eval/tracing.h"
 #include "solve/bodylinechoice.h"
 #include "stroke/strokeprep.h"
+#include "skeleton/hierarchy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,14 +11,6 @@
 namespace linea {
 
 namespace {
-
-bool isAncestorOrSelf(const Skeleton &sk, int ancestor, int j)
-{
-    for (; j >= 0; j = sk.parents[j])
-        if (j == ancestor)
-            return true;
-    return false;
-}
 
 /** Outward direction of the stroke at its first (atEnd false) or last end, over 15 % of its length. */
 Vec2 outward(const std::vector<Vec2> &points, bool atEnd)

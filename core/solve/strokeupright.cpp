@@ -3,6 +3,7 @@
 // action drawn beside the character is moved under it before it bends, and a winning solve that
 // stood the character on its head gives way to one that keeps it up and fits about as well.
 #include "solve/bodylinechoice.h"
+#include "skeleton/hierarchy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,14 +12,6 @@
 namespace linea {
 
 namespace {
-
-bool isAncestorOrSelf(const Skeleton &sk, int ancestor, int j)
-{
-    for (; j >= 0; j = sk.parents[j])
-        if (j == ancestor)
-            return true;
-    return false;
-}
 
 } // namespace
 
