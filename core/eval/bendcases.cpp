@@ -120,6 +120,18 @@ double inPlaneShare(const std::vector<Vec3> &world, const std::vector<int> &path
     return all > 0 ? in / all : 0.0;
 }
 
+CaseView randomView(const Character &ch, const BendCaseOptions &o, std::mt19937 &rng);
+
+/** A random view that sees `path` mostly in its plane: a line seen end-on is not drawn from there. */
+CaseView drawableView(const Character &ch, const BendCaseOptions &o, std::mt19937 &rng,
+                      const std::vector<Vec3> &restPos, const std::vector<int> &path)
+{
+    CaseView v = randomView(ch, o, rng);
+    for (int tries = 0; tries < 20 && inPlaneShare(restPos, path, v.camera) < o.minInPlaneShare; ++tries)
+        v = randomView(ch, o, rng);
+    return v;
+}
+
 CaseView randomView(const Character &ch, const BendCaseOptions &o, std::mt19937 &rng)
 {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -239,10 +251,7 @@ std::vector<BendCase> makeBendCases(const Character &ch, int count, unsigned see
         BendCase c;
         c.line = i % int(ch.bodyLines.size());
         const std::vector<int> &path = ch.bodyLines[c.line].joints;
-        // A line seen mostly end-on cannot be drawn from that view: nobody poses it from there.
-        CaseView v = randomView(ch, o, rng);
-        for (int tries = 0; tries < 20 && inPlaneShare(restPos, path, v.camera) < o.minInPlaneShare; ++tries)
-            v = randomView(ch, o, rng);
+        const CaseView v = drawableView(ch, o, rng, restPos, path);
         c.view = v.view;
         const int lca = lcaNode(sk, path);
         const auto [first, last] = extremityNodes(ch, path);
@@ -364,9 +373,7 @@ std::vector<BendCase> makeLimbCases(const Character &ch, int count, unsigned see
         c.limb = true;
         c.line = i % int(ch.limbLines.size());
         const std::vector<int> &path = ch.limbLines[c.line].joints;
-        CaseView v = randomView(ch, o, rng);
-        for (int tries = 0; tries < 20 && inPlaneShare(restPos, path, v.camera) < o.minInPlaneShare; ++tries)
-            v = randomView(ch, o, rng);
+        const CaseView v = drawableView(ch, o, rng, restPos, path);
         c.view = v.view;
         // Every joint of the limb that may turn (the first one too, unless it carries joints off
         // the limb) takes part of the bend; the first joint's turn swings the whole limb.

@@ -28,6 +28,12 @@ double angleAbout(const Vec3 &a, Vec3 v1, Vec3 v2)
     return std::atan2(a.dot(v1.cross(v2)), v1.dot(v2));
 }
 
+/** Joint j's local rotation (pose convention) that gives it world rotation `world` under a parent turned `parent`. */
+Quat localRotation(const Skeleton &sk, int j, const Quat &parent, const Quat &world)
+{
+    return (sk.restRotations[j].conjugate() * (parent.conjugate() * world)).normalized();
+}
+
 /**
  * Two-bone IK in the viewing plane: turns the limb's upper and middle joints about the view axis
  * `a` only, as the solve's own unknowns do, so that its end reaches `end` in the plane; the end
@@ -60,12 +66,9 @@ void plantInViewPlane(const Skeleton &sk, const Limb &limb, const RigidTransform
     const Quat wUpper = r1 * world[limb.upper].rotation, wMiddle = r2 * r1 * world[limb.middle].rotation;
     const int parent = sk.parents[limb.upper];
     const Quat wParent = parent >= 0 ? world[parent].rotation : Quat::Identity();
-    auto local = [&](int j, const Quat &p, const Quat &w) {
-        pose.rotations[j] = (sk.restRotations[j].conjugate() * (p.conjugate() * w)).normalized();
-    };
-    local(limb.upper, wParent, wUpper);
-    local(limb.middle, wUpper, wMiddle);
-    local(limb.end, wMiddle, end.rotation);
+    pose.rotations[limb.upper] = localRotation(sk, limb.upper, wParent, wUpper);
+    pose.rotations[limb.middle] = localRotation(sk, limb.middle, wUpper, wMiddle);
+    pose.rotations[limb.end] = localRotation(sk, limb.end, wMiddle, end.rotation);
 }
 
 } // namespace
@@ -142,24 +145,6 @@ void StrokeSolver::plantHolds(const Character &character, std::span<const int> p
     }
 }
 
-namespace {
-
-/** World rotation that turns v1 onto v2 about their common normal (identity when parallel). */
-Quat turnOnto(const Vec3 &v1, const Vec3 &v2)
-{
-    return Quat::FromTwoVectors(v1, v2).normalized();
-}
-
-/** Sets joint j's local rotation so that its world rotation becomes `world` (parent as posed). */
-void setWorldRotation(const Skeleton &sk, const std::vector<RigidTransform> &posed, int j, const Quat &world, Pose &pose)
-{
-    const int parent = sk.parents[j];
-    const Quat p = parent >= 0 ? posed[parent].rotation : Quat::Identity();
-    pose.rotations[j] = (sk.restRotations[j].conjugate() * (p.conjugate() * world)).normalized();
-}
-
-} // namespace
-
 // A line drawn down a leg is shorter than hip-to-toes wherever the foot turns forward (from the
 // side, the body line bends at the ankle; the stroke does not): the solve folds the foot back up
 // to end the line on the stroke's end, toes towards the shin, far past what an ankle bends. Two
@@ -175,6 +160,7 @@ void StrokeSolver::landFeet(const Character &character, std::span<const int> pat
         return; // problem (1) alone (the accuracy bench's figures) stays problem (1)
     const Skeleton &sk = character.skeleton;
     const double h = character.height;
+    const std::vector<RigidTransform> rest = restWorldTransforms(sk);
     for (const Limb &foot : mFeet) {
         if (!onPath(path, foot.end) || foot.joints.size() < 2)
             continue;
@@ -183,7 +169,6 @@ void StrokeSolver::landFeet(const Character &character, std::span<const int> pat
         if ((world[foot.end].translation - mWorld[foot.end].translation).norm() <= 1e-9 * h &&
             world[foot.end].rotation.angularDistance(mWorld[foot.end].rotation) <= 1e-9)
             continue;
-        const std::vector<RigidTransform> rest = restWorldTransforms(sk);
         const int toe = foot.joints[1];
         auto bones = [&](const std::vector<RigidTransform> &w) {
             return std::pair<Vec3, Vec3>(w[foot.end].translation - w[foot.middle].translation,
@@ -220,7 +205,7 @@ void StrokeSolver::landFeet(const Character &character, std::span<const int> pat
             forward = heading(mWorld); // the foot points up or down: keep its heading from before
         if (restForward.norm() < 1e-9 || forward.norm() < 1e-9)
             continue;
-        const Quat flat = turnOnto(restForward, forward) * rest[foot.end].rotation;
+        const Quat flat = Quat::FromTwoVectors(restForward, forward).normalized() * rest[foot.end].rotation;
         const Vec3 lateral = Vec3::UnitY().cross(forward).normalized();
         const Vec3 ankle = world[foot.end].translation;
         // The lowest foot joint over its standing height, the foot pitched down by a.
@@ -243,7 +228,9 @@ void StrokeSolver::landFeet(const Character &character, std::span<const int> pat
                 (clearance(mid) > 0 ? lo : hi) = mid;
             }
         }
-        setWorldRotation(sk, world, foot.end, Quat(Eigen::AngleAxisd(hi, lateral)) * flat, out);
+        const int parent = sk.parents[foot.end];
+        out.rotations[foot.end] = localRotation(sk, foot.end, parent >= 0 ? world[parent].rotation : Quat::Identity(),
+                                                Quat(Eigen::AngleAxisd(hi, lateral)) * flat);
         for (size_t i = 1; i < foot.joints.size(); ++i)
             out.rotations[foot.joints[i]] = Quat::Identity();
     }
