@@ -147,6 +147,9 @@ private:
     /// A torso turned more than this (pelvis to head, from the start) is upside down.
     static constexpr double kTurnedOverRad = 120.0 * M_PI / 180.0;
     void holdTorso(int chosen, const Character &character);
+    /// Solves `c` again from the start with its line's common ancestor held; true if that keeps
+    /// the torso up.
+    bool heldUpright(Candidate &c);
     /// The winner turned the torso over: the best few others are converged, and the first that
     /// keeps it up with a score within the choice margin wins instead.
     int preferUpright(int chosen);

@@ -8,10 +8,25 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace linea {
 
 namespace {
+
+bool endsAtFoot(const Character &character, const std::vector<int> &joints)
+{
+    if (!character.humanoid || joints.empty())
+        return false;
+    const HumanoidMap &map = *character.humanoid;
+    for (Extremity e : {Extremity::LeftFoot, Extremity::RightFoot}) {
+        const int foot = map.joint(e);
+        if (foot >= 0 && (isAncestorOrSelf(character.skeleton, foot, joints.front()) ||
+                          isAncestorOrSelf(character.skeleton, foot, joints.back())))
+            return true;
+    }
+    return false;
+}
 
 } // namespace
 
@@ -88,31 +103,52 @@ int StrokeSolver::preferUpright(int chosen)
     return chosen;
 }
 
+bool StrokeSolver::heldUpright(Candidate &c)
+{
+    const int lcaSlot = c.setup.slot[c.setup.lcaNode];
+    if (lcaSlot < 0 || !c.setup.slotFree[lcaSlot] || c.setup.freeSlots < 2)
+        return false;
+    c.setup.slotFree[lcaSlot] = 0;
+    --c.setup.freeSlots;
+    mSolver.start(c.setup, c.state);
+    alignRoot(c);
+    mSolver.iterate(c.setup, c.state, mOptions.solver.maxIterations);
+    c.refined = true;
+    score(c);
+    return torsoTurn(c) < kTurnedOverRad;
+}
+
 void StrokeSolver::holdTorso(int chosen, const Character &character)
 {
     // A line without the head (hand to hand, foot to foot) says nothing of where the torso goes,
     // yet its common ancestor (the chest, the hips) carries it: seen from the side, a hand-to-hand
     // line fitted as well with the chest spun round and the arms swapped, the head under the
-    // pelvis. Such a solve is done again with that joint held; it wins if it fits about as well.
+    // pelvis. Such a solve is done again with that joint held, in both directions of the line.
     Candidate &c = mCandidates[chosen];
     const int head = mTorso.second;
     if (head < 0 || torsoTurn(c) <= kTurnedOverRad)
         return;
     const std::vector<int> &joints = lineOf(character, c).joints;
-    const int lcaSlot = c.setup.slot[c.setup.lcaNode];
-    if (lcaSlot < 0 || !c.setup.slotFree[lcaSlot] || c.setup.freeSlots < 2 ||
-        std::any_of(joints.begin(), joints.end(), [&](int j) { return isAncestorOrSelf(character.skeleton, head, j); }))
+    if (std::any_of(joints.begin(), joints.end(), [&](int j) { return isAncestorOrSelf(character.skeleton, head, j); }))
         return;
-    Candidate held = c;
-    held.setup.slotFree[lcaSlot] = 0;
-    --held.setup.freeSlots;
-    mSolver.start(held.setup, held.state);
-    alignRoot(held);
-    mSolver.iterate(held.setup, held.state, mOptions.solver.maxIterations);
-    held.refined = true;
-    score(held);
-    if (torsoTurn(held) < kTurnedOverRad && held.score <= c.score * (1 + mOptions.choiceMargin))
-        c = std::move(held);
+    std::optional<Candidate> best;
+    for (const Candidate &from : mCandidates) {
+        if (from.line != c.line || from.limb != c.limb)
+            continue;
+        Candidate held = from;
+        if (heldUpright(held) && (!best || held.score < best->score))
+            best = std::move(held);
+    }
+    if (!best)
+        return;
+    // A foot-to-foot stroke may ask for the legs up (eval/upsidedown.h): there the held solve
+    // wins only if it fits about as well. A hand-to-hand stroke never asks for the character
+    // over, so there it wins whatever it scores: a stroke in a three-quarter view fitted better
+    // with the torso upside down than any upright pose the solve found, yet the pose that drew it
+    // stood up.
+    if (endsAtFoot(character, joints) && best->score > c.score * (1 + mOptions.choiceMargin))
+        return;
+    c = std::move(*best);
 }
 
 } // namespace linea
