@@ -6,7 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <initializer_list>
 #include <iostream>
+#include <optional>
+#include <vector>
 
 namespace linea::cli {
 
@@ -15,7 +18,9 @@ namespace {
 constexpr const char *kUsage = R"(usage: linea-cli info FILE.linea
 
 Validates a project and prints a JSON summary on stdout: format version, character, fps,
-length, whether the floor is a limit of the solve, keyframe and stroke counts, and per keyframe
+length, whether the floor is a limit of the solve, the shot camera (its eye, target, up,
+vertical field of view and viewport, as the file stores it; null when none is set), keyframe and
+stroke counts, and per keyframe
 its frame, interpolation, stroke count, whether it has a pose and a base pose, the body line each
 stroke was solved to (null for a stroke the solver has not resolved yet), the joints pinned
 and planted on the floor (contacts), whether it is a breakdown, and how many strokes a pasted,
@@ -58,6 +63,24 @@ nlohmann::ordered_json keyframeSummary(const Keyframe &k)
             {"replaced_strokes", replacedStrokes(k)}};
 }
 
+nlohmann::ordered_json vec(std::initializer_list<double> values)
+{
+    return nlohmann::ordered_json(std::vector<double>(values));
+}
+
+/** The shot camera as the file stores it (project-format.md), flattened; null without one. */
+nlohmann::ordered_json shotCameraSummary(const std::optional<ShotCamera> &shot)
+{
+    if (!shot)
+        return nullptr;
+    const Camera &c = shot->camera;
+    return {{"eye", vec({c.eye.x(), c.eye.y(), c.eye.z()})},
+            {"target", vec({c.target.x(), c.target.y(), c.target.z()})},
+            {"up", vec({c.up.x(), c.up.y(), c.up.z()})},
+            {"fov_deg", c.fovDeg},
+            {"viewport", vec({shot->viewport.width, shot->viewport.height})}};
+}
+
 nlohmann::ordered_json summary(const Project &p)
 {
     size_t strokes = 0;
@@ -69,6 +92,7 @@ nlohmann::ordered_json summary(const Project &p)
     return {{"format", "linea-project"}, {"version", kProjectFormatVersion},
             {"character", p.character},  {"fps", p.fps},
             {"length", p.length},        {"floor", p.floor},
+            {"shot_camera", shotCameraSummary(p.shotCamera)},
             {"keyframe_count", p.keyframes.size()},
             {"stroke_count", strokes},   {"keyframes", keys}};
 }

@@ -31,6 +31,7 @@ TEST_CASE("info prints a JSON summary of the two-keyframe example")
     CHECK(j["fps"] == 24);
     CHECK(j["length"] == 48);
     CHECK(j["floor"] == true); // the default, for a file written before the field existed
+    CHECK(j["shot_camera"].is_null()); // none set
     CHECK(j["keyframe_count"] == 2);
     CHECK(j["stroke_count"] == 2);
     REQUIRE(j["keyframes"].size() == 2);
@@ -68,6 +69,24 @@ TEST_CASE("info reports poses, base poses and the solved body lines")
     CHECK(j["keyframes"][1]["breakdown"] == true);
     CHECK(k0["replaced_strokes"] == 0);
     CHECK(j["keyframes"][1]["replaced_strokes"] == 1); // a pose pasted mirrored over one stroke
+}
+
+TEST_CASE("info prints the shot camera as the file stores it", "[shot]")
+{
+    const auto run = runCli({"info", kData + "/full.linea"});
+    INFO(run.err);
+    REQUIRE(run.exitCode == 0);
+    const auto j = nlohmann::json::parse(run.out);
+    const auto &shot = j["shot_camera"];
+    REQUIRE(shot.is_object());
+    CHECK(shot["eye"] == nlohmann::json::array({2.5, 1.25, 3.5}));
+    CHECK(shot["target"] == nlohmann::json::array({0, 0.875, 0}));
+    CHECK(shot["up"] == nlohmann::json::array({0, 1, 0}));
+    CHECK(shot["fov_deg"] == 35);
+    CHECK(shot["viewport"] == nlohmann::json::array({1600, 900}));
+    // In the file's order: after floor, before the counts.
+    CHECK(run.out.find("\"floor\"") < run.out.find("\"shot_camera\""));
+    CHECK(run.out.find("\"shot_camera\"") < run.out.find("\"keyframe_count\""));
 }
 
 TEST_CASE("info --help prints usage and exits 0")

@@ -65,13 +65,10 @@ TEST_CASE("projects without a shot camera load and save without one", "[shot]")
     REQUIRE(old);
     CHECK_FALSE(old->shotCamera);
     CHECK(serializeProject(*old).find("shot_camera") == std::string::npos);
-    // The files checked in before the shot camera existed.
-    for (const char *name : {"full.linea", "two_keyframes.linea"}) {
-        auto project = loadProject(std::string(LINEA_TEST_DATA_DIR) + "/" + name);
-        INFO(name);
-        REQUIRE(project);
-        CHECK_FALSE(project->shotCamera);
-    }
+    // A file checked in before the shot camera existed (full.linea, every field, has one now).
+    auto project = loadProject(std::string(LINEA_TEST_DATA_DIR) + "/two_keyframes.linea");
+    REQUIRE(project);
+    CHECK_FALSE(project->shotCamera);
 }
 
 TEST_CASE("bad shot cameras are refused with their JSON path and the problem", "[shot]")
