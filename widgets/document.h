@@ -182,7 +182,10 @@ signals:
     void filePathChanged(const QString &filePath);
     /** Project::floor changed (SetFloorCommand). */
     void floorChanged(bool floor);
-    /** Project::shotCamera was set or cleared (SetShotCameraCommand); projectReset covers a new project. */
+    /**
+     * Project::shotCamera was set or cleared (SetShotCameraCommand), or moved with a character
+     * change (ChangeCharacterCommand); projectReset covers a new project.
+     */
     void shotCameraChanged();
 
 private:

@@ -169,6 +169,27 @@ void forgetOldRig(Project &project)
 
 } // namespace
 
+void scaleViews(Project &project, const Character &from, const Character &to)
+{
+    if (!(from.height > 0) || !(to.height > 0) || to.height == from.height)
+        return;
+    // About the origin, where every character stands at rest: the floor stays the floor.
+    const double s = to.height / from.height;
+    const auto scale = [s](Camera &camera) {
+        camera.eye *= s;
+        camera.target *= s;
+    };
+    for (Keyframe &key : project.keyframes) {
+        for (Stroke &stroke : key.strokes)
+            scale(stroke.camera);
+        for (ReplacedHistory &history : key.replaced)
+            for (Stroke &stroke : history.strokes)
+                scale(stroke.camera);
+    }
+    if (project.shotCamera)
+        scale(project.shotCamera->camera);
+}
+
 std::optional<CharacterMatch> matchSameCharacter(const Character &from, const Character &to)
 {
     std::optional<SkeletonMatch> skeleton = matchSameSkeleton(from.skeleton, to.skeleton);
@@ -209,6 +230,8 @@ Expected<CharacterChange> changeCharacter(Project &project, const Character *fro
         change.sameSkeleton = match->skeleton.mapping;
     } else {
         forgetOldRig(changed);
+        if (from)
+            scaleViews(changed, *from, to);
         if (Status s = solveKeyframes(changed, to, options); !s)
             return s.error();
     }

@@ -35,6 +35,16 @@ std::optional<CharacterMatch> matchSameCharacter(const Character &from, const Ch
 void carryOverProject(Project &project, const Character &from, const Character &to,
                       const CharacterMatch &match);
 
+/**
+ * Scales every stroke's camera and the shot camera (eye and target) by `to.height /
+ * from.height` about the origin, for another rig of another size: each stroke keeps its pixels
+ * and now sees the world as if it were that much larger, so the new rig is solved onto the
+ * strokes at the size the old one had on screen, and the shot frames it as it framed the old
+ * one (a rig in centimetres is neither solved nor seen from inside). The same height changes
+ * nothing; up vectors, fields of view and viewports stay.
+ */
+void scaleViews(Project &project, const Character &from, const Character &to);
+
 /** What a character change did. */
 struct CharacterChange {
     /// Set when the new character was the old one again (matchSameCharacter): the project was
@@ -49,7 +59,8 @@ struct CharacterChange {
  * another lowest point): the project is carried over (carryOverProject). Another rig: the same
  * strokes pose it; the old rig's base poses, poses, results, pins and humanoid override are
  * forgotten and every keyframe is re-solved in order, keyframes without strokes keeping their
- * stored pose (joints matched by name). Changes nothing on error.
+ * stored pose (joints matched by name), the views first scaled to the new rig's height
+ * (scaleViews) when `from` is known. Changes nothing on error.
  */
 Expected<CharacterChange> changeCharacter(Project &project, const Character *from, const Character &to,
                                           const std::string &spec, const SolveOptions &options = {});

@@ -7,6 +7,7 @@
 #include "export/exportanimation.h"
 #include "project/projectio.h"
 #include "solve/strokehistory.h"
+#include "testrigs.h"
 
 #include <catch2/catch.hpp>
 
@@ -309,4 +310,78 @@ TEST_CASE(
             CHECK(std::abs(now - was) < 1e-3);
         }
     }
+}
+
+namespace {
+
+/** The pixel box of every keyframe's joints seen through the project's shot camera. */
+Eigen::AlignedBox2d shotBox(const Project &project, const Character &character)
+{
+    const ShotCamera &shot = *project.shotCamera;
+    Eigen::AlignedBox2d box;
+    for (const Keyframe &key : project.keyframes)
+        if (key.pose)
+            for (const Vec3 &p : worldPositions(character.skeleton, toPose(character.skeleton, *key.pose)))
+                box.extend(projectToPixels(shot.camera, shot.viewport, p));
+    return box;
+}
+
+} // namespace
+
+/** The mannequin's skeleton `scale` times as large, without its mesh, one shin 5 % longer: another rig. */
+Character largerRig(double scale)
+{
+    Character c = mannequin();
+    c.meshes.clear();
+    for (Vec3 &t : c.skeleton.restTranslations)
+        t *= scale;
+    c.skeleton.restTranslations[c.skeleton.find("LeftLeg")] *= 1.05;
+    c.spec = "larger";
+    REQUIRE(finishCharacter(c).ok());
+    return c;
+}
+
+TEST_CASE("a change to a rig of another size scales the views with it, so the shot frames it alike", "[shot]")
+{
+    Project project = jump();
+    project.shotCamera = ShotCamera{project.keyframes.front().strokes.front().camera, {1280, 720}};
+    const Eigen::AlignedBox2d before = shotBox(project, mannequin());
+    const Camera &was = project.shotCamera->camera;
+
+    for (double factor : {1.5, 3.0}) {
+        const Character larger = largerRig(factor);
+        Project changed = project;
+        REQUIRE(changeCharacter(changed, &mannequin(), larger, larger.spec).ok());
+        REQUIRE(changed.shotCamera);
+        const double s = larger.height / mannequin().height;
+        const Camera &now = changed.shotCamera->camera;
+        CHECK((now.eye - s * was.eye).norm() < 1e-12 * larger.height); // about the origin
+        CHECK((now.target - s * was.target).norm() < 1e-12 * larger.height);
+        CHECK(now.up == was.up);
+        CHECK(now.fovDeg == was.fovDeg);
+        CHECK(changed.shotCamera->viewport.width == 1280);
+        const Stroke &stroke = changed.keyframes.front().strokes.front();
+        CHECK((stroke.camera.eye - s * project.keyframes.front().strokes.front().camera.eye).norm() <
+              1e-12 * larger.height);
+        CHECK(stroke.points == project.keyframes.front().strokes.front().points); // the same pixels
+
+        const Eigen::AlignedBox2d after = shotBox(changed, larger);
+        Project kept = changed; // the views as they were, the poses solved from the scaled ones
+        kept.shotCamera = project.shotCamera;
+        const Eigen::AlignedBox2d unfitted = shotBox(kept, larger);
+        INFO("scale " << s << "; height in the shot: mannequin " << before.sizes().y() << " px, larger rig "
+                      << after.sizes().y() << " px (shot kept: " << unfitted.sizes().y() << " px); centre "
+                      << before.center().transpose() << " -> " << after.center().transpose());
+        CHECK(after.sizes().y() == Approx(before.sizes().y()).epsilon(0.1));
+        CHECK((after.center() - before.center()).norm() < 0.05 * 720);
+        CHECK_FALSE(unfitted.sizes().y() == Approx(before.sizes().y()).epsilon(0.2));
+    }
+
+    // The same height, or an unknown old rig: the views stay as they were.
+    Project same = project;
+    scaleViews(same, mannequin(), mannequin());
+    CHECK(same.shotCamera->camera.eye == was.eye);
+    Project unknown = project;
+    REQUIRE(changeCharacter(unknown, nullptr, largerRig(1.5), "larger").ok());
+    CHECK(unknown.shotCamera->camera.eye == was.eye);
 }

@@ -6,6 +6,9 @@
 #include "document.h"
 #include "view/orbitcamera.h"
 #include "view/scenegeometry.h"
+#include "view/shotcamera.h"
+
+#include "anim/characterchange.h"
 
 #include "math/camera.h"
 
@@ -155,4 +158,38 @@ TEST_CASE("a project without strokes takes a non-humanoid rig, and undo brings t
     document.undoStack()->undo();
     CHECK(test::diffProjects(before, document.project()) == "");
     CHECK(document.character()->humanoid);
+}
+
+TEST_CASE("a change to a rig of another size scales the shot camera in the same undo step", "[panels][shot]")
+{
+    Document document;
+    drawTwoKeyframes(document);
+    OrbitCamera orbit;
+    orbit.frame(characterBounds(*document.character(), document.pose()), Viewport{1280, 720});
+    REQUIRE(document.setShotCamera(shotFromView(orbit.camera(), {1280, 720})).isEmpty());
+    const Project before = document.project();
+    const int steps = document.undoStack()->count();
+
+    QString error;
+    Character cmu = load(kCmu);
+    Project expected = before; // what core's change does to it
+    REQUIRE(changeCharacter(expected, document.character(), cmu, cmu.spec).ok());
+    auto command = ChangeCharacterCommand::create(&document, std::move(cmu), {}, &error);
+    INFO(error.toStdString());
+    REQUIRE(command);
+    QSignalSpy shotSpy(&document, &Document::shotCameraChanged);
+    document.undoStack()->push(command.release());
+    CHECK(document.undoStack()->count() == steps + 1);
+    REQUIRE(document.project().shotCamera);
+    CHECK(document.project().shotCamera->camera.eye == expected.shotCamera->camera.eye);
+    CHECK(document.project().shotCamera->camera.target == expected.shotCamera->camera.target);
+    CHECK_FALSE(document.project().shotCamera->camera.eye == before.shotCamera->camera.eye);
+    CHECK(shotSpy.count() == 1);
+    const Project after = document.project();
+
+    document.undoStack()->undo(); // one step takes back the character and the shot camera
+    CHECK(test::diffProjects(before, document.project()) == "");
+    CHECK(shotSpy.count() == 2);
+    document.undoStack()->redo();
+    CHECK(test::diffProjects(after, document.project()) == "");
 }

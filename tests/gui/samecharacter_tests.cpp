@@ -10,6 +10,7 @@
 #include "anim/sameskeleton.h"
 #include "export/exportanimation.h"
 #include "view/orbitcamera.h"
+#include "view/shotcamera.h"
 
 #include <QApplication>
 #include <QStandardPaths>
@@ -95,6 +96,7 @@ TEST_CASE("importing the BVH Linea exported of the character keeps the pose on i
     REQUIRE(document.addStroke(bentStroke(canvas, document)).isEmpty());
     settle(canvas);
     const Camera viewBefore = canvas.camera();
+    REQUIRE(document.setShotCamera(shotFromView(viewBefore, canvas.viewport())).isEmpty());
     const std::vector<Vec2> jointsBefore = jointPixels(canvas, document);
     const int redBefore = countPixels(canvas.grabFramebuffer(), isCurveRed);
     REQUIRE(redBefore > 150);
@@ -124,6 +126,9 @@ TEST_CASE("importing the BVH Linea exported of the character keeps the pose on i
     const Stroke &stroke = document.project().keyframes.at(0).strokes.back();
     CHECK(stroke.camera.eye == 100 * viewBefore.eye);  // the same view in centimetres
     CHECK(sameCamera(canvas.camera(), stroke.camera)); // before: the view was framed anew
+    REQUIRE(document.project().shotCamera); // carried over with the character, in centimetres too
+    CHECK(document.project().shotCamera->camera.eye == 100 * viewBefore.eye); // before: left in metres
+    CHECK(isShotView(*document.project().shotCamera, canvas.camera()));
     const auto match = matchSameSkeleton(makeMannequin().skeleton, document.character()->skeleton);
     REQUIRE(match); // the file lists the joints in another order
     const double moved = largestMove(jointsBefore, jointPixels(canvas, document), match->fromJoint);
@@ -137,6 +142,7 @@ TEST_CASE("importing the BVH Linea exported of the character keeps the pose on i
     settle(canvas);
     CHECK(document.character()->spec == kMannequinSpec);
     CHECK(sameCamera(canvas.camera(), viewBefore));
+    CHECK(document.project().shotCamera->camera.eye == viewBefore.eye); // the same undo step
     const auto same = matchSameSkeleton(makeMannequin().skeleton, document.character()->skeleton);
     REQUIRE(same);
     CHECK(largestMove(jointsBefore, jointPixels(canvas, document), same->fromJoint) < 1e-6);

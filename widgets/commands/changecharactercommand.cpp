@@ -26,6 +26,7 @@ std::unique_ptr<ChangeCharacterCommand> ChangeCharacterCommand::create(Document 
     after.spec = spec;
     after.humanoid = std::move(humanoidOverride);
     after.keyframes = std::move(changed.keyframes);
+    after.shotCamera = std::move(changed.shotCamera);
     return std::unique_ptr<ChangeCharacterCommand>(
         new ChangeCharacterCommand(document, std::move(after), change->sameSkeleton));
 }
@@ -44,7 +45,11 @@ void ChangeCharacterCommand::swapWithDocument(std::optional<WorldMapping> mappin
     std::swap(project.character, mOther.spec);
     std::swap(project.humanoid, mOther.humanoid);
     std::swap(project.keyframes, mOther.keyframes);
+    const bool shotChanged = project.shotCamera || mOther.shotCamera; // moved with the character
+    std::swap(project.shotCamera, mOther.shotCamera);
     mOther.character = mDocument->exchangeCharacter(std::move(mOther.character), mapping);
+    if (shotChanged)
+        emit mDocument->shotCameraChanged();
 }
 
 void ChangeCharacterCommand::redo()
