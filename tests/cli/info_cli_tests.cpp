@@ -30,7 +30,7 @@ TEST_CASE("info prints a JSON summary of the two-keyframe example")
     CHECK(j["character"] == "builtin:mannequin");
     CHECK(j["fps"] == 24);
     CHECK(j["length"] == 48);
-    CHECK(j["floor"] == true); // the default, for a file written before the field existed
+    CHECK(j["floor"] == true);         // the default, for a file written before the field existed
     CHECK(j["shot_camera"].is_null()); // none set
     CHECK(j["keyframe_count"] == 2);
     CHECK(j["stroke_count"] == 2);

@@ -21,10 +21,10 @@ class Document;
 /**
  * Puts another character under the project: its spec and humanoid override, and every keyframe
  * re-solved with the same strokes, or carried over unsolved when it is the same skeleton again
- * (anim/characterchange.h), and the shot camera as the change left it. The work runs once, in create(); redo and undo then swap the two
- * states, so undo restores the previous character, override and keyframes exactly. A carried
- * over change hands the document its mapping of world space (the inverse on undo), so the views
- * keep what they show.
+ * (anim/characterchange.h), and the shot camera as the change left it. The work runs once, in
+ * create(); redo and undo then swap the two states, so undo restores the previous character,
+ * override, keyframes and shot camera exactly. A carried over change hands the document its
+ * mapping of world space (the inverse on undo), so the views keep what they show.
  */
 class ChangeCharacterCommand : public QUndoCommand
 {
