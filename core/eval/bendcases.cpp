@@ -1,10 +1,12 @@
 #include "eval/bendcases.h"
 
+#include "anim/contacts.h"
 #include "solve/limblines.h"
 #include "stroke/strokeprep.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace linea {
 
@@ -220,19 +222,26 @@ double polylineDistance(const std::vector<Vec2> &a, const std::vector<Vec2> &b, 
 namespace {
 
 // A bend that takes a joint under the floor is a pose nobody keys (the solver's floor forbids
-// it): the whole target goes up until its lowest joint is on the floor.
-void liftOntoFloor(const Skeleton &sk, Pose &target)
+// it): the whole target goes up until its lowest joint is on the floor. A foot's joints stand on
+// the floor at their rest heights (anim/contacts.h): an ankle at y = 0 has its heel through it.
+double lowestOverFloor(const Character &ch, const Pose &pose)
 {
-    double lowest = 0;
-    for (const Vec3 &p : worldPositions(sk, target))
-        lowest = std::min(lowest, p.y());
-    target.root.y() -= lowest;
+    const std::vector<double> floor = footStandingHeights(ch);
+    const auto world = worldPositions(ch.skeleton, pose);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (size_t j = 0; j < world.size(); ++j)
+        lowest = std::min(lowest, world[j].y() - floor[j]);
+    return lowest;
 }
 
-bool belowFloor(const Skeleton &sk, const Pose &pose, double tolerance)
+void liftOntoFloor(const Character &ch, Pose &target)
 {
-    const auto world = worldPositions(sk, pose);
-    return std::any_of(world.begin(), world.end(), [&](const Vec3 &p) { return p.y() < -tolerance; });
+    target.root.y() -= std::min(0.0, lowestOverFloor(ch, target));
+}
+
+bool belowFloor(const Character &ch, const Pose &pose, double tolerance)
+{
+    return lowestOverFloor(ch, pose) < -tolerance;
 }
 
 } // namespace
@@ -270,7 +279,7 @@ std::vector<BendCase> makeBendCases(const Character &ch, int count, unsigned see
         c.start = rest;
         c.target = rotateAboutAxis(sk, rest, viewingPlaneAxis(v.camera), bendAngles(sk, path, turning, tilt), shift);
         if (o.aboveFloor)
-            liftOntoFloor(sk, c.target);
+            liftOntoFloor(ch, c.target);
         const double scale = randomScale(o, rng);
         const bool reversed = unit(rng) < o.reversedFraction;
         traceCase(ch, c, v.camera, scale, reversed, o, rng);
@@ -311,7 +320,7 @@ std::vector<BendCase> makeSecondaryCases(const Character &ch, int count, unsigne
             start = rotateAboutAxis(sk, rest, viewingPlaneAxis(pv.camera),
                                     bendAngles(sk, primary->joints, turning, 0.0));
             if (o.aboveFloor)
-                liftOntoFloor(sk, start);
+                liftOntoFloor(ch, start);
         }
         std::vector<unsigned char> locked(sk.size(), 0);
         for (int j : primary->joints)
@@ -343,7 +352,7 @@ std::vector<BendCase> makeSecondaryCases(const Character &ch, int count, unsigne
         c.target = rotateAboutAxis(sk, start, viewingPlaneAxis(v.camera), bendAngles(sk, path, turning, 0.0));
         // A secondary stroke never moves the root, so a bend under the floor cannot be lifted
         // onto it as a line of action's is: nobody keys it, and the floor forbids it.
-        if (o.aboveFloor && belowFloor(sk, c.target, 1e-4 * ch.height))
+        if (o.aboveFloor && belowFloor(ch, c.target, 1e-4 * ch.height))
             continue;
         c.primaryLine = primaryId;
         c.stroke.kind = StrokeKind::Secondary;

@@ -22,8 +22,9 @@ struct BendCaseOptions {
     /// Views where less of the line's length than this lies across the view (the line seen
     /// end-on, as the arms of a T-pose from the side) are drawn again: nobody poses a line there.
     double minInPlaneShare = 0.5;
-    /// Targets whose bend goes under the floor (y = 0) are lifted onto it: issue 13's floor
-    /// forbids them, and the accuracy figures are for poses a solve may reach.
+    /// Targets whose bend goes under the floor (y = 0; a foot's joints at their rest heights,
+    /// footStandingHeights) are lifted onto it: issue 13's floor forbids them, and the accuracy
+    /// figures are for poses a solve may reach.
     bool aboveFloor = true;
     TraceStyle trace;                         ///< smoothing, spacing, noise (scale, reversal set per case)
     Viewport viewport{1280, 720};
