@@ -341,7 +341,7 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     mSolver.writePose(winner.setup, winner.state, start, out);
     const BodyLine &line = lineOf(character, winner);
     summary.result = {line.id, winner.reversed, winner.state.energy, {}};
-    plantHolds(character, line.joints, winner.setup.axis, out, summary.result.contacts);
+    plantHolds(character, line.joints, winner.setup.axis, winner.state.releasedTethers, out, summary.result.contacts);
     landFeet(character, line.joints, out);
     summary.iterations = winner.state.iterations;
     summary.converged = winner.state.converged;

@@ -128,8 +128,9 @@ private:
     /// Per candidate: the planted limbs off its path leave the floor watch (PlantedLimbs plants them).
     void markHolds(std::span<const int> path);
     /// The second stage: planted limbs off the chosen line go back to where they were held.
-    void plantHolds(const Character &character, std::span<const int> path, const Vec3 &axis, Pose &out,
-                    std::vector<std::string> &contacts) const;
+    /// `released`: the winner's LineState::releasedTethers (those limbs ride with the body).
+    void plantHolds(const Character &character, std::span<const int> path, const Vec3 &axis, unsigned released,
+                    Pose &out, std::vector<std::string> &contacts) const;
     /// A foot on the chosen line whose ankle the solve put on the floor lands flat (landFeet).
     void landFeet(const Character &character, std::span<const int> path, Pose &out) const;
     Status checkStray(const Character &character, const Stroke &stroke) const;
@@ -168,6 +169,7 @@ private:
         Limb limb;
         RigidTransform end;            ///< where the limb's end joint is held (world)
         std::vector<std::string> planted; ///< the joints that touched the floor (empty: a pin)
+        bool pinned = false;           ///< the user pinned its end: it never lets go
     };
     std::vector<Hold> mHolds;
     std::vector<Limb> mFeet; ///< the humanoid's feet (findHolds), for landFeet

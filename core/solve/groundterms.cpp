@@ -60,15 +60,42 @@ void PoseSolver::preparePoints(const LineProblem &problem, LineSetup &setup)
         if (moves(p))
             setup.points.push_back(p);
     }
-    for (const LineProblem::Tether &t : problem.tethers) {
+    for (size_t i = 0; i < problem.tethers.size() && i < 8 * sizeof(unsigned); ++i) {
+        const LineProblem::Tether &t = problem.tethers[i];
         if (t.joint < 0 || t.joint >= sk.size())
             continue;
         LineSetup::Point p = pointOf(t.joint);
         p.kind = LineSetup::Point::Tether;
         p.target = t.target;
         p.reach = t.reach;
+        p.tether = t.mayLetGo ? int(i) : -1;
+        p.startHeight = problem.startWorld[t.joint].translation.y();
         if (moves(p))
             setup.points.push_back(p);
+    }
+}
+
+namespace {
+
+bool released(const LineSetup::Point &point, const LineState &state)
+{
+    return point.kind == LineSetup::Point::Tether && point.tether >= 0 && (state.releasedTethers >> point.tether & 1u);
+}
+
+} // namespace
+
+void PoseSolver::releaseLifted(const LineSetup &setup, LineState &state)
+{
+    // Only lifts: a stroke beside the character that pulls the hips sideways past the leg's
+    // reach still keeps the feet where they stand (the body leans), as a contact should.
+    const double beyond = mOptions.releaseBeyond / setup.pointScale;
+    computeNodes(setup, state);
+    for (const LineSetup::Point &point : setup.points) {
+        if (point.kind != LineSetup::Point::Tether || point.tether < 0)
+            continue;
+        const Vec3 p = pointPosition(setup, state, point);
+        if ((p - point.target).norm() - point.reach > beyond && p.y() - point.startHeight > beyond)
+            state.releasedTethers |= 1u << point.tether;
     }
 }
 
@@ -76,7 +103,7 @@ bool PoseSolver::oneSidedViolated(const LineSetup &setup, const LineState &state
 {
     computeNodes(setup, state);
     for (const LineSetup::Point &point : setup.points) {
-        if (point.kind == LineSetup::Point::Pin)
+        if (point.kind == LineSetup::Point::Pin || released(point, state))
             continue;
         const Vec3 p = pointPosition(setup, state, point);
         if (point.kind == LineSetup::Point::Floor ? p.y() < point.floor : (p - point.target).norm() > point.reach)
@@ -104,7 +131,7 @@ double PoseSolver::accumulatePoints(const LineSetup &setup, const LineState &sta
     const double floorC = std::sqrt(mOptions.floorWeight * setup.totalWeight) * setup.pointScale;
     const double pinC = std::sqrt(mOptions.pinWeight * setup.totalWeight) * setup.pointScale;
     for (const LineSetup::Point &point : setup.points) {
-        if (!state.oneSided && point.kind != LineSetup::Point::Pin) {
+        if ((!state.oneSided && point.kind != LineSetup::Point::Pin) || released(point, state)) {
             if (residuals) {
                 *residuals++ = 0;
                 *residuals++ = 0;

@@ -47,6 +47,7 @@ struct LineProblem {
         int joint = -1;
         Vec3 target = Vec3::Zero();
         double reach = 0;
+        bool mayLetGo = true; ///< a floor contact (not a pin): PoseSolverOptions::releaseBeyond
     };
     std::span<const Tether> tethers;
 };
@@ -94,6 +95,8 @@ struct LineSetup {
         Vec3 target = Vec3::Zero();  ///< Pin: where it is held (in the viewing plane); Tether: the end's place
         double reach = 0;            ///< Tether: the farthest it may be from target
         double floor = 0;            ///< Floor: the lowest it may go
+        int tether = -1;             ///< Tether: its index in LineProblem::tethers
+        double startHeight = 0;      ///< Tether: the joint's height in the start pose
     };
     std::vector<Point> points;       ///< built by prepare; the loop only reads it
     double pointScale = 1;           ///< 1 / the character's height
@@ -113,6 +116,8 @@ struct LineState {
     /// without them and only if it broke one (PoseSolver::iterate). From the start, a foot on
     /// the floor at rest made the first step's kink look like convergence.
     bool oneSided = false;
+    /// Bit i: tether i let go (PoseSolverOptions::releaseBeyond); its limb rides with the body.
+    unsigned releasedTethers = 0;
 };
 
 /** Rodrigues: v rotated by phi about the unit axis a. */

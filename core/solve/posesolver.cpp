@@ -271,6 +271,8 @@ void PoseSolver::iterate(const LineSetup &setup, LineState &state, int iteration
             stepNorm < mOptions.stepTolerance)
             state.converged = true;
         const bool phaseDone = state.converged || state.iterations >= mOptions.maxIterations;
+        if (phaseDone && !state.oneSided && !setup.points.empty())
+            releaseLifted(setup, state);
         if (phaseDone && !state.oneSided && !setup.points.empty() && oneSidedViolated(setup, state)) {
             state.oneSided = true; // the floor or a planted limb's reach was crossed: enforce them now
             state.converged = false;

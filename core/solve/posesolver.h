@@ -37,6 +37,10 @@ struct PoseSolverOptions {
     /// a joint 1 % of the height under it costs 0.1, a hundred times a close fit's energy.
     double floorWeight = 1000.0;
     double pinWeight = 1000.0;        ///< the same for a held joint's distance to its pin
+    /// A planted limb lets go when the line, converged without the one-sided terms, lifts its
+    /// upper joint (hip) higher and farther than the limb reaches by more than this share of the
+    /// height: a stroke drawn over a jump lifts the body off the floor, feet and all.
+    double releaseBeyond = 0.05;
     bool useCorrespondence = true;    ///< solve problem (2) between steps; false: fixed bone-length warp
     /// Jacobian by central differences of the residuals instead of the analytic one (the
     /// reference solver's; slower, and a check of the analytic derivatives).
@@ -141,6 +145,7 @@ private:
     Vec3 pointPosition(const LineSetup &setup, const LineState &state, const LineSetup::Point &point) const;
     void preparePoints(const LineProblem &problem, LineSetup &setup);
     bool oneSidedViolated(const LineSetup &setup, const LineState &state);
+    void releaseLifted(const LineSetup &setup, LineState &state);
     bool lmStep(const LineSetup &setup, LineState &state, double &energy, double &stepNorm);
 
     PoseSolverOptions mOptions;

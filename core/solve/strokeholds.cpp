@@ -100,7 +100,8 @@ void StrokeSolver::findHolds(const Character &character, const Stroke &stroke, c
             if (std::any_of(limb.joints.begin(), limb.joints.end(), [&](int j) { return sk.names[j] == c.joint; }))
                 hold.planted.push_back(c.joint);
         const auto pinned = std::find_if(mPins.begin(), mPins.end(), [&](const auto &p) { return p.first == limb.end; });
-        if (pinned != mPins.end())
+        hold.pinned = pinned != mPins.end();
+        if (hold.pinned)
             hold.end.translation = pinned->second; // a pin wins over the floor contact
         else if (hold.planted.empty())
             continue;
@@ -127,19 +128,22 @@ void StrokeSolver::markHolds(std::span<const int> path)
         const double reach =
             std::max(0.995 * ((middle - upper).norm() + (mWorld[hold.limb.end].translation - middle).norm()),
                      (hold.end.translation - upper).norm());
-        mTethers.push_back({hold.limb.upper, hold.end.translation, reach});
+        mTethers.push_back({hold.limb.upper, hold.end.translation, reach, !hold.pinned});
     }
     for (const auto &pin : mPins)
         if (!mFloorSkip[pin.first])
             mHeld.push_back(pin);
 }
 
-void StrokeSolver::plantHolds(const Character &character, std::span<const int> path, const Vec3 &axis, Pose &out,
-                              std::vector<std::string> &contacts) const
+void StrokeSolver::plantHolds(const Character &character, std::span<const int> path, const Vec3 &axis,
+                              unsigned released, Pose &out, std::vector<std::string> &contacts) const
 {
+    int tether = 0; // markHolds made one tether per hold off the path, in this order
     for (const Hold &hold : mHolds) {
         if (onPath(path, hold.limb.end) || onPath(path, hold.limb.middle))
             continue;
+        if (released >> tether++ & 1u)
+            continue; // the stroke lifted the body off it: the limb rides along
         plantInViewPlane(character.skeleton, hold.limb, hold.end, axis, out);
         contacts.insert(contacts.end(), hold.planted.begin(), hold.planted.end());
     }
