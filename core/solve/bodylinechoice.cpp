@@ -337,6 +337,7 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     chosen = chooseDirection(chosen, callback);
     chosen = preferUpright(chosen);
     holdTorso(chosen, character);
+    keepContactsUpright(chosen);
     const Candidate &winner = mCandidates[chosen];
     mSolver.writePose(winner.setup, winner.state, start, out);
     const BodyLine &line = lineOf(character, winner);

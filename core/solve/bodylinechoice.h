@@ -148,6 +148,8 @@ private:
     /// A torso turned more than this (pelvis to head, from the start) is upside down.
     static constexpr double kTurnedOverRad = 120.0 * M_PI / 180.0;
     void holdTorso(int chosen, const Character &character);
+    /// The winner let a planted limb go and turned the torso over: solved again holding it.
+    void keepContactsUpright(int chosen);
     /// Solves `c` again from the start with its line's common ancestor held; true if that keeps
     /// the torso up.
     bool heldUpright(Candidate &c);

@@ -88,6 +88,8 @@ void PoseSolver::releaseLifted(const LineSetup &setup, LineState &state)
 {
     // Only lifts: a stroke beside the character that pulls the hips sideways past the leg's
     // reach still keeps the feet where they stand (the body leans), as a contact should.
+    if (state.keepTethers)
+        return;
     const double beyond = mOptions.releaseBeyond / setup.pointScale;
     computeNodes(setup, state);
     for (const LineSetup::Point &point : setup.points) {

@@ -47,7 +47,7 @@ struct LineProblem {
         int joint = -1;
         Vec3 target = Vec3::Zero();
         double reach = 0;
-        bool mayLetGo = true; ///< a floor contact (not a pin): PoseSolverOptions::releaseBeyond
+        bool mayLetGo = true; ///< a foot's floor contact (not a hand's, not a pin): PoseSolverOptions::releaseBeyond
     };
     std::span<const Tether> tethers;
 };
@@ -118,6 +118,7 @@ struct LineState {
     bool oneSided = false;
     /// Bit i: tether i let go (PoseSolverOptions::releaseBeyond); its limb rides with the body.
     unsigned releasedTethers = 0;
+    bool keepTethers = false; ///< no tether lets go in this solve
 };
 
 /** Rodrigues: v rotated by phi about the unit axis a. */

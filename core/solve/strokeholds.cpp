@@ -128,7 +128,10 @@ void StrokeSolver::markHolds(std::span<const int> path)
         const double reach =
             std::max(0.995 * ((middle - upper).norm() + (mWorld[hold.limb.end].translation - middle).norm()),
                      (hold.end.translation - upper).norm());
-        mTethers.push_back({hold.limb.upper, hold.end.translation, reach, !hold.pinned});
+        // A foot on the floor may let go (a jump); a hand on it is the body's support, and a pin
+        // is the user's.
+        const bool foot = hold.limb.extremity == Extremity::LeftFoot || hold.limb.extremity == Extremity::RightFoot;
+        mTethers.push_back({hold.limb.upper, hold.end.translation, reach, foot && !hold.pinned});
     }
     for (const auto &pin : mPins)
         if (!mFloorSkip[pin.first])

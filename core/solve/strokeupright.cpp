@@ -103,6 +103,26 @@ int StrokeSolver::preferUpright(int chosen)
     return chosen;
 }
 
+void StrokeSolver::keepContactsUpright(int chosen)
+{
+    // A stroke that lifts the body lets its planted feet go (PoseSolverOptions::releaseBeyond),
+    // and the tether that held the hips over the foot no longer keeps them from turning over: a
+    // random stroke on a hand-to-foot line picked by hand spun the character round in the air.
+    // A lift may free the feet; a turn over may not.
+    Candidate &c = mCandidates[chosen];
+    if (c.state.releasedTethers == 0 || torsoTurn(c) <= kTurnedOverRad)
+        return;
+    Candidate kept = c;
+    mSolver.start(kept.setup, kept.state);
+    kept.state.keepTethers = true;
+    alignRoot(kept);
+    mSolver.iterate(kept.setup, kept.state, mOptions.solver.maxIterations);
+    kept.refined = true;
+    score(kept);
+    if (torsoTurn(kept) <= kTurnedOverRad)
+        c = std::move(kept);
+}
+
 bool StrokeSolver::heldUpright(Candidate &c)
 {
     const int lcaSlot = c.setup.slot[c.setup.lcaNode];

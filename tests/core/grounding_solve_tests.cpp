@@ -181,6 +181,47 @@ TEST_CASE("a pinned hand stays where it was pinned while the line moves the body
     CHECK((worldPositions(sk, solved)[hand] - pin).norm() > 0.05 * ch.height);
 }
 
+TEST_CASE("a line drawn over a jump lifts the planted foot with the body; a pin or a sideways pull keeps it",
+          "[solver][grounding]")
+{
+    const Character ch = makeMannequin();
+    const Skeleton &sk = ch.skeleton;
+    const double h = ch.height;
+    const Pose rest = Pose::rest(sk);
+    const auto restWorld = worldPositions(sk, rest);
+    const std::vector<int> right = footJoints(sk, "Right");
+    const Pose bent = viewPlanePose(sk, viewingPlaneAxis(frontCamera()), {{"Spine", 0.15}, {"LeftUpLeg", -0.1}});
+    auto solveShifted = [&](const Vec3 &shift, bool pinFoot) {
+        Pose target = bent;
+        target.root += shift;
+        Stroke stroke = strokeThrough(ch, target, "head-left_foot");
+        if (pinFoot)
+            stroke.pins = {{"RightFoot", restWorld[sk.find("RightFoot")]}};
+        StrokeSolver solver;
+        Pose solved;
+        auto r = solver.solve(ch, stroke, rest, "", solved);
+        REQUIRE(r.ok());
+        return std::pair(worldPositions(sk, solved), r->result.contacts);
+    };
+    // A third of the height up: nobody's leg reaches the floor from there.
+    const auto [jumped, jumpContacts] = solveShifted(Vec3(0, 0.3 * h, 0), false);
+    INFO("the right foot rose by " << 100 * (lowest(jumped, right) - lowest(restWorld, right)) / h << " % of the height");
+    CHECK(lowest(jumped, right) - lowest(restWorld, right) > 0.2 * h);
+    CHECK(std::find(jumpContacts.begin(), jumpContacts.end(), "RightFoot") == jumpContacts.end());
+    // The user's pin holds whatever the stroke asks.
+    const auto [pinned, pinContacts] = solveShifted(Vec3(0, 0.3 * h, 0), true);
+    CHECK((pinned[sk.find("RightFoot")] - restWorld[sk.find("RightFoot")]).norm() <= 0.01 * h);
+    // A little higher than the legs reach (2 % of the height) keeps the foot planted: only a lift
+    // past the release margin lets go.
+    const auto [raised, raisedContacts] = solveShifted(Vec3(0, 0.02 * h, 0), false);
+    for (int j : right)
+        CHECK((raised[j] - restWorld[j]).norm() <= 0.01 * h);
+    // Pulled sideways, the body leans and the foot stays where it stood.
+    const auto [pulled, pulledContacts] = solveShifted(Vec3(0.15 * h, 0, 0), false);
+    for (int j : right)
+        CHECK((pulled[j] - restWorld[j]).norm() <= 0.01 * h);
+}
+
 TEST_CASE("a stroke drawn in empty space beside the character is refused, not solved", "[solver][grounding]")
 {
     const Character ch = makeMannequin();
