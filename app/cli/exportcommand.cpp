@@ -2,6 +2,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 
+#include "anim/projectcharacter.h"
 #include "character/character.h"
 #include "anim/keyframeops.h"
 #include "export/exportanimation.h"
@@ -123,7 +124,7 @@ int runExport(const std::vector<std::string> &argv)
     if (!range)
         return badInput(range.message());
 
-    auto character = loadCharacter(project->character, inPath.parent_path(), project->humanoid);
+    auto character = loadProjectCharacter(*project, inPath.parent_path());
     if (!character)
         return badInput(character.message());
     const ExportSettings settings{*format, outPath, range->first, range->last, *outFps, *units};

@@ -2,6 +2,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 
+#include "anim/projectcharacter.h"
 #include "character/character.h"
 #include "project/projectio.h"
 #include "solve/strokehistory.h"
@@ -43,7 +44,7 @@ int runSolve(const std::vector<std::string> &argv)
     if (!project)
         return badInput(project.message());
     const std::filesystem::path baseDir = input.has_parent_path() ? input.parent_path() : std::filesystem::path(".");
-    auto character = loadCharacter(project->character, baseDir, project->humanoid);
+    auto character = loadProjectCharacter(*project, baseDir);
     if (!character)
         return badInput(input.string() + ": " + character.message());
 

@@ -1,6 +1,10 @@
 #include "anim/characterchange.h"
 
+#include "anim/projectcharacter.h"
 #include "solve/strokehistory.h"
+
+#include <algorithm>
+#include <cmath>
 
 #include <vector>
 
@@ -144,10 +148,29 @@ private:
     bool mIdentity;
 };
 
+/**
+ * Where `to` stands at rest as `from` stood (its root's rest height and its height, in the new
+ * units), or nullopt when it stands there already. A rig without a mesh stands on its lowest
+ * joint: the mannequin's BVH on its toe joints, 2 cm lower than the mannequin on its soles, which
+ * would plant its feet otherwise in every later solve with the floor on.
+ */
+std::optional<CharacterPlacement> placementAsBefore(const Character &from, const Character &to,
+                                                    const WorldMapping &mapping)
+{
+    const double was = mapping.apply(restWorldTransforms(from.skeleton)[0].translation).y();
+    const double is = restWorldTransforms(to.skeleton)[0].translation.y();
+    const CharacterPlacement placement{to.floorOffset + (was - is), mapping.scale * from.height};
+    const double size = std::max(to.height, placement.height);
+    if (std::abs(was - is) <= 1e-12 * size && std::abs(placement.height - to.height) <= 1e-12 * size)
+        return std::nullopt; // the rig itself again (or one that stands alike): nothing to keep
+    return placement;
+}
+
 /** Forgets what belongs to the old rig, so that the strokes alone pose the new one. */
 void forgetOldRig(Project &project)
 {
     project.humanoid.clear(); // it names the old rig's joints
+    project.characterPlacement.reset(); // the new rig stands on its own lowest point
     for (Keyframe &key : project.keyframes) {
         key.basePose.reset(); // a pose of the old rig: its joints and proportions are not the new one's
         if (!key.strokes.empty())
@@ -215,27 +238,32 @@ void carryOverProject(Project &project, const Character &from, const Character &
     }
 }
 
-Expected<CharacterChange> changeCharacter(Project &project, const Character *from, const Character &to,
+Expected<CharacterChange> changeCharacter(Project &project, const Character *from, Character &to,
                                           const std::string &spec, const SolveOptions &options)
 {
     Project changed = project;
     changed.character = spec;
     CharacterChange change;
+    Character placed = to;
     const std::optional<CharacterMatch> match = from ? matchSameCharacter(*from, to) : std::nullopt;
     if (match) {
-        carryOverProject(changed, *from, to, *match);
+        changed.characterPlacement = placementAsBefore(*from, to, match->skeleton.mapping);
+        if (changed.characterPlacement)
+            placeCharacter(placed, *changed.characterPlacement);
+        carryOverProject(changed, *from, placed, *match);
         // Keys whose strokes were never solved (a hand-written file) are solved as on open.
-        if (Status s = solveMissingPoses(changed, to); !s)
+        if (Status s = solveMissingPoses(changed, placed); !s)
             return s.error();
         change.sameSkeleton = match->skeleton.mapping;
     } else {
         forgetOldRig(changed);
         if (from)
             scaleViews(changed, *from, to);
-        if (Status s = solveKeyframes(changed, to, options); !s)
+        if (Status s = solveKeyframes(changed, placed, options); !s)
             return s.error();
     }
     project = std::move(changed);
+    to = std::move(placed);
     return change;
 }
 

@@ -56,13 +56,16 @@ struct CharacterChange {
 /**
  * Puts the character `to` (spec `spec`) under a project posed for `from` (nullptr: unknown, so
  * another rig). The same skeleton again (another file of it, in other units, standing at rest on
- * another lowest point): the project is carried over (carryOverProject). Another rig: the same
- * strokes pose it; the old rig's base poses, poses, results, pins and humanoid override are
- * forgotten and every keyframe is re-solved in order, keyframes without strokes keeping their
- * stored pose (joints matched by name), the views first scaled to the new rig's height
- * (scaleViews) when `from` is known. Changes nothing on error.
+ * another lowest point): the project is carried over (carryOverProject), and `to` is placed where
+ * `from` stood, with its height (Project::characterPlacement, kept in the file so that the rig
+ * loads so again), so that every later solve, floor and contacts included, is the old rig's.
+ * Another rig: the same strokes pose it; the old rig's base poses, poses, results, pins,
+ * humanoid override and placement are forgotten and every keyframe is re-solved in order,
+ * keyframes without strokes keeping their stored pose (joints matched by name), the views first
+ * scaled to the new rig's height (scaleViews) when `from` is known. Changes nothing (`to`
+ * included) on error.
  */
-Expected<CharacterChange> changeCharacter(Project &project, const Character *from, const Character &to,
+Expected<CharacterChange> changeCharacter(Project &project, const Character *from, Character &to,
                                           const std::string &spec, const SolveOptions &options = {});
 
 } // namespace linea

@@ -28,15 +28,25 @@ std::vector<int> jointsByName(const Skeleton &from, const Skeleton &to)
         return it == byWritten.end() ? -1 : it->second;
     };
     constexpr std::string_view kEndSite = "EndSite_"; // Assimp's name for a BVH End Site
+    const auto onlyLeaf = [](const std::vector<std::vector<int>> &kids, int parent) {
+        return parent >= 0 && kids[parent].size() == 1 && kids[kids[parent][0]].empty() ? kids[parent][0] : -1;
+    };
+    const std::vector<std::vector<int>> toChildren = to.children();
+    const std::vector<std::string> toWritten = bvhJointNames(to);
     std::vector<int> fromJoint(to.names.size(), -1);
     for (int j = 0; j < to.size(); ++j) {
         const std::string_view name = to.names[j];
         int f = lookup(name);
-        if (f < 0 && name.starts_with(kEndSite)) {
-            const int parent = lookup(name.substr(kEndSite.size()));
-            if (parent >= 0 && children[parent].size() == 1 && children[children[parent][0]].empty())
-                f = children[parent][0];
-        }
+        if (f < 0) // back from the BVH: "mixamorig:Hips" is the file's "mixamorig_Hips"
+            f = lookup(toWritten[j]);
+        if (f < 0 && name.starts_with(kEndSite))
+            f = onlyLeaf(children, lookup(name.substr(kEndSite.size())));
+        // The other way (back from the BVH to the rig it was written of): the only leaf of a
+        // joint is the old rig's End Site of that joint.
+        if (const int p = to.parents[j]; f < 0 && p >= 0 && onlyLeaf(toChildren, p) == j && fromJoint[p] >= 0)
+            if (const int end = onlyLeaf(children, fromJoint[p]);
+                end >= 0 && from.names[end] == std::string(kEndSite) + from.names[fromJoint[p]])
+                f = end;
         fromJoint[j] = f;
     }
     return fromJoint;

@@ -31,7 +31,8 @@ constexpr double kSameSkeletonTolerance = 1e-4;
  * The match of `to` with `from`, or nullopt when `to` is another rig. A joint of `to` matches
  * the joint of `from` with its name, or with the name Linea's BVH export gives it
  * ("mixamorig:Hips" is written "mixamorig_Hips"), or, named "EndSite_X", the only child of X
- * when that child is a leaf (Assimp names an End Site so, and Linea writes such a leaf as one).
+ * when that child is a leaf (Assimp names an End Site so, and Linea writes such a leaf as one),
+ * and the other way round (back from the BVH to the rig it was written of).
  * Rest rotations may differ (a BVH export bakes them into offsets): only positions are compared.
  * A scale within 1e-6 of a power of ten (or 1) is taken as exactly that (floats read back).
  */

@@ -5,8 +5,8 @@
 // a joint (so an extremity keeps its own bone: head to head top). Nodes above the topmost bones
 // (an "Armature" with its scale and axis change) are not joints; their transforms are baked into
 // the roots. Without any mesh bones (BVH, a bare FBX skeleton) every node is a joint except the
-// scene root (unless it is animated, as BVH's ROOT is), mesh-only nodes, lights, cameras and
-// Assimp's helper nodes.
+// scene root (unless it is animated, as BVH's ROOT is), mesh-only nodes, lights, cameras,
+// Assimp's helper nodes and the End Site stubs Linea's BVH export writes (isExportStub).
 #include "character/assimpscene.h"
 
 #include <Eigen/SVD>
@@ -151,6 +151,26 @@ bool isMeshOnly(const aiNode *node)
     return true;
 }
 
+/**
+ * The End Site that Linea's BVH export writes under a leaf beside other children (docs/export.md):
+ * Assimp's "EndSite_<leaf>", the leaf's only child, repeating the leaf's own offset. It stands for
+ * no point of the rig (the leaf was its end; BVH wants an End Site there), so it is not a joint,
+ * and a rig exported and imported again is the same skeleton (issue 16). Other End Sites are.
+ */
+bool isExportStub(const aiNode *node)
+{
+    const aiNode *leaf = node->mParent;
+    if (!leaf || !leaf->mParent || leaf->mNumChildren != 1 || leaf->mParent->mNumChildren < 2 ||
+        node->mNumChildren != 0 || node->mNumMeshes != 0)
+        return false;
+    if (std::string_view(node->mName.C_Str()) != "EndSite_" + std::string(leaf->mName.C_Str()))
+        return false;
+    const aiMatrix4x4 &a = node->mTransformation, &b = leaf->mTransformation;
+    const aiMatrix4x4 translation(1, 0, 0, b.a4, 0, 1, 0, b.b4, 0, 0, 1, b.c4, 0, 0, 0, 1);
+    const bool moved = b.a4 != 0 || b.b4 != 0 || b.c4 != 0;
+    return moved && a == b && b == translation; // BVH offsets: pure translations, written alike
+}
+
 NodeSet hierarchyJoints(const aiScene &scene)
 {
     NodeSet excluded;
@@ -162,7 +182,7 @@ NodeSet hierarchyJoints(const aiScene &scene)
             excluded.insert(n);
     NodeSet joints;
     std::function<void(const aiNode *)> visit = [&](const aiNode *node) {
-        if (excluded.count(node) || isMeshOnly(node))
+        if (excluded.count(node) || isMeshOnly(node) || isExportStub(node))
             return;
         const bool isRoot = node == scene.mRootNode;
         if (!isHelper(node) && (!isRoot || isAnimated(scene, node)))

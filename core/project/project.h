@@ -88,6 +88,17 @@ struct ShotCamera {
     Viewport viewport;
 };
 
+/**
+ * Where the character stands at rest and how tall it counts, when the project keeps them from the
+ * rig it was posed on (docs/project-format.md, "Changing the character"): a BVH Linea exported of
+ * the mannequin has no mesh, so by itself it would stand on its toe joints, 2 cm lower than the
+ * mannequin on its soles, and the floor would hold its feet otherwise. In the character's units.
+ */
+struct CharacterPlacement {
+    double floorOffset = 0; ///< added to every root's rest height, in place of Character::floorOffset
+    double height = 0;      ///< in place of Character::height: the floor's and the solver's unit
+};
+
 /** The whole .linea document. Keyframes are kept sorted by frame, frames unique. */
 struct Project {
     std::string character = "builtin:mannequin";
@@ -100,6 +111,8 @@ struct Project {
     /// on a ledge or a rig that does not stand.
     bool floor = true;
     std::optional<ShotCamera> shotCamera; ///< optional "shot_camera"
+    /// Optional "character_placement": set by a change to the same skeleton again (anim/characterchange.h).
+    std::optional<CharacterPlacement> characterPlacement;
 };
 
 constexpr int kProjectFormatVersion = 1;

@@ -303,6 +303,12 @@ ShotCamera readShotCamera(const json &v, const Path &p)
     return shot;
 }
 
+CharacterPlacement readCharacterPlacement(const json &v, const Path &p)
+{
+    object(v, p);
+    return {number(required(v, p, "floor_offset"), p["floor_offset"]), number(required(v, p, "height"), p["height"])};
+}
+
 void readHeader(const json &doc, const Path &root)
 {
     const json *format = optional(doc, "format");
@@ -330,6 +336,8 @@ Project readProject(const json &doc)
     if (const json *h = optional(doc, "humanoid"))
         for (const auto &[key, joint] : object(*h, root["humanoid"]).items())
             p.humanoid[key] = string(joint, root["humanoid"][key]);
+    if (const json *placement = optional(doc, "character_placement"))
+        p.characterPlacement = readCharacterPlacement(*placement, root["character_placement"]);
     p.fps = number(required(doc, root, "fps"), root["fps"]);
     p.length = integer(required(doc, root, "length"), root["length"]);
     if (const json *f = optional(doc, "floor"))

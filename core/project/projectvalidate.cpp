@@ -167,6 +167,13 @@ void checkProject(const Project &p)
             fail(path + ".frame", std::to_string(p.keyframes[i].frame) + " is already used by keyframes" +
                                       jsonpath::index(it->second));
     }
+    if (const std::optional<CharacterPlacement> &placement = p.characterPlacement) {
+        if (!std::isfinite(placement->floorOffset))
+            fail("character_placement.floor_offset", "expected a finite number, got " + number(placement->floorOffset));
+        if (!std::isfinite(placement->height) || placement->height <= 0)
+            fail("character_placement.height",
+                 "expected the character's height, a positive number, got " + number(placement->height));
+    }
     if (p.shotCamera) {
         checkCamera(p.shotCamera->camera, "shot_camera.camera");
         checkViewport(p.shotCamera->viewport, "shot_camera.viewport");

@@ -311,6 +311,16 @@ void writeShotCamera(Writer &w, const ShotCamera &shot)
     w.newline(1);
 }
 
+void writeCharacterPlacement(Writer &w, const CharacterPlacement &placement)
+{
+    w.raw("\"character_placement\": {\"floor_offset\": ");
+    w.number(placement.floorOffset);
+    w.raw(", \"height\": ");
+    w.number(placement.height);
+    w.raw("},");
+    w.newline(1);
+}
+
 // About 40 bytes a point and 1 KB a keyframe's other fields: one allocation for typical files.
 size_t estimateSize(const Project &p)
 {
@@ -342,6 +352,8 @@ std::string serializeProject(const Project &project)
     w.newline(1);
     if (!project.humanoid.empty())
         writeHumanoid(w, project.humanoid);
+    if (project.characterPlacement)
+        writeCharacterPlacement(w, *project.characterPlacement);
     w.raw("\"fps\": ");
     w.number(project.fps);
     w.raw(",");

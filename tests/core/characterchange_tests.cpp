@@ -3,6 +3,7 @@
 // over; another rig is solved again (issue 16, item 4).
 #include "anim/characterchange.h"
 #include "anim/posedata.h"
+#include "anim/projectcharacter.h"
 #include "anim/strokeops.h"
 #include "export/exportanimation.h"
 #include "project/projectio.h"
@@ -12,6 +13,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <numeric>
 
 #include <unistd.h>
 
@@ -32,19 +34,26 @@ const Character &mannequin()
     return c;
 }
 
-/** The rig of the BVH that `linea-cli export` writes of the project, in `units`, loaded as a character. */
-Character exportedRig(const Project &project, ExportUnits units)
+/** Writes the BVH that `linea-cli export` writes of the project on `character`, in `units`. */
+void exportBvh(const Project &project, const Character &character, ExportUnits units,
+               const std::filesystem::path &path)
 {
-    const auto path =
-        std::filesystem::temp_directory_path() /
-        (std::string("linea-samerig-") + unitsName(units) + "-" + std::to_string(::getpid()) + ".bvh");
     ExportSettings settings;
     settings.path = path;
     settings.units = units;
     settings.lastFrame = project.length - 1;
     settings.fps = project.fps;
-    REQUIRE(exportAnimation(project, mannequin(), settings).ok());
-    auto rig = loadCharacter(path.string(), {});
+    REQUIRE(exportAnimation(project, character, settings).ok());
+}
+
+/** The rig of the BVH that `linea-cli export` writes of the project, in `units`, loaded as a character. */
+Character exportedRig(const Project &project, ExportUnits units, const Character &character = mannequin())
+{
+    const auto path =
+        std::filesystem::temp_directory_path() /
+        (std::string("linea-samerig-") + unitsName(units) + "-" + std::to_string(::getpid()) + ".bvh");
+    exportBvh(project, character, units, path);
+    auto rig = loadCharacter(path.string(), {}); // through linea-import, as File > Import Character
     std::filesystem::remove(path);
     INFO(path << ": " << (rig ? std::string() : rig.message()));
     REQUIRE(rig.ok());
@@ -159,6 +168,7 @@ TEST_CASE("the same skeleton is matched by name, parents and rest positions up t
     cm.names[0] = "mixamorig_Hips";
     cm.names[cm.find("HeadTop_End")] = "EndSite_Head";
     CHECK(matchSameSkeleton(renamed, cm));
+    CHECK(matchSameSkeleton(cm, renamed)); // and back: HeadTop_End is the End Site of Head
 
     Skeleton longer = a; // a forearm 1 % longer: another rig
     longer.restTranslations[a.find("LeftHand")] *= 1.01;
@@ -187,7 +197,7 @@ TEST_CASE("the example jump on the BVH Linea exported of it, in centimetres or m
     Project before = jump();
     before.shotCamera = ShotCamera{before.keyframes.front().strokes.front().camera, {1280, 720}};
     for (ExportUnits units : {ExportUnits::Centimetres, ExportUnits::Metres}) {
-        const Character rig = exportedRig(before, units);
+        Character rig = exportedRig(before, units);
         const double scale = units == ExportUnits::Centimetres ? 100 : 1;
         INFO(unitsName(units) << ": rig root at rest " << rig.skeleton.restTranslations[0].transpose());
         Project after = before;
@@ -225,8 +235,10 @@ TEST_CASE("the same character again changes nothing, and other rest rotations an
 {
     const Project before = jump();
     Project again = before;
-    const auto same = changeCharacter(again, &mannequin(), mannequin(), kMannequinSpec);
+    Character itself = mannequin();
+    const auto same = changeCharacter(again, &mannequin(), itself, kMannequinSpec);
     REQUIRE(same.ok());
+    CHECK_FALSE(again.characterPlacement); // it stands where it stood
     REQUIRE(same->sameSkeleton);
     CHECK(same->sameSkeleton->isIdentity());
     for (size_t k = 0; k < before.keyframes.size(); ++k) {
@@ -236,13 +248,16 @@ TEST_CASE("the same character again changes nothing, and other rest rotations an
               before.keyframes[k].strokes.front().camera.eye);
     }
 
-    const Character turned = turnedRests();
+    Character turned = turnedRests();
+    CHECK(turned.floorOffset != mannequin().floorOffset); // no mesh now: it stands on its toe joints
     Project after = before;
     const auto change = changeCharacter(after, &mannequin(), turned, "turned");
     REQUIRE(change.ok());
     REQUIRE(change->sameSkeleton);
     CHECK(change->sameSkeleton->isIdentity());
-    CHECK(turned.floorOffset != mannequin().floorOffset); // no mesh now: it stands on its toe joints
+    REQUIRE(after.characterPlacement); // placed where the mannequin stood, as tall
+    CHECK(turned.skeleton.restTranslations[0].y() == Approx(0.95));
+    CHECK(turned.height == mannequin().height);
     checkJointsMapped(before, after, mannequin(), turned, *change->sameSkeleton, 1e-9);
     checkStrokesOnPoses(before, after, mannequin(), turned);
 }
@@ -265,50 +280,187 @@ TEST_CASE(
     REQUIRE(finishCharacter(otherHand, {{"left_hand", "LeftForeArm"}}).ok());
     CHECK(matchSameSkeleton(mannequin().skeleton, otherHand.skeleton));
     CHECK_FALSE(matchSameCharacter(mannequin(), otherHand));
-    CHECK_FALSE(changeCharacter(project, nullptr, mannequin(), kMannequinSpec)->sameSkeleton);
+    Character unknown = mannequin();
+    project.characterPlacement = CharacterPlacement{0.5, 2}; // of the rig the project was on
+    CHECK_FALSE(changeCharacter(project, nullptr, unknown, kMannequinSpec)->sameSkeleton);
+    CHECK_FALSE(project.characterPlacement); // another rig stands on its own lowest point
 }
 
 namespace {
 
-/** How far (in pixels of the last stroke's view) replaying keyframe `index` moves its joints. */
-double replayMove(Project project, const Character &character, int index)
+/** Keyframe `index`'s joints, seen through its last stroke's camera, after replaying its strokes. */
+std::vector<Vec2> replayedPixels(Project project, const Character &character, int index)
 {
-    const Keyframe carried = project.keyframes[index];
     StrokeSolver solver(projectSolveOptions(project));
     REQUIRE(replayKeyframe(project, character, index, solver).ok());
     const Skeleton &sk = character.skeleton;
-    const auto was = worldPositions(sk, toPose(sk, *carried.pose));
-    const auto now = worldPositions(sk, toPose(sk, *project.keyframes[index].pose));
-    const Stroke &last = carried.strokes.back();
+    const Keyframe &key = project.keyframes[index];
+    const Stroke &last = key.strokes.back();
+    std::vector<Vec2> pixels;
+    for (const Vec3 &p : worldPositions(sk, toPose(sk, *key.pose)))
+        pixels.push_back(projectToPixels(last.camera, last.viewport, p));
+    return pixels;
+}
+
+double farthest(const std::vector<Vec2> &a, const std::vector<Vec2> &b, const std::vector<int> &bOfA)
+{
     double worst = 0;
-    for (size_t j = 0; j < was.size(); ++j)
-        worst = std::max(worst, (projectToPixels(last.camera, last.viewport, now[j]) -
-                                 projectToPixels(last.camera, last.viewport, was[j]))
-                                    .norm());
+    for (size_t j = 0; j < a.size(); ++j)
+        worst = std::max(worst, (a[j] - b[bOfA[j]]).norm());
     return worst;
+}
+
+/**
+ * Whether replaying key `index` on the mannequin is a knife edge of the solver itself: its bones
+ * 1e-12 of their length longer or shorter move a joint more than 1e-3 px. (The jump's key at
+ * frame 40 is one with the floor on: its first stroke stops at the iteration cap, unconverged,
+ * and ends 25 px elsewhere when its bones change by 1e-15.) A rig read back from a file in
+ * floats cannot replay such a key as the mannequin does, whatever the change carries over.
+ */
+bool knifeEdge(const Project &project, int index)
+{
+    Character nudged = mannequin();
+    int j = 0;
+    for (Vec3 &t : nudged.skeleton.restTranslations)
+        t *= 1 + 1e-12 * ((j++ % 3) - 1);
+    std::vector<int> same(mannequin().skeleton.names.size());
+    std::iota(same.begin(), same.end(), 0);
+    return farthest(replayedPixels(project, nudged, index), replayedPixels(project, mannequin(), index), same) >
+           1e-3;
+}
+
+/** Checks each key's replay on `rig` against the mannequin's (knife edges left out); how many were compared. */
+int checkReplaysAlike(const Project &onMannequin, const Project &onRig, const Character &rig)
+{
+    const auto match = matchSameSkeleton(mannequin().skeleton, rig.skeleton);
+    REQUIRE(match);
+    int compared = 0;
+    for (int index = 0; index < int(onMannequin.keyframes.size()); ++index) {
+        if (knifeEdge(onMannequin, index))
+            continue;
+        const double worst = farthest(replayedPixels(onRig, rig, index),
+                                      replayedPixels(onMannequin, mannequin(), index), match->fromJoint);
+        INFO("key " << index << ": a joint of the rig's replay is " << worst << " px from the mannequin's");
+        CHECK(worst < 1e-3);
+        ++compared;
+    }
+    return compared;
 }
 
 } // namespace
 
-TEST_CASE(
-    "after a change to the same rig in centimetres or metres, replaying a key's strokes solves as before")
+TEST_CASE("after a change to the same rig in centimetres or metres, replaying a key's strokes solves as "
+          "before, with the floor on or off, and after a save and open")
 {
-    // Undoing a stroke, or a later edit, replays the key's strokes on the new rig: the solve is
-    // in pixels and the floor stays the floor, so without floor contacts it gives what the old
-    // rig's replay gave. (With them, the rig's toe joints stand 2 cm higher than the mannequin's
-    // at rest, so its feet are found planted otherwise: docs/project-format.md.)
-    Project project = jump();
-    project.floor = false;
-    for (ExportUnits units : {ExportUnits::Centimetres, ExportUnits::Metres}) {
-        const Character rig = exportedRig(project, units);
-        Project changed = project;
-        REQUIRE(changeCharacter(changed, &mannequin(), rig, rig.spec).ok());
-        for (int index = 0; index < int(project.keyframes.size()); ++index) {
-            const double was = replayMove(project, mannequin(), index), now = replayMove(changed, rig, index);
-            INFO(unitsName(units) << " key " << index << ": replayed, a joint moves " << was
-                                  << " px on the mannequin, " << now << " px on the rig");
-            CHECK(std::abs(now - was) < 1e-3);
+    // Undoing a stroke, or a later edit, replays the key's strokes on the new rig: the solve is in
+    // pixels and the floor stays the floor. With the floor on, feet are planted at their standing
+    // height: the rig (no mesh, on its toe joints at rest) is placed where the mannequin stood on
+    // its soles, 2 cm higher, and counts its height as the mannequin's (before that: 2-100 px off).
+    const auto dir = std::filesystem::temp_directory_path() / ("linea-samerig-replay-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    for (bool floor : {true, false})
+        for (ExportUnits units : {ExportUnits::Centimetres, ExportUnits::Metres}) {
+            INFO((floor ? "floor on, " : "floor off, ") << unitsName(units));
+            Project project = jump();
+            project.floor = floor;
+            const auto bvh = dir / (std::string("jump-") + unitsName(units) + ".bvh");
+            exportBvh(project, mannequin(), units, bvh);
+            auto loaded = loadCharacter(bvh.string(), {});
+            REQUIRE(loaded.ok());
+            Character rig = std::move(loaded.value());
+            CHECK(rig.skeleton.restTranslations[0].y() == Approx(0.93 * (units == ExportUnits::Metres ? 1 : 100)));
+            Project changed = project;
+            REQUIRE(changeCharacter(changed, &mannequin(), rig, rig.spec).ok());
+            CHECK(checkReplaysAlike(project, changed, rig) >= 4); // of 5 keys
+            const double scale = units == ExportUnits::Metres ? 1 : 100;
+            CHECK(rig.skeleton.restTranslations[0].y() == Approx(0.95 * scale));
+            CHECK(rig.height == Approx(mannequin().height * scale));
+            REQUIRE(changed.characterPlacement);
+
+            // The file keeps the placement: the project opens on the rig placed so again.
+            const auto file = dir / "changed.linea";
+            REQUIRE(saveProject(changed, file).ok());
+            auto reopened = loadProject(file);
+            REQUIRE(reopened.ok());
+            REQUIRE(reopened->characterPlacement);
+            auto again = loadProjectCharacter(*reopened, dir);
+            REQUIRE(again.ok());
+            CHECK(again->skeleton.restTranslations[0].y() == rig.skeleton.restTranslations[0].y());
+            CHECK(again->height == rig.height);
+            CHECK(checkReplaysAlike(project, *reopened, *again) >= 4);
+
+            // The file again, on the placed rig: placed alike (the placement follows the rig it was on).
+            Project twice = changed;
+            auto fresh = loadCharacter(bvh.string(), {});
+            REQUIRE(fresh.ok());
+            const auto second = changeCharacter(twice, &rig, *fresh, rig.spec);
+            INFO((second ? std::string() : second.message()));
+            REQUIRE(second.ok());
+            REQUIRE(second->sameSkeleton);
+            REQUIRE(twice.characterPlacement);
+            CHECK(twice.characterPlacement->floorOffset == Approx(changed.characterPlacement->floorOffset));
+            CHECK(twice.characterPlacement->height == changed.characterPlacement->height);
+
+            // Back to the mannequin: the same skeleton again, standing where it always stood.
+            Project back = changed;
+            Character itself = mannequin();
+            const auto home = changeCharacter(back, &rig, itself, kMannequinSpec);
+            REQUIRE(home.ok());
+            CHECK(home->sameSkeleton);
+            CHECK_FALSE(back.characterPlacement);
         }
+    std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+/** The mannequin with eyes beside its head's end: three leaves under the head, none alone. */
+Character withEyes()
+{
+    Character c = mannequin();
+    const int head = c.skeleton.find("Head");
+    c.skeleton.addJoint("LeftEye", head, Vec3(0.03, 0.08, 0.09), Quat::Identity());
+    c.skeleton.addJoint("RightEye", head, Vec3(-0.03, 0.08, 0.09), Quat::Identity());
+    REQUIRE(finishCharacter(c).ok());
+    return c;
+}
+
+} // namespace
+
+TEST_CASE("a rig with leaves beside other leaves, exported to BVH and imported again, is the same skeleton "
+          "and keeps every pose")
+{
+    // A leaf beside siblings is written as a JOINT with an End Site repeating its offset (BVH
+    // wants an End Site; the Maya script puts the joint at it); the import used to make that stub
+    // one more joint, EndSite_<leaf>, so the rig came back as another rig and was re-solved.
+    const Character eyes = withEyes();
+    Project before = jump();
+    for (Keyframe &key : before.keyframes) // the eyes look somewhere on every key
+        key.pose->rotations["LeftEye"] = Quat(Eigen::AngleAxisd(0.1 * key.frame, Vec3::UnitY())).normalized();
+    for (ExportUnits units : {ExportUnits::Centimetres, ExportUnits::Metres}) {
+        INFO(unitsName(units));
+        Character rig = exportedRig(before, units, eyes);
+        REQUIRE(rig.skeleton.size() == eyes.skeleton.size()); // before the fix: 3 more (EndSite_LeftEye, ...)
+        const auto match = matchSameSkeleton(eyes.skeleton, rig.skeleton);
+        REQUIRE(match);
+        for (int j = 0; j < rig.skeleton.size(); ++j) {
+            const int f = match->fromJoint[j];
+            INFO(rig.skeleton.names[j] << " is " << eyes.skeleton.names[f]);
+            CHECK((rig.skeleton.names[j] == eyes.skeleton.names[f] ||
+                   rig.skeleton.names[j] == "EndSite_" + eyes.skeleton.names[eyes.skeleton.parents[f]]));
+        }
+        CHECK(rig.skeleton.find("LeftEye") >= 0);
+        CHECK(rig.skeleton.find("EndSite_LeftEye") < 0);
+        CHECK(rig.skeleton.find("HeadTop_End") >= 0); // beside the eyes: a joint of its own name
+        Project after = before;
+        const auto change = changeCharacter(after, &eyes, rig, rig.spec);
+        REQUIRE(change.ok());
+        REQUIRE(change->sameSkeleton);
+        checkJointsMapped(before, after, eyes, rig, *change->sameSkeleton, 1e-5 * rig.height);
+        checkStrokesOnPoses(before, after, eyes, rig);
+        for (size_t k = 0; k < before.keyframes.size(); ++k)
+            CHECK(after.keyframes[k].pose->rotations.at("LeftEye").coeffs() ==
+                  before.keyframes[k].pose->rotations.at("LeftEye").coeffs());
     }
 }
 

@@ -140,6 +140,10 @@ inline std::string diffProjects(const Project &a, const Project &b)
         return "length";
     if (a.floor != b.floor)
         return "floor";
+    if (a.characterPlacement.has_value() != b.characterPlacement.has_value() ||
+        (a.characterPlacement && (!sameBits(a.characterPlacement->floorOffset, b.characterPlacement->floorOffset) ||
+                                  !sameBits(a.characterPlacement->height, b.characterPlacement->height))))
+        return "character_placement";
     if (a.shotCamera.has_value() != b.shotCamera.has_value())
         return "shot_camera (presence)";
     if (a.shotCamera && (!sameCameraBits(a.shotCamera->camera, b.shotCamera->camera) ||

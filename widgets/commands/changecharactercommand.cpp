@@ -25,6 +25,7 @@ std::unique_ptr<ChangeCharacterCommand> ChangeCharacterCommand::create(Document 
     after.character = std::make_unique<Character>(std::move(character));
     after.spec = spec;
     after.humanoid = std::move(humanoidOverride);
+    after.placement = changed.characterPlacement;
     after.keyframes = std::move(changed.keyframes);
     after.shotCamera = std::move(changed.shotCamera);
     return std::unique_ptr<ChangeCharacterCommand>(
@@ -44,6 +45,7 @@ void ChangeCharacterCommand::swapWithDocument(std::optional<WorldMapping> mappin
     Project &project = mDocument->projectForEdit();
     std::swap(project.character, mOther.spec);
     std::swap(project.humanoid, mOther.humanoid);
+    std::swap(project.characterPlacement, mOther.placement);
     std::swap(project.keyframes, mOther.keyframes);
     const bool shotChanged = project.shotCamera || mOther.shotCamera; // moved with the character
     std::swap(project.shotCamera, mOther.shotCamera);

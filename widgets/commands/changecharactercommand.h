@@ -19,7 +19,7 @@ namespace linea {
 class Document;
 
 /**
- * Puts another character under the project: its spec and humanoid override, and every keyframe
+ * Puts another character under the project: its spec, humanoid override and placement, and every keyframe
  * re-solved with the same strokes, or carried over unsolved when it is the same skeleton again
  * (anim/characterchange.h), and the shot camera as the change left it. The work runs once, in
  * create(); redo and undo then swap the two states, so undo restores the previous character,
@@ -47,6 +47,7 @@ private:
         std::unique_ptr<Character> character;
         std::string spec;
         HumanoidOverride humanoid;
+        std::optional<CharacterPlacement> placement;
         std::vector<Keyframe> keyframes;
         std::optional<ShotCamera> shotCamera; ///< mapped or fitted with the character (characterchange.h)
     };

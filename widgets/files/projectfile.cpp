@@ -1,5 +1,6 @@
 #include "projectfile.h"
 
+#include "anim/projectcharacter.h"
 #include "project/projectio.h"
 
 #include <QDir>
@@ -33,7 +34,7 @@ Expected<LoadedProject> readProjectFile(const QString &path, const QString &char
     if (!project)
         return project.error();
     const QString baseDir = characterBaseDir.isEmpty() ? projectFolder(path) : characterBaseDir;
-    auto character = loadCharacter(project->character, toPath(baseDir), project->humanoid, {.cancel = cancel});
+    auto character = loadProjectCharacter(*project, toPath(baseDir), {.cancel = cancel});
     if (!character)
         return makeError(path.toStdString() + ": " + character.message());
     return LoadedProject{std::move(*project), std::move(*character)};
