@@ -200,15 +200,17 @@ TEST_CASE("the example jump on the BVH Linea exported of it, in centimetres or m
         Character rig = exportedRig(before, units);
         const double scale = units == ExportUnits::Centimetres ? 100 : 1;
         INFO(unitsName(units) << ": rig root at rest " << rig.skeleton.restTranslations[0].transpose());
+        // At rest the rig stands on its toe joints, the mannequin on its soles (2 cm lower).
+        CHECK(rig.skeleton.restTranslations[0].y() == Approx(0.93 * scale));
         Project after = before;
         const auto change = changeCharacter(after, &mannequin(), rig, rig.spec);
         REQUIRE(change.ok());
         REQUIRE(change->sameSkeleton); // before the fix: re-solved, the head ~100 px off its stroke
         const WorldMapping m = *change->sameSkeleton;
         CHECK(m.scale == scale);
-        // At rest the rig stands on its toe joints, the mannequin on its soles (2 cm lower):
-        // the poses keep their height over the floor all the same.
-        CHECK(rig.skeleton.restTranslations[0].y() == Approx(0.93 * scale));
+        // The change places it where the mannequin stood (Project::characterPlacement); the
+        // poses keep their height over the floor either way.
+        CHECK(rig.skeleton.restTranslations[0].y() == Approx(0.95 * scale));
         CHECK(after.character == rig.spec);
         checkJointsMapped(before, after, mannequin(), rig, m, 1e-5 * rig.height);
         checkStrokesOnPoses(before, after, mannequin(), rig);

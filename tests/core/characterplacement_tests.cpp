@@ -35,7 +35,7 @@ TEST_CASE("a character placement survives a save and load round trip bit for bit
     Project p;
     p.characterPlacement = CharacterPlacement{95.00000000000001, 175.0};
     const std::string text = serializeProject(p);
-    CHECK(text.find("\"character_placement\": {\"floor_offset\": 95.00000000000001, \"height\": 175.0},") !=
+    CHECK(text.find("\"character_placement\": {\"floor_offset\": 95.00000000000001, \"height\": 175},") !=
           std::string::npos);
     auto back = parseProject(text);
     REQUIRE(back);

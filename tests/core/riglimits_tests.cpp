@@ -89,9 +89,10 @@ TEST_CASE("a rig of 50,000 joints is refused naming the count", "[badinput][limi
     const TempFile wide("wide.bvh", wideBvh(50000));
     const auto c = importCharacter(wide.path);
     REQUIRE_FALSE(c.ok());
-    // Each joint's end site is a joint too.
+    // Each joint's end site is a joint too, but j0's: at OFFSET 0 1 0 like j0 itself, beside
+    // other leaves, it is the stub Linea's BVH export writes there (docs/export.md), no joint.
     CHECK(c.message() == "cannot import '" + wide.path.string() +
-                             "': it has 100001 joints; Linea poses rigs of up to 10000");
+                             "': it has 100000 joints; Linea poses rigs of up to 10000");
     const auto clip = parseBvh(wideBvh(50000));
     REQUIRE_FALSE(clip.ok());
     CHECK(clip.message().find("more than 10000 joints; Linea poses rigs of up to that") != std::string::npos);
