@@ -503,7 +503,7 @@ TEST_CASE("a change to a rig of another size scales the views with it, so the sh
     const Camera &was = project.shotCamera->camera;
 
     for (double factor : {1.5, 3.0}) {
-        const Character larger = largerRig(factor);
+        Character larger = largerRig(factor);
         Project changed = project;
         REQUIRE(changeCharacter(changed, &mannequin(), larger, larger.spec).ok());
         REQUIRE(changed.shotCamera);
@@ -536,6 +536,7 @@ TEST_CASE("a change to a rig of another size scales the views with it, so the sh
     scaleViews(same, mannequin(), mannequin());
     CHECK(same.shotCamera->camera.eye == was.eye);
     Project unknown = project;
-    REQUIRE(changeCharacter(unknown, nullptr, largerRig(1.5), "larger").ok());
+    Character unknownRig = largerRig(1.5);
+    REQUIRE(changeCharacter(unknown, nullptr, unknownRig, "larger").ok());
     CHECK(unknown.shotCamera->camera.eye == was.eye);
 }
