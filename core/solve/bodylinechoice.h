@@ -150,6 +150,8 @@ private:
     void holdTorso(int chosen, const Character &character);
     /// The winner let a planted limb go and turned the torso over: solved again holding it.
     void keepContactsUpright(int chosen);
+    /// Solves `c` again from the start pose, to convergence, and scores it.
+    void solveAgain(Candidate &c, bool keepTethers);
     /// Solves `c` again from the start with its line's common ancestor held; true if that keeps
     /// the torso up.
     bool heldUpright(Candidate &c);

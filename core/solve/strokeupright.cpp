@@ -103,6 +103,16 @@ int StrokeSolver::preferUpright(int chosen)
     return chosen;
 }
 
+void StrokeSolver::solveAgain(Candidate &c, bool keepTethers)
+{
+    mSolver.start(c.setup, c.state);
+    c.state.keepTethers = keepTethers;
+    alignRoot(c);
+    mSolver.iterate(c.setup, c.state, mOptions.solver.maxIterations);
+    c.refined = true;
+    score(c);
+}
+
 void StrokeSolver::keepContactsUpright(int chosen)
 {
     // A stroke that lifts the body lets its planted feet go (PoseSolverOptions::releaseBeyond),
@@ -113,12 +123,7 @@ void StrokeSolver::keepContactsUpright(int chosen)
     if (c.state.releasedTethers == 0 || torsoTurn(c) <= kTurnedOverRad)
         return;
     Candidate kept = c;
-    mSolver.start(kept.setup, kept.state);
-    kept.state.keepTethers = true;
-    alignRoot(kept);
-    mSolver.iterate(kept.setup, kept.state, mOptions.solver.maxIterations);
-    kept.refined = true;
-    score(kept);
+    solveAgain(kept, true);
     if (torsoTurn(kept) <= kTurnedOverRad)
         c = std::move(kept);
 }
@@ -130,11 +135,7 @@ bool StrokeSolver::heldUpright(Candidate &c)
         return false;
     c.setup.slotFree[lcaSlot] = 0;
     --c.setup.freeSlots;
-    mSolver.start(c.setup, c.state);
-    alignRoot(c);
-    mSolver.iterate(c.setup, c.state, mOptions.solver.maxIterations);
-    c.refined = true;
-    score(c);
+    solveAgain(c, false);
     return torsoTurn(c) < kTurnedOverRad;
 }
 
