@@ -181,7 +181,7 @@ TEST_CASE("a pinned hand stays where it was pinned while the line moves the body
     CHECK((worldPositions(sk, solved)[hand] - pin).norm() > 0.05 * ch.height);
 }
 
-TEST_CASE("a line drawn over a jump lifts the planted foot with the body; a pin or a sideways pull keeps it",
+TEST_CASE("a line drawn over a jump lifts the planted foot with the body, a pin or a sideways pull keeps it",
           "[solver][grounding]")
 {
     const Character ch = makeMannequin();
