@@ -11,6 +11,7 @@
 #include <QWidget>
 
 #include <chrono>
+#include <filesystem>
 #include <thread>
 
 using namespace linea;
@@ -26,10 +27,21 @@ QProgressDialog *progressOf(QWidget &window)
 
 } // namespace
 
-TEST_CASE("a quick import returns its rig and shows no progress dialog", "[importprogress]")
+TEST_CASE("an import returns its rig, and one done before the dialog's delay shows no progress dialog",
+          "[importprogress]")
 {
+    // Behaviour, not timing: how long Assimp takes depends on the machine's load (a sanitized
+    // build on a busy CI machine took over the default 400 ms, and the dialog rightly showed).
+    // So the "quick" case gets a delay no import of this file reaches: whatever the load, the
+    // job ends first and nothing may show. The default path is checked for its result only.
     QWidget window;
     window.show();
+    const QString path = QString::fromStdString(kModels + "/BVH/Boxing_Toes.bvh");
+    const auto imported = importCharacterWithProgress(&window, path);
+    REQUIRE(imported.has_value());
+    REQUIRE(imported->ok());
+    CHECK((*imported)->humanoid.has_value());
+
     bool dialogSeen = false;
     QTimer probe;
     QObject::connect(&probe, &QTimer::timeout, [&] {
@@ -37,11 +49,13 @@ TEST_CASE("a quick import returns its rig and shows no progress dialog", "[impor
             dialogSeen = true;
     });
     probe.start(5);
-    const auto imported =
-        importCharacterWithProgress(&window, QString::fromStdString(kModels + "/BVH/Boxing_Toes.bvh"));
-    REQUIRE(imported.has_value());
-    REQUIRE(imported->ok());
-    CHECK((*imported)->humanoid.has_value());
+    const std::filesystem::path file = path.toStdString();
+    const auto quick = runWithProgress<Character>(
+        &window, QStringLiteral("Importing…"),
+        [file](const std::atomic<bool> &cancel) { return importCharacter(file, {.cancel = &cancel}); }, 120000);
+    REQUIRE(quick.has_value());
+    REQUIRE(quick->ok());
+    CHECK((*quick)->skeleton.size() == (*imported)->skeleton.size());
     CHECK_FALSE(dialogSeen);
 }
 
