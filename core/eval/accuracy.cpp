@@ -107,7 +107,7 @@ CaseFigures measureCase(const Character &ch, const BendCase &c, const Pose &solv
         f.jointError += (got[i] - target[i]).norm();
         f.restJointError += (start[i] - target[i]).norm();
     }
-    const auto line = projectJoints(sk, c.target, ch.bodyLines[c.line].joints, cam, vp);
+    const auto line = projectJoints(sk, c.target, caseLine(ch, c).joints, cam, vp);
     f.lineJointError = f.jointError / (double(joints.size()) * std::max(polylineLength(line), 1e-9));
     f.jointError /= double(joints.size()) * length;
     f.restJointError /= double(joints.size()) * length;

@@ -145,6 +145,7 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
             limbLocks(sk, joints, mLimbLocked);
         problem.locked = limb ? std::span<const unsigned char>(mLimbLocked) : std::span<const unsigned char>(mLocked);
         problem.moveRoot = !secondary && !limb;
+        problem.limb = limb;
         markHolds(mPath);
         problem.floorSkip = mFloorSkip;
         problem.floorHeights = mFloorHeights;

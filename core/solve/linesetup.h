@@ -31,6 +31,9 @@ struct LineProblem {
     Viewport viewport;
     const ArcLengthCurve *curve = nullptr;      ///< the fitted LOA, already in stroke order
     bool moveRoot = true;                       ///< false for secondary strokes
+    /// A limb line (issue 15): its bones' ends at the line's interior joints weigh
+    /// PoseSolverOptions::limbCornerPosition / limbCornerTangent (LineSetup::Bone::end).
+    bool limb = false;
     /// The floor as a limit (issue 13): no joint that moves with the line goes below y = 0,
     /// except the ones marked in `floorSkip` (limbs a second stage plants, PlantedLimbs).
     bool floor = false;
@@ -67,6 +70,17 @@ struct LineSetup {
         bool active = false;   ///< zero-length bones are skipped
         int warp = -1;         ///< index among the active bones (the warp's order)
         int firstSample = 0;   ///< its n + 1 samples are firstSample .. firstSample + n
+        /// Factors on the position sample ([0]) and the tangent sub-interval ([1]) at node a
+        /// (endA) and node b (endB): below 1 at a limb line's interior joints, where a drawn
+        /// line rounds the corner (PoseSolverOptions::limbCornerPosition).
+        std::array<double, 2> endA{1, 1}, endB{1, 1};
+        /// Position sample j's factor (0..n).
+        double positionFactor(int j, int n) const { return (j == 0 ? endA[0] : 1.0) * (j == n ? endB[0] : 1.0); }
+        /// Tangent sub-interval j's factor (0..n-1).
+        double tangentFactor(int j, int n) const { return (j == 0 ? endA[1] : 1.0) * (j == n - 1 ? endB[1] : 1.0); }
+        /// The sums of those factors over the bone: n + 1 and n without corners, exactly.
+        double positionShare(int n) const { return n - 1 + endA[0] + endB[0]; }
+        double tangentShare(int n) const { return n >= 2 ? n - 2 + endA[1] + endB[1] : endA[1] * endB[1]; }
     };
     const Skeleton *skeleton = nullptr;
     std::span<const RigidTransform> startWorld;

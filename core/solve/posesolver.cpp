@@ -125,6 +125,8 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
     }
     if (setup.activeBones == 0)
         return makeError("every bone of the body line has zero length");
+    if (problem.limb)
+        markLimbCorners(setup);
     // Problem (1) integrates over s (eq. 1): a bone weighs its share ds of the line, spread over
     // its n + 1 position samples and n tangent sub-intervals.
     const int ns = o.samplesPerBone;
@@ -139,7 +141,7 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
         bone.wtAll *= bone.ds / ns;
         bone.firstSample = setup.sampleCount;
         setup.sampleCount += ns;
-        weights += bone.wx * (ns + 1) + bone.wt * ns;
+        weights += bone.wx * bone.positionShare(ns) + bone.wt * bone.tangentShare(ns);
     }
     setup.sampleCount += 1;
     setup.totalWeight = weights > 0 ? weights : 1.0;
@@ -171,6 +173,28 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
         mJacobian.resize(Eigen::Index(count), kMaxLineParams);
     }
     return {};
+}
+
+void PoseSolver::markLimbCorners(LineSetup &setup) const
+{
+    // The line's interior joints: between its first and its last non-zero bone (CMU's
+    // zero-length bones sit at corners too, the hand's finger base).
+    int first = -1, last = -1;
+    for (int k = 0; k < setup.boneCount; ++k)
+        if (setup.bones[k].active) {
+            first = first < 0 ? k : first;
+            last = k;
+        }
+    const std::array<double, 2> corner{mOptions.limbCornerPosition, mOptions.limbCornerTangent};
+    for (int k = first; k >= 0 && k <= last; ++k) {
+        LineSetup::Bone &bone = setup.bones[k];
+        if (!bone.active)
+            continue;
+        if (k > first)
+            bone.endA = corner;
+        if (k < last)
+            bone.endB = corner;
+    }
 }
 
 bool PoseSolver::lmStep(const LineSetup &setup, LineState &state, double &energy, double &stepNorm)

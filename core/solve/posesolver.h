@@ -41,6 +41,17 @@ struct PoseSolverOptions {
     /// upper joint (hip) higher and farther than the limb reaches by more than this share of the
     /// height: a stroke drawn over a jump lifts the body off the floor, feet and all.
     double releaseBeyond = 0.05;
+    /// Limb lines (issue 15): the weight of a bone's position sample and of its tangent
+    /// sub-interval at an interior joint of the line, as a factor. A drawn line rounds each
+    /// joint it bends at: near the joint its points lie inside the corner and its tangent is
+    /// already turning towards the next bone, so fitting them turns both bones into the corner.
+    /// A limb's few bones bend up to 120 degrees at one or two joints, where a full line spreads
+    /// its bend over many (docs/solver.md, "Limb lines": bench joint error 1.03 % -> 0.67 %).
+    /// The tangent goes (0: no tangent sub-interval touches an interior joint); the position
+    /// sample keeps half its weight: the joint's place on the stroke still holds the line's
+    /// length, and without it the limb fits the stroke less closely (adherence).
+    double limbCornerPosition = 0.5;
+    double limbCornerTangent = 0.0;
     bool useCorrespondence = true;    ///< solve problem (2) between steps; false: fixed bone-length warp
     /// Jacobian by central differences of the residuals instead of the analytic one (the
     /// reference solver's; slower, and a check of the analytic derivatives).
@@ -59,6 +70,7 @@ struct PoseSolverOptions {
         o.principalFactor = 1.0;
         o.nonPrincipalTangentFactor = 1.0;
         o.numericJacobian = true;
+        o.limbCornerPosition = o.limbCornerTangent = 1.0;
         return o;
     }
 };
@@ -144,6 +156,8 @@ private:
     double accumulatePoints(const LineSetup &setup, const LineState &state, bool withJacobian, double *&residuals);
     Vec3 pointPosition(const LineSetup &setup, const LineState &state, const LineSetup::Point &point) const;
     void preparePoints(const LineProblem &problem, LineSetup &setup);
+    /// A limb line's bones take the corner factors at its interior joints (Bone::endA, endB).
+    void markLimbCorners(LineSetup &setup) const;
     bool oneSidedViolated(const LineSetup &setup, const LineState &state);
     void releaseLifted(const LineSetup &setup, LineState &state);
     bool lmStep(const LineSetup &setup, LineState &state, double &energy, double &stepNorm);
