@@ -32,7 +32,7 @@ struct LineProblem {
     const ArcLengthCurve *curve = nullptr;      ///< the fitted LOA, already in stroke order
     bool moveRoot = true;                       ///< false for secondary strokes
     /// A limb line (issue 15): its bones' ends at the line's interior joints weigh
-    /// PoseSolverOptions::limbCornerPosition / limbCornerTangent (LineSetup::Bone::end).
+    /// PoseSolverOptions::limbCornerPosition / limbCornerTangent (LineSetup::Bone::rootA).
     bool limb = false;
     /// The floor as a limit (issue 13): no joint that moves with the line goes below y = 0,
     /// except the ones marked in `floorSkip` (limbs a second stage plants, PlantedLimbs).
@@ -70,17 +70,20 @@ struct LineSetup {
         bool active = false;   ///< zero-length bones are skipped
         int warp = -1;         ///< index among the active bones (the warp's order)
         int firstSample = 0;   ///< its n + 1 samples are firstSample .. firstSample + n
-        /// Factors on the position sample ([0]) and the tangent sub-interval ([1]) at node a
-        /// (endA) and node b (endB): below 1 at a limb line's interior joints, where a drawn
-        /// line rounds the corner (PoseSolverOptions::limbCornerPosition).
-        std::array<double, 2> endA{1, 1}, endB{1, 1};
-        /// Position sample j's factor (0..n).
-        double positionFactor(int j, int n) const { return (j == 0 ? endA[0] : 1.0) * (j == n ? endB[0] : 1.0); }
-        /// Tangent sub-interval j's factor (0..n-1).
-        double tangentFactor(int j, int n) const { return (j == 0 ? endA[1] : 1.0) * (j == n - 1 ? endB[1] : 1.0); }
-        /// The sums of those factors over the bone: n + 1 and n without corners, exactly.
-        double positionShare(int n) const { return n - 1 + endA[0] + endB[0]; }
-        double tangentShare(int n) const { return n >= 2 ? n - 2 + endA[1] + endB[1] : endA[1] * endB[1]; }
+        /// Square roots of the weight factors on the position sample ([0]) and the tangent
+        /// sub-interval ([1]) at node a (rootA) and node b (rootB): below 1 at a limb line's
+        /// interior joints, where a drawn line rounds the corner (PoseSolverOptions::limbCornerPosition).
+        std::array<double, 2> rootA{1, 1}, rootB{1, 1};
+        /// Residual factor of position sample j (0..n) and of tangent sub-interval j (0..n-1).
+        double positionRoot(int j, int n) const { return (j == 0 ? rootA[0] : 1.0) * (j == n ? rootB[0] : 1.0); }
+        double tangentRoot(int j, int n) const { return (j == 0 ? rootA[1] : 1.0) * (j == n - 1 ? rootB[1] : 1.0); }
+        /// The sums of the weight factors over the bone: n + 1 and n without corners, exactly.
+        double positionShare(int n) const { return n - 1 + rootA[0] * rootA[0] + rootB[0] * rootB[0]; }
+        double tangentShare(int n) const
+        {
+            const double a = rootA[1] * rootA[1], b = rootB[1] * rootB[1];
+            return n >= 2 ? n - 2 + a + b : a * b;
+        }
     };
     const Skeleton *skeleton = nullptr;
     std::span<const RigidTransform> startWorld;

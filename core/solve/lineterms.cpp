@@ -118,8 +118,9 @@ double PoseSolver::accumulate(const LineSetup &setup, const LineState &state, bo
             }
         }
         // E_i^x (appendix): each sample against x_loa at its warped coordinate.
+        const double cx0 = std::sqrt(bone.wx);
         for (int j = 0; j <= n; ++j) {
-            const double cx = std::sqrt(bone.wx * bone.positionFactor(j, n));
+            const double cx = cx0 * bone.positionRoot(j, n);
             const double w = w0 + double(j) / n * (w1 - w0);
             if (withJacobian)
                 J.leftCols(ncols) = cx * rows[j].leftCols(ncols);
@@ -129,9 +130,17 @@ double PoseSolver::accumulate(const LineSetup &setup, const LineState &state, bo
         const double wt = mAllTangents ? bone.wtAll : bone.wt;
         if (wt <= 0)
             continue;
+        const double ct0 = std::sqrt(wt);
         const double sign = w1 >= w0 ? 1.0 : -1.0;
         for (int j = 0; j < n; ++j) {
-            const double ct = std::sqrt(wt * bone.tangentFactor(j, n));
+            const double ct = ct0 * bone.tangentRoot(j, n);
+            if (ct == 0) { // a limb's corner: no tangent there (its residual stays in place, zero)
+                if (residuals) {
+                    *residuals++ = 0;
+                    *residuals++ = 0;
+                }
+                continue;
+            }
             const Vec2 T = q[j + 1] - q[j];
             const double len = T.norm();
             if (len < 1e-9) {

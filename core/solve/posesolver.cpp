@@ -185,15 +185,16 @@ void PoseSolver::markLimbCorners(LineSetup &setup) const
             first = first < 0 ? k : first;
             last = k;
         }
-    const std::array<double, 2> corner{mOptions.limbCornerPosition, mOptions.limbCornerTangent};
+    const std::array<double, 2> corner{std::sqrt(std::max(mOptions.limbCornerPosition, 0.0)),
+                                       std::sqrt(std::max(mOptions.limbCornerTangent, 0.0))};
     for (int k = first; k >= 0 && k <= last; ++k) {
         LineSetup::Bone &bone = setup.bones[k];
         if (!bone.active)
             continue;
         if (k > first)
-            bone.endA = corner;
+            bone.rootA = corner;
         if (k < last)
-            bone.endB = corner;
+            bone.rootB = corner;
     }
 }
 

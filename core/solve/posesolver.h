@@ -156,7 +156,7 @@ private:
     double accumulatePoints(const LineSetup &setup, const LineState &state, bool withJacobian, double *&residuals);
     Vec3 pointPosition(const LineSetup &setup, const LineState &state, const LineSetup::Point &point) const;
     void preparePoints(const LineProblem &problem, LineSetup &setup);
-    /// A limb line's bones take the corner factors at its interior joints (Bone::endA, endB).
+    /// A limb line's bones take the corner factors at its interior joints (Bone::rootA, rootB).
     void markLimbCorners(LineSetup &setup) const;
     bool oneSidedViolated(const LineSetup &setup, const LineState &state);
     void releaseLifted(const LineSetup &setup, LineState &state);
