@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <map>
 
 using namespace linea;
 using namespace linea::test;
@@ -173,6 +174,7 @@ TEST_CASE("limb lines meet the full lines' bars on traced bends, better than the
     }
     std::vector<BendCase> cases;
     std::vector<CaseFigures> ours, ourAuto, plain;
+    std::map<std::string, std::vector<double>> perLimb; // unscaled strokes' joint errors by limb id
     SolveOptions plainOptions = SolveOptions::reference();
     plainOptions.floor = false;
     for (size_t r = 0; r < rigs.size(); ++r) {
@@ -181,7 +183,11 @@ TEST_CASE("limb lines meet the full lines' bars on traced bends, better than the
         auto append = [](std::vector<CaseFigures> &to, std::vector<CaseFigures> from) {
             to.insert(to.end(), from.begin(), from.end());
         };
-        append(ours, solveCases(solver, rigs[r], c, false));
+        const std::vector<CaseFigures> fixed = solveCases(solver, rigs[r], c, false);
+        for (size_t i = 0; i < c.size(); ++i)
+            if (c[i].scale == 1.0)
+                perLimb[caseLine(rigs[r], c[i]).id].push_back(fixed[i].jointError);
+        append(ours, fixed);
         append(ourAuto, solveCases(solver, rigs[r], c, true));
         append(plain, solveCases(reference, rigs[r], c, false));
         cases.insert(cases.end(), c.begin(), c.end());
@@ -191,9 +197,15 @@ TEST_CASE("limb lines meet the full lines' bars on traced bends, better than the
                  << " % (reference " << 100 * p.errMedian << " %), adherence " << 100 * f.adherenceMedian
                  << " %, Auto right " << 100 * a.autoRight << " % of " << a.distinguishable << ", worse than rest "
                  << f.worseThanRest);
-    // Measured (gcc, three rigs, 180 strokes): 1.02 % / 2.63 %, reference 1.85 %; Auto 99 %.
-    CHECK(f.errMedian <= 0.012);
-    CHECK(f.errP90 <= 0.03);
+    // Measured (gcc, three rigs, 180 strokes): 0.65 % / 1.56 %, reference 1.85 %; Auto 100 %.
+    // Issue 15's bars are 1 % / 3 %; before the limb corners (PoseSolverOptions::limbCornerTangent)
+    // it measured 1.02 % / 2.63 %, the neck 2 % and the legs 1.5 %.
+    CHECK(f.errMedian <= 0.008);
+    CHECK(f.errP90 <= 0.02);
+    for (const auto &[id, errors] : perLimb) {
+        INFO(id << ": median joint error " << 100 * percentile(errors, 0.5) << " % of " << errors.size() << " strokes");
+        CHECK(percentile(errors, 0.5) <= 0.012);
+    }
     CHECK(f.errMedian < p.errMedian);
     CHECK(f.tangentExcess <= 2.0);
     CHECK(f.adherenceMedian <= 0.01);
