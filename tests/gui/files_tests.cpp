@@ -182,15 +182,20 @@ TEST_CASE("opening a project whose rig is slow to import shows progress, and Can
     Harness h(dir.filePath("settings.ini"));
     REQUIRE(h.files.openFile(kTwoKeyframes));
     const std::string before = serializeProject(h.document.project());
-    bool shown = false;
-    QTimer::singleShot(900, [&shown] {
+    // Waits for the dialog, not a fixed 900 ms: on a loaded machine its own delay runs late.
+    bool shown = false, clicked = false;
+    QTimer probe;
+    QObject::connect(&probe, &QTimer::timeout, [&] {
         for (QWidget *w : QApplication::topLevelWidgets())
-            if (auto *progress = qobject_cast<QProgressDialog *>(w); progress && progress->isVisible()) {
+            if (auto *progress = qobject_cast<QProgressDialog *>(w); !clicked && progress && progress->isVisible()) {
                 shown = progress->labelText().contains(QStringLiteral("slow.linea"));
-                if (auto *cancel = progress->findChild<QPushButton *>())
+                if (auto *cancel = progress->findChild<QPushButton *>()) {
+                    clicked = true;
                     cancel->click(); // what the user does (QProgressDialog::cancel() emits nothing)
+                }
             }
     });
+    probe.start(10);
     const auto start = std::chrono::steady_clock::now();
     CHECK_FALSE(h.files.openFile(dir.filePath("slow.linea")));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -68,15 +68,20 @@ TEST_CASE("a slow import shows a busy dialog whose Cancel stops it, and the GUI 
     QTimer ticker;
     QObject::connect(&ticker, &QTimer::timeout, [&] { ++ticks; });
     ticker.start(10);
+    // Waits for the dialog rather than looking at a fixed time: on a loaded machine the dialog's
+    // own 200 ms timer started late and a probe at 600 ms found it not yet shown. With no dialog
+    // the job runs its 20 s and the checks below fail (nothing may throw through Qt's event loop).
     bool wasVisible = false;
-    QTimer::singleShot(600, [&] {
+    QTimer probe;
+    QObject::connect(&probe, &QTimer::timeout, [&] {
         QProgressDialog *p = progressOf(window);
-        if (!p)
-            return; // no dialog: the checks below fail (nothing may throw through Qt's event loop)
-        wasVisible = p->isVisible();
+        if (wasVisible || !p || !p->isVisible())
+            return;
+        wasVisible = true;
         CHECK(p->labelText() == QStringLiteral("Rigging…"));
         p->findChild<QPushButton *>()->click();
     });
+    probe.start(10);
     const auto start = std::chrono::steady_clock::now();
     bool sawCancel = false;
     const auto result = runWithProgress<Character>(
