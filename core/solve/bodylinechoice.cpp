@@ -68,12 +68,11 @@ StrokeSolver::StrokeSolver(SolveOptions options) : mOptions(options), mSolver(op
     mCandidates.reserve(2 * 10);
 }
 
-double StrokeSolver::viewDistance(const LineSetup &setup, bool shapeOnly) const
+StrokeSolver::ViewFit StrokeSolver::viewFit(const LineSetup &setup) const
 {
     // §4 tie-break: how far the line is, as posed now, from the stroke in view. Each joint is
     // compared with the stroke point at its body-line coordinate s, so a line lying along the
     // stroke but drawn the other way round (head at the stroke's foot end) counts as far.
-    // shapeOnly: less the mean offset, which a line of action's root shift takes up.
     std::array<Vec2, kMaxLineJoints> d;
     Vec2 mean = Vec2::Zero();
     double s = 0;
@@ -83,10 +82,22 @@ double StrokeSolver::viewDistance(const LineSetup &setup, bool shapeOnly) const
         d[k] = setup.projector.project(setup.start[k]) - mCurve.position(std::min(s, 1.0));
         mean += d[k] / setup.nodeCount;
     }
-    double sum = 0;
-    for (int k = 0; k < setup.nodeCount; ++k)
-        sum += (shapeOnly ? Vec2(d[k] - mean) : d[k]).norm();
-    return sum / (setup.nodeCount * setup.scale);
+    ViewFit fit;
+    double sum = 0, shapeSum = 0;
+    for (int k = 0; k < setup.nodeCount; ++k) {
+        sum += d[k].norm();
+        shapeSum += (d[k] - mean).norm();
+    }
+    fit.distance = sum / (setup.nodeCount * setup.scale);
+    // A line of action's root shift takes up the mean offset: it compares shapes.
+    fit.shape = setup.moveRoot ? shapeSum / (setup.nodeCount * setup.scale) : fit.distance;
+    // Where the stroke starts and ends is what the animator aimed at. Capped: past the cap both
+    // ends are "elsewhere", and a stroke bending the body far from its pose does not prefer
+    // whichever line happens to end nearer.
+    const double cap = mOptions.endPriorCap;
+    fit.ends = 0.5 * (std::min(d[0].norm() / setup.scale, cap) +
+                      std::min(d[setup.nodeCount - 1].norm() / setup.scale, cap));
+    return fit;
 }
 
 Status StrokeSolver::buildCandidates(const Character &character, const Stroke &stroke, const Pose &start,
@@ -165,8 +176,10 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
             if (c.setup.freeSlots < need)
                 return;
         }
-        c.viewDistance = viewDistance(c.setup);
-        c.shapeDistance = viewDistance(c.setup, c.setup.moveRoot);
+        const ViewFit fit = viewFit(c.setup);
+        c.viewDistance = fit.distance;
+        c.shapeDistance = fit.shape;
+        c.endDistance = fit.ends;
         mCandidates.push_back(c);
     };
     for (int line : lines)
@@ -214,11 +227,12 @@ void StrokeSolver::score(Candidate &c)
     // the head, at half the head line's energy. Weighing it by how far the line lies from the
     // stroke as posed now (viewDistance, ~0.03 for the head line there, ~0.18 for the arm) keeps
     // the line drawn over; on the bench's 200 generated strokes Auto found the generating line
-    // 80 % of the time with it, 73 % without (viewPrior 3-5 all gave 80-81 %).
+    // 80 % of the time with it, 73 % without (viewPrior 3-5 all gave 80-81 %). The line's two
+    // ends count again on their own (endPrior): an S ending on the left foot is the left foot's.
     double e = c.state.energy;
     if (mOptions.allTangentScoreWeight > 0)
         e += mOptions.allTangentScoreWeight * mSolver.allTangentEnergy(c.setup, c.state);
-    c.score = e * std::exp(mOptions.viewPrior * c.viewDistance);
+    c.score = e * std::exp(mOptions.viewPrior * c.viewDistance + mOptions.endPrior * c.endDistance);
     if (mOptions.warpScoreWeight > 0)
         c.score += mOptions.warpScoreWeight * mSolver.warpRegularisation(c.setup, c.state);
 }

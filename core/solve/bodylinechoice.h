@@ -38,6 +38,13 @@ struct SolveOptions {
     /// Weight of the warp's E_kappa + E_C in the choice's score; 0: energy (1) alone, as in §4
     /// (docs/solver.md, "Body-line choice": the regularisers' common baseline hid the differences).
     double warpScoreWeight = 1.0;
+    /// ... and x exp(endPrior x the mean distance of the line's two ends, as posed now, from the
+    /// stroke's ends), each end's distance capped at endPriorCap of the stroke's length. From the
+    /// front, an S from the head to the left foot whose lower bow crossed over the right leg went
+    /// to the right foot's line, the legs crossed (docs/solver.md, "Body-line choice"): the
+    /// stroke's end on the left foot is the animator's aim.
+    double endPrior = 8.0;
+    double endPriorCap = 0.1;
     double allTangentScoreWeight = 3.0;
     double pruneRatio = 2.5;      ///< drop lines whose in-plane length differs from the stroke's by more
     int minFreeSlots = 2;         ///< secondary strokes: a candidate keeps at least this many free joints
@@ -117,6 +124,7 @@ private:
         LineState state;
         double viewDistance = 0;
         double shapeDistance = 0; ///< line of action: viewDistance less the mean offset
+        double endDistance = 0;   ///< ViewFit::ends
         bool refined = false; ///< iterated to convergence
         double score = 0; ///< energy (1), weighed by viewPrior (+ warp terms): what the choice compares
     };
@@ -137,7 +145,13 @@ private:
     /// limblines.cpp: the limb lines whose first joint the stroke starts at (Auto).
     std::vector<int> limbsAtStart(const Character &character, const Stroke &stroke) const;
     const BodyLine &lineOf(const Character &character, const Candidate &c) const;
-    double viewDistance(const LineSetup &setup, bool shapeOnly = false) const;
+    /** How far a candidate's line lies from the stroke as posed now (fractions of its length). */
+    struct ViewFit {
+        double distance = 0; ///< mean over its joints, each against the stroke point at its s
+        double shape = 0;    ///< the same less the mean offset, for a line of action
+        double ends = 0;     ///< mean of its two end joints' distances, each capped at endPriorCap
+    };
+    ViewFit viewFit(const LineSetup &setup) const;
     void score(Candidate &c);
     double poseChange(const Candidate &c) const; ///< sum of the squared angles its solve turned
     void alignRoot(Candidate &c) const;

@@ -114,7 +114,8 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
         const double rho = inPlane / len;
         bone.wx = o.positionWeight * f;
         bone.wt = rho < 0.05 ? 0.0 : o.tangentWeight * ft * rho * rho;
-        bone.wtAll = rho < 0.05 ? 0.0 : o.tangentWeight * f * rho * rho;
+        const double fAll = principal || problem.principal.empty() ? f : o.scoreNonPrincipalTangentFactor;
+        bone.wtAll = rho < 0.05 ? 0.0 : o.tangentWeight * fAll * rho * rho;
         bone.ds = inPlane;
         totalInPlane += inPlane;
         bone.warp = setup.activeBones++;

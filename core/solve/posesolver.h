@@ -28,6 +28,11 @@ struct PoseSolverOptions {
     /// Tangent weight of the non-principal bones (pelvis, clavicles, feet) on a rig that has
     /// principal bones; 0: they lie across the LOA and their tangents slide the line (solver.md).
     double nonPrincipalTangentFactor = 0;
+    /// The same in the all-tangent energy the body-line choice scores with (1: as principal-free
+    /// bones). At 1 the hip bone's tangent, across the line, decided between the two legs: an S
+    /// whose lower bow heads over the other leg scored that leg's line better (bench: Auto right
+    /// 95.0 % at 1, 97.0 % at 0.25, 75.7 % at 0; docs/solver.md, "Body-line choice").
+    double scoreNonPrincipalTangentFactor = 0.25;
     int maxIterations = 60;           ///< Levenberg-Marquardt iterations (each one also updates the warp)
     double functionTolerance = 1e-5;  ///< stop when an accepted step lowers the energy by less (relative)
     double gradientTolerance = 1e-10; ///< stop when max |gradient| falls below

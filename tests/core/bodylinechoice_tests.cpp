@@ -1,5 +1,6 @@
 #include "solve/bodylinechoice.h"
 #include "solvetestutil.h"
+#include "testrigs.h"
 
 #include <catch2/catch.hpp>
 
@@ -216,4 +217,55 @@ TEST_CASE("the automatic choice takes an S drawn from the resting head to a foot
             CHECK(r->result.bodyLine == "head-left_foot");
             CHECK_FALSE(r->result.reversed);
         }
+}
+
+TEST_CASE("an S from the resting head to a foot whose lower bow crosses over the other leg takes the "
+          "line that ends where the stroke does",
+          "[solver][bodylinechoice]")
+{
+    // Seen in the GUI: from the front, an S from the head to the left foot whose lower bow swung
+    // over the right leg (Fig. 4's stance, hips out to the other side) went to head-right_foot,
+    // the legs crossed. Every amplitude did, on every rig, from the front, three-quarter and back.
+    std::vector<Character> rigs = {makeMannequin()};
+    for (const char *file : {"BVH/01_01.bvh", "BVH/Boxing_Toes.bvh"})
+        if (auto rig = loadRig(file))
+            rigs.push_back(std::move(*rig));
+    int wrong = 0, total = 0;
+    for (const Character &ch : rigs) {
+        const Pose rest = Pose::rest(ch.skeleton);
+        const Vec3 centre(0, 0.5 * ch.height, 0);
+        for (double yawDeg : {0.0, 30.0, -30.0, 180.0}) {
+            const double yaw = yawDeg * M_PI / 180, distance = 4.6 * ch.height / 1.8;
+            const Camera cam = lookAt(centre + distance * Vec3(std::sin(yaw), 0, std::cos(yaw)), centre);
+            const Viewport vp = testViewport();
+            for (const char *id : {"head-left_foot", "head-right_foot"}) {
+                const BodyLine *line = ch.findBodyLine(id);
+                REQUIRE(line);
+                const auto joints = projectJoints(ch.skeleton, rest, line->joints, cam, vp);
+                const Vec2 head = joints.front(), foot = joints.back();
+                const double length = (foot - head).norm();
+                for (double bow : {-1.0, 1.0})
+                    for (double amplitude : {0.03, 0.08, 0.15}) {
+                        std::vector<Vec2> points;
+                        for (int i = 0; i <= 40; ++i) {
+                            const double t = i / 40.0;
+                            points.push_back(head + t * (foot - head) +
+                                             Vec2(bow * amplitude * length * std::sin(2 * M_PI * t), 0));
+                        }
+                        StrokeSolver solver;
+                        Pose out;
+                        auto r = solver.solve(ch, makeStroke(points, cam, vp, "auto"), rest, "", out);
+                        REQUIRE(r.ok());
+                        ++total;
+                        if (r->result.bodyLine == id)
+                            continue;
+                        ++wrong;
+                        UNSCOPED_INFO(ch.skeleton.names[0] << " from " << yawDeg << " deg, " << id << ", bow " << bow
+                                                           << " x " << amplitude << ": chose " << r->result.bodyLine);
+                    }
+            }
+        }
+    }
+    INFO(wrong << " of " << total << " strokes took another line");
+    CHECK(wrong == 0); // 70 of 240 before the end prior (2026-12-21)
 }
