@@ -355,6 +355,7 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     keepContactsUpright(chosen);
     const Candidate &winner = mCandidates[chosen];
     mSolver.writePose(winner.setup, winner.state, start, out);
+    foldFloorLegs(character, winner, start, out);
     const BodyLine &line = lineOf(character, winner);
     summary.result = {line.id, winner.reversed, winner.state.energy, {}};
     plantHolds(character, line.joints, winner.setup.axis, winner.state.releasedTethers, out, summary.result.contacts);

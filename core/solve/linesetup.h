@@ -136,6 +136,11 @@ struct LineState {
     /// Bit i: tether i let go (PoseSolverOptions::releaseBeyond); its limb rides with the body.
     unsigned releasedTethers = 0;
     bool keepTethers = false; ///< no tether lets go in this solve
+    /// The angles as the line converged before the one-sided terms joined (`oneSided`): the
+    /// pose the stroke asks for with no floor. A secondary leg the floor stopped is folded from
+    /// it (StrokeSolver::foldFloorLegs) instead of bowing in the viewing plane.
+    std::array<double, kMaxLineJoints> freeTheta{};
+    bool hasFree = false;
 };
 
 /** Rodrigues: v rotated by phi about the unit axis a. */

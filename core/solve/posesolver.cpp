@@ -301,6 +301,8 @@ void PoseSolver::iterate(const LineSetup &setup, LineState &state, int iteration
             releaseLifted(setup, state);
         if (phaseDone && !state.oneSided && !setup.points.empty() && oneSidedViolated(setup, state)) {
             state.oneSided = true; // the floor or a planted limb's reach was crossed: enforce them now
+            state.freeTheta = state.theta;
+            state.hasFree = true;
             state.converged = false;
             iterations += mOptions.maxIterations; // with a budget of their own
             state.damping = mOptions.initialDamping;

@@ -71,6 +71,58 @@ void plantInViewPlane(const Skeleton &sk, const Limb &limb, const RigidTransform
     pose.rotations[limb.end] = localRotation(sk, limb.end, wMiddle, end.rotation);
 }
 
+/** Signed angle (wrapped to (-pi, pi]) that turns `from` onto `to` about the unit axis `a`. */
+double wrappedAngle(double from, double to)
+{
+    return std::remainder(to - from, 2 * std::numbers::pi);
+}
+
+/**
+ * Folds a leg about its knee's hinge until its ankle is as far from the hip as `end`, then swings
+ * it from the hip onto `end`; the foot takes `end`'s rotation. The hinge is the rest leg's foot
+ * forward x shin down, carried by the thigh: turning the shin positively about it bends the knee
+ * forwards (the ankle goes back), as a knee bends.
+ */
+void foldKnee(const Skeleton &sk, const std::vector<RigidTransform> &rest, const Limb &foot,
+              const RigidTransform &end, Pose &pose)
+{
+    if (foot.joints.size() < 2)
+        return;
+    Vec3 forward = rest[foot.joints[1]].translation - rest[foot.end].translation;
+    forward.y() = 0;
+    const Vec3 restHinge = forward.cross(rest[foot.end].translation - rest[foot.middle].translation);
+    if (restHinge.norm() < 1e-12)
+        return;
+    const std::vector<RigidTransform> world = worldTransforms(sk, pose);
+    const Quat thigh = world[foot.upper].rotation * rest[foot.upper].rotation.conjugate();
+    const Vec3 n = (thigh * restHinge.normalized()).normalized();
+    const Vec3 h = world[foot.upper].translation, k = world[foot.middle].translation;
+    const Vec3 shin = world[foot.end].translation - k;
+    const double reach = (end.translation - h).norm();
+    auto ankleAt = [&](double a) { return Vec3(k + turnAbout(n, a, shin)); };
+    // The hip-to-ankle distance is a sinusoid of the turn a: largest with the leg straightest
+    // (aStraight), smallest half a turn on. Between the two it falls: fold there, never past.
+    const Vec3 across = shin - shin.dot(n) * n;
+    const double aStraight = std::atan2((k - h).dot(n.cross(across)), (k - h).dot(across));
+    const double now = wrappedAngle(aStraight, 0);
+    double lo = std::max(0.0, -now), hi = lo;
+    if ((ankleAt(lo) - h).norm() > reach) {
+        hi = std::numbers::pi - now;
+        for (int i = 0; i < 50; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            ((ankleAt(mid) - h).norm() > reach ? lo : hi) = mid;
+        }
+    }
+    const Quat knee(Eigen::AngleAxisd(hi, n));
+    const Quat hip = Quat::FromTwoVectors(ankleAt(hi) - h, end.translation - h);
+    const int parent = sk.parents[foot.upper];
+    const Quat wUpper = hip * world[foot.upper].rotation, wMiddle = hip * knee * world[foot.middle].rotation;
+    pose.rotations[foot.upper] =
+        localRotation(sk, foot.upper, parent >= 0 ? world[parent].rotation : Quat::Identity(), wUpper);
+    pose.rotations[foot.middle] = localRotation(sk, foot.middle, wUpper, wMiddle);
+    pose.rotations[foot.end] = localRotation(sk, foot.end, wMiddle, end.rotation);
+}
+
 } // namespace
 
 void StrokeSolver::findHolds(const Character &character, const Stroke &stroke, const Pose &start)
@@ -241,6 +293,53 @@ void StrokeSolver::landFeet(const Character &character, std::span<const int> pat
         for (size_t i = 1; i < foot.joints.size(); ++i)
             out.rotations[foot.joints[i]] = Quat::Identity();
     }
+}
+
+// A secondary stroke cannot move the root. Drawn down a leg to the floor from a hip the line of
+// action left lower than the drawing's (Boxing_Toes' pelvis, rolled by the line through it), the
+// leg is longer in the view than the room the stroke gives it, and turning about the view axis
+// can shorten it only by bowing the knee sideways: with the floor on, problem (1) bowed it 20 % of
+// the height off the drawn leg, where without the floor the foot went through it. A knee is a
+// hinge: such a leg is posed from the angles the line converged to before the floor joined, its
+// foot lifted onto the floor and the knee folded about its hinge to reach it (the knee forward,
+// unseen from the front: the leg still lies on the drawn line). Not for a line of action (the
+// root rises instead) nor where a planted limb's reach was watched (the free angles ignore it).
+void StrokeSolver::foldFloorLegs(const Character &character, const Candidate &winner, const Pose &start,
+                                 Pose &out) const
+{
+    if (!mOptions.floor || mFloorHeights.empty() || winner.setup.moveRoot || !winner.state.hasFree)
+        return;
+    for (const LineSetup::Point &point : winner.setup.points)
+        if (point.kind == LineSetup::Point::Tether)
+            return;
+    const Skeleton &sk = character.skeleton;
+    const double h = character.height;
+    LineState free = winner.state;
+    free.theta = free.freeTheta;
+    Pose folded;
+    mSolver.writePose(winner.setup, free, start, folded);
+    const std::vector<RigidTransform> rest = restWorldTransforms(sk);
+    bool lifted = false;
+    for (const Limb &foot : mFeet) {
+        const std::vector<RigidTransform> world = worldTransforms(sk, folded);
+        double lift = 0;
+        for (int j : foot.joints)
+            lift = std::max(lift, mFloorHeights[j] - world[j].translation.y());
+        if (lift <= 1e-6 * h)
+            continue;
+        RigidTransform end = world[foot.end];
+        end.translation.y() += lift;
+        foldKnee(sk, rest, foot, end, folded);
+        lifted = true;
+    }
+    if (!lifted)
+        return;
+    // Every joint on or over the floor (a knee the free angles put under it), or the floor's solve stands.
+    const std::vector<Vec3> world = worldPositions(sk, folded);
+    for (int j = 0; j < sk.size(); ++j)
+        if (world[j].y() < mFloorHeights[j] - 1e-6 * h)
+            return;
+    out = std::move(folded);
 }
 
 Status StrokeSolver::checkStray(const Character &character, const Stroke &stroke) const
