@@ -71,7 +71,7 @@ void plantInViewPlane(const Skeleton &sk, const Limb &limb, const RigidTransform
     pose.rotations[limb.end] = localRotation(sk, limb.end, wMiddle, end.rotation);
 }
 
-/** Signed angle (wrapped to (-pi, pi]) that turns `from` onto `to` about the unit axis `a`. */
+/** to - from, wrapped to [-pi, pi]. */
 double wrappedAngle(double from, double to)
 {
     return std::remainder(to - from, 2 * std::numbers::pi);
@@ -81,7 +81,7 @@ double wrappedAngle(double from, double to)
  * Folds a leg about its knee's hinge until its ankle is as far from the hip as `end`, then swings
  * it from the hip onto `end`; the foot takes `end`'s rotation. The hinge is the rest leg's foot
  * forward x shin down, carried by the thigh: turning the shin positively about it bends the knee
- * forwards (the ankle goes back), as a knee bends.
+ * forwards (the ankle goes back).
  */
 void foldKnee(const Skeleton &sk, const std::vector<RigidTransform> &rest, const Limb &foot,
               const RigidTransform &end, Pose &pose)
@@ -101,13 +101,15 @@ void foldKnee(const Skeleton &sk, const std::vector<RigidTransform> &rest, const
     const double reach = (end.translation - h).norm();
     auto ankleAt = [&](double a) { return Vec3(k + turnAbout(n, a, shin)); };
     // The hip-to-ankle distance is a sinusoid of the turn a: largest with the leg straightest
-    // (aStraight), smallest half a turn on. Between the two it falls: fold there, never past.
+    // (aStraight), smallest half a turn on either way. The knee folds further the way it bends
+    // now (a line drawn with the knee behind keeps it there; a straight leg folds forwards),
+    // along the falling half, never past it.
     const Vec3 across = shin - shin.dot(n) * n;
     const double aStraight = std::atan2((k - h).dot(n.cross(across)), (k - h).dot(across));
-    const double now = wrappedAngle(aStraight, 0);
-    double lo = std::max(0.0, -now), hi = lo;
-    if ((ankleAt(lo) - h).norm() > reach) {
-        hi = std::numbers::pi - now;
+    const double now = wrappedAngle(aStraight, 0); // > 0: bent forwards already
+    double lo = 0, hi = 0;
+    if ((ankleAt(0) - h).norm() > reach) {
+        hi = now >= -1e-9 ? std::numbers::pi - now : -std::numbers::pi - now;
         for (int i = 0; i < 50; ++i) {
             const double mid = 0.5 * (lo + hi);
             ((ankleAt(mid) - h).norm() > reach ? lo : hi) = mid;
@@ -298,8 +300,8 @@ void StrokeSolver::landFeet(const Character &character, std::span<const int> pat
 // A secondary stroke cannot move the root. Drawn down a leg to the floor from a hip the line of
 // action left lower than the drawing's (Boxing_Toes' pelvis, rolled by the line through it), the
 // leg is longer in the view than the room the stroke gives it, and turning about the view axis
-// can shorten it only by bowing the knee sideways: with the floor on, problem (1) bowed it 20 % of
-// the height off the drawn leg, where without the floor the foot went through it. A knee is a
+// can shorten it only by bowing the knee sideways: with the floor on, problem (1) bowed it a tenth
+// of the height off the drawn leg, where without the floor the foot went through it. A knee is a
 // hinge: such a leg is posed from the angles the line converged to before the floor joined, its
 // foot lifted onto the floor and the knee folded about its hinge to reach it (the knee forward,
 // unseen from the front: the leg still lies on the drawn line). Not for a line of action (the

@@ -2,6 +2,7 @@
 // when a stroke starts planted (two-bone IK after the line's solve), pins held, and a stroke drawn
 // far from the character refused. Mannequin (rest pose standing on the floor, 1.75 high), front view.
 #include "anim/contacts.h"
+#include "anim/footlock.h"
 #include "eval/bendcases.h"
 #include "anim/posedata.h"
 #include "project/projectio.h"
@@ -157,6 +158,47 @@ TEST_CASE("no solved joint goes under the floor, and a foot drawn under it lands
     const auto world = worldPositions(sk, solved);
     CHECK(lowest(world, footJoints(sk, "Left")) >= -0.005 * h);
     CHECK(lowest(world, footJoints(sk, "Left")) <= 0.01 * h + lowest(worldPositions(sk, Pose::rest(sk)), footJoints(sk, "Left")));
+}
+
+TEST_CASE("a secondary leg drawn to the floor from a lowered hip folds at the knee and does not bow sideways", "[solver][grounding]")
+{
+    // Boxing_Toes in the reach protocol: the line of action leaves the other hip lower than the
+    // drawing's, and the secondary stroke down that leg asks for more leg than there is room for
+    // above the floor. Turning about the view axis, the floor's solve bowed the knee sideways off
+    // the drawn leg; a knee folds forwards, unseen from the front.
+    const Character ch = makeMannequin();
+    const Skeleton &sk = ch.skeleton;
+    const double h = ch.height;
+    const Vec3 axis = viewingPlaneAxis(frontCamera());
+    // Start: hips 5 % of the height lower, the right leg bent under them (its foot where it stood),
+    // the left leg swung out sideways clear of the floor.
+    Pose start = viewPlanePose(sk, axis, {{"LeftUpLeg", 0.55}});
+    start.root.y() -= 0.05 * h;
+    const auto restWorld = worldTransforms(sk, Pose::rest(sk));
+    for (const Limb &limb : humanoidLimbs(ch))
+        if (limb.extremity == Extremity::RightFoot)
+            plantLimb(sk, limb, restWorld[limb.end], start);
+    REQUIRE(lowest(worldPositions(sk, start), footJoints(sk, "Left")) > 0.02 * h);
+    // Drawn: the left leg hanging straight from the lowered hip, its foot under the floor.
+    Pose drawn = start;
+    drawn.rotations[sk.find("LeftUpLeg")] = Quat::Identity();
+    Stroke stroke = strokeThrough(ch, drawn, "head-left_foot");
+    stroke.kind = StrokeKind::Secondary;
+    StrokeSolver solver;
+    Pose solved;
+    auto r = solver.solve(ch, stroke, start, "head-right_foot", solved);
+    REQUIRE(r.ok());
+    REQUIRE(r->result.bodyLine == "head-left_foot");
+    const auto world = worldPositions(sk, solved), drawnWorld = worldPositions(sk, drawn),
+               startWorld = worldPositions(sk, start);
+    const std::vector<double> standing = footStandingHeights(ch);
+    for (int j = 0; j < sk.size(); ++j)
+        CHECK(world[j].y() >= standing[j] - 0.005 * h);
+    const int knee = sk.find("LeftLeg");
+    INFO("knee " << 100 * (world[knee].x() - drawnWorld[knee].x()) / h << " % of the height beside the drawn leg, "
+                 << 100 * (world[knee].z() - startWorld[knee].z()) / h << " % forward of where it was");
+    CHECK(std::abs(world[knee].x() - drawnWorld[knee].x()) <= 0.01 * h);
+    CHECK(world[knee].z() - startWorld[knee].z() > 0.02 * h);
 }
 
 TEST_CASE("a pinned hand stays where it was pinned while the line moves the body", "[solver][grounding]")
