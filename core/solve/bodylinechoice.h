@@ -140,7 +140,8 @@ private:
     void plantHolds(const Character &character, std::span<const int> path, const Vec3 &axis, unsigned released,
                     Pose &out, std::vector<std::string> &contacts) const;
     /// A secondary leg the floor stopped folds at the knee instead of bowing (strokeholds.cpp).
-    void foldFloorLegs(const Character &character, const Candidate &winner, const Pose &start, Pose &out) const;
+    void foldFloorLegs(const Character &character, const Candidate &winner, const Pose &start,
+                       Pose &out) const;
     /// A foot on the chosen line whose ankle the solve put on the floor lands flat (landFeet).
     void landFeet(const Character &character, std::span<const int> path, Pose &out) const;
     Status checkStray(const Character &character, const Stroke &stroke) const;

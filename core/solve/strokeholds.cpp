@@ -1,4 +1,5 @@
-// StrokeSolver's contacts and pins (issue 13, "Contacts" and "Pins"). A foot or hand that touches
+// StrokeSolver's contacts and pins (issue 13, "Contacts" and "Pins"), and the feet of the chosen
+// line put on the floor as a foot stands (landFeet, foldFloorLegs). A foot or hand that touches
 // the floor when the stroke starts and is not on the drawn line is planted; so is a limb whose
 // end joint the user pinned. Problem (1) leaves those limbs out of its floor watch, and a second
 // stage (two-bone IK in the viewing plane) puts each one back where it was held once the line is solved:
@@ -303,9 +304,10 @@ void StrokeSolver::landFeet(const Character &character, std::span<const int> pat
 // can shorten it only by bowing the knee sideways: with the floor on, problem (1) bowed it a tenth
 // of the height off the drawn leg, where without the floor the foot went through it. A knee is a
 // hinge: such a leg is posed from the angles the line converged to before the floor joined, its
-// foot lifted onto the floor and the knee folded about its hinge to reach it (the knee forward,
-// unseen from the front: the leg still lies on the drawn line). Not for a line of action (the
-// root rises instead) nor where a planted limb's reach was watched (the free angles ignore it).
+// foot lifted onto the floor and the knee folded about its hinge to reach it (unseen from the
+// front, where the leg still lies on the drawn line; along the drawing from the side). Not for a
+// line of action (the root rises instead) nor where a planted limb's reach was watched (the free
+// angles ignore it).
 void StrokeSolver::foldFloorLegs(const Character &character, const Candidate &winner, const Pose &start,
                                  Pose &out) const
 {

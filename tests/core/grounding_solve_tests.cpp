@@ -3,11 +3,11 @@
 // far from the character refused. Mannequin (rest pose standing on the floor, 1.75 high), front view.
 #include "anim/contacts.h"
 #include "anim/footlock.h"
-#include "eval/bendcases.h"
 #include "anim/posedata.h"
+#include "eval/bendcases.h"
 #include "project/projectio.h"
-#include "solve/strokehistory.h"
 #include "solve/bodylinechoice.h"
+#include "solve/strokehistory.h"
 #include "solvetestutil.h"
 
 #include <catch2/catch.hpp>
@@ -160,7 +160,8 @@ TEST_CASE("no solved joint goes under the floor, and a foot drawn under it lands
     CHECK(lowest(world, footJoints(sk, "Left")) <= 0.01 * h + lowest(worldPositions(sk, Pose::rest(sk)), footJoints(sk, "Left")));
 }
 
-TEST_CASE("a secondary leg drawn to the floor from a lowered hip folds at the knee and does not bow sideways", "[solver][grounding]")
+TEST_CASE("a secondary leg drawn to the floor from a lowered hip folds at the knee and does not bow sideways",
+          "[solver][grounding]")
 {
     // Boxing_Toes in the reach protocol: the line of action leaves the other hip lower than the
     // drawing's, and the secondary stroke down that leg asks for more leg than there is room for
@@ -195,7 +196,8 @@ TEST_CASE("a secondary leg drawn to the floor from a lowered hip folds at the kn
     for (int j = 0; j < sk.size(); ++j)
         CHECK(world[j].y() >= standing[j] - 0.005 * h);
     const int knee = sk.find("LeftLeg");
-    INFO("knee " << 100 * (world[knee].x() - drawnWorld[knee].x()) / h << " % of the height beside the drawn leg, "
+    INFO("knee " << 100 * (world[knee].x() - drawnWorld[knee].x()) / h
+                 << " % of the height beside the drawn leg, "
                  << 100 * (world[knee].z() - startWorld[knee].z()) / h << " % forward of where it was");
     CHECK(std::abs(world[knee].x() - drawnWorld[knee].x()) <= 0.01 * h);
     CHECK(world[knee].z() - startWorld[knee].z() > 0.02 * h);
