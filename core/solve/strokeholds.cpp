@@ -263,11 +263,17 @@ void StrokeSolver::landFeet(const Character &character, std::span<const int> pat
         };
         const Vec3 restForward = heading(rest);
         Vec3 forward = heading(world);
-        if (forward.norm() < 0.3 * restForward.norm())
-            forward = heading(mWorld); // the foot points up or down: keep its heading from before
+        // The foot points up or down, or the solve turned it back past the ankle (the line's end
+        // pulled the toes to the stroke's end): keep its heading from before. No stroke turns a
+        // foot round, and a heading half a turn away made the flat foot upside down.
+        const Vec3 before = heading(mWorld);
+        if (forward.norm() < 0.3 * restForward.norm() || forward.dot(before) < 0)
+            forward = before;
         if (restForward.norm() < 1e-9 || forward.norm() < 1e-9)
             continue;
-        const Quat flat = Quat::FromTwoVectors(restForward, forward).normalized() * rest[foot.end].rotation;
+        // A turn about the vertical alone (FromTwoVectors picks any axis for opposite vectors).
+        const double yaw = std::atan2(restForward.cross(forward).y(), restForward.dot(forward));
+        const Quat flat = Quat(Eigen::AngleAxisd(yaw, Vec3::UnitY())) * rest[foot.end].rotation;
         const Vec3 lateral = Vec3::UnitY().cross(forward).normalized();
         const Vec3 ankle = world[foot.end].translation;
         // The lowest foot joint over its standing height, the foot pitched down by a.
