@@ -128,6 +128,7 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
         return makeError("every bone of the body line has zero length");
     if (problem.limb)
         markLimbCorners(setup);
+    weighEndTips(setup);
     // Problem (1) integrates over s (eq. 1): a bone weighs its share ds of the line, spread over
     // its n + 1 position samples and n tangent sub-intervals.
     const int ns = o.samplesPerBone;
@@ -197,6 +198,49 @@ void PoseSolver::markLimbCorners(LineSetup &setup) const
         if (k < last)
             bone.rootB = corner;
     }
+}
+
+double PoseSolver::drawnLength(const LineSetup &setup) const
+{
+    // Chaikin's corner cutting, twice: each pass doubles the points (ends kept).
+    std::array<Vec2, 4 * kMaxLineJoints> a{}, b{};
+    int count = setup.nodeCount;
+    for (int k = 0; k < count; ++k)
+        a[k] = setup.projector.project(setup.start[k]);
+    for (int pass = 0; pass < 2 && count > 2; ++pass) {
+        int next = 0;
+        b[next++] = a[0];
+        for (int i = 0; i + 1 < count; ++i) {
+            b[next++] = 0.75 * a[i] + 0.25 * a[i + 1];
+            b[next++] = 0.25 * a[i] + 0.75 * a[i + 1];
+        }
+        b[next++] = a[count - 1];
+        count = next;
+        std::swap(a, b);
+    }
+    double length = 0;
+    for (int i = 0; i + 1 < count; ++i)
+        length += (a[i + 1] - a[i]).norm();
+    return length;
+}
+
+void PoseSolver::weighEndTips(LineSetup &setup) const
+{
+    int first = -1, last = -1;
+    for (int k = 0; k < setup.boneCount; ++k)
+        if (setup.bones[k].active) {
+            first = first < 0 ? k : first;
+            last = k;
+        }
+    const double drawn = drawnLength(setup);
+    if (first < 0 || !(drawn > 0) || mOptions.endTipPosition == 1.0)
+        return;
+    const double mismatch = std::abs(std::log(setup.scale / drawn));
+    const double band = std::max(mOptions.endTipBand, 1e-9);
+    const double fade = std::clamp(2 - 2 * mismatch / band, 0.0, 1.0);
+    const double root = std::sqrt(std::max(1 + (mOptions.endTipPosition - 1) * fade, 0.0));
+    setup.bones[first].rootA[0] *= root;
+    setup.bones[last].rootB[0] *= root;
 }
 
 bool PoseSolver::lmStep(const LineSetup &setup, LineState &state, double &energy, double &stepNorm)

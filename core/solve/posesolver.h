@@ -57,6 +57,17 @@ struct PoseSolverOptions {
     /// length, and without it the limb fits the stroke less closely (adherence).
     double limbCornerPosition = 0.5;
     double limbCornerTangent = 0.0;
+    /// The position weight of the line's two end tips, as a factor, when the stroke is as long
+    /// as the line would be drawn (PoseSolver::drawnLength). A stroke traced over the body
+    /// starts and ends where the line does, but its rounded corners are shorter than the
+    /// bones: at a hairpin (a head-to-hand line down the neck and back up the collar, a
+    /// hand-to-hand line from the side) the line's spare length went to its ends, the whole
+    /// line sliding past the stroke's start (docs/solver.md, "Ends": joint error 0.88 / 2.14 %
+    /// -> 0.81 / 1.76 %, worse than rest 5 -> 2). A stroke drawn longer or shorter than the
+    /// body cannot meet both its ends with rigid bones: its shape rules, and the factor fades
+    /// to 1 as |ln(stroke length / drawn length)| goes from endTipBand / 2 to endTipBand.
+    double endTipPosition = 8.0;
+    double endTipBand = 0.1;
     bool useCorrespondence = true;    ///< solve problem (2) between steps; false: fixed bone-length warp
     /// Jacobian by central differences of the residuals instead of the analytic one (the
     /// reference solver's; slower, and a check of the analytic derivatives).
@@ -76,6 +87,7 @@ struct PoseSolverOptions {
         o.nonPrincipalTangentFactor = 1.0;
         o.numericJacobian = true;
         o.limbCornerPosition = o.limbCornerTangent = 1.0;
+        o.endTipPosition = 1.0;
         return o;
     }
 };
@@ -163,6 +175,11 @@ private:
     void preparePoints(const LineProblem &problem, LineSetup &setup);
     /// A limb line's bones take the corner factors at its interior joints (Bone::rootA, rootB).
     void markLimbCorners(LineSetup &setup) const;
+    /// The length of the line's projection in the start pose as a hand draws it: its corners
+    /// rounded by two corner-cutting passes, ends kept (pixels).
+    double drawnLength(const LineSetup &setup) const;
+    /// Bone::rootA of the first and rootB of the last active bone: PoseSolverOptions::endTipPosition.
+    void weighEndTips(LineSetup &setup) const;
     bool oneSidedViolated(const LineSetup &setup, const LineState &state);
     void releaseLifted(const LineSetup &setup, LineState &state);
     bool lmStep(const LineSetup &setup, LineState &state, double &energy, double &stepNorm);

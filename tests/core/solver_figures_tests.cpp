@@ -89,9 +89,9 @@ TEST_CASE("the paper's solver meets issue 12's bars on traced bends of every bod
     CHECK(f.adherenceMedian <= 0.01);
     CHECK(f.adherenceP90 <= 0.03);
     CHECK(a.autoRight >= 0.9);
-    // Issue 12 asks for none; a few symmetric lines seen from the side still take the other
-    // drawing direction, and short strokes of slight bends end a little farther than rest
-    // (docs/solver.md, "Known gaps"): 9 of these 400. This bounds them at 2.5 %.
+    // Issue 12 asks for none; strokes drawn x0.88 or x1.12 over slight bends still end a little
+    // farther than rest (docs/solver.md, "Known gaps"): 3 of these 400 (5 before the end tips
+    // weighed more), none of the strokes as long as the body. This bounds them at 2.5 %.
     CHECK(f.worseThanRest <= 0.025 * f.cases);
     CHECK(f.worseThanRest < ref.worseThanRest);
     // Strokes x0.88 and x1.12: the warp (§3) is not yet better than proportional correspondence
@@ -107,6 +107,44 @@ TEST_CASE("the paper's solver meets issue 12's bars on traced bends of every bod
     CHECK(g.errMedian <= 0.011);
     CHECK(g.errP90 <= 0.03);
     CHECK(g.adherenceMedian <= 0.01);
+}
+
+TEST_CASE("traced strokes as long as the body, hairpins at the chest included, end nearer the pose that drew them "
+          "than rest",
+          "[solver][accuracy]")
+{
+    // The bench's own set. A head-to-hand line goes down the neck to the chest and back up the
+    // collar; a drawn line rounds that hairpin, so the stroke is shorter than the bones. Before
+    // the end tips weighed more (PoseSolverOptions::endTipPosition) the spare length went to the
+    // line's ends and the whole line slid past the stroke's start: 3 of these strokes ended
+    // farther from the generating pose than rest (the mannequin's head-to-hand line from three-
+    // quarter front, its hand-to-hand line from the left, Boxing_Toes' head-to-hand line from
+    // three-quarter back). Strokes drawn x0.88 and x1.12 are not asked: they cannot meet both
+    // ends (docs/solver.md, "Known gaps").
+    std::vector<std::pair<std::string, Character>> rigs;
+    rigs.emplace_back("mannequin", makeMannequin());
+    for (const char *file : {"BVH/01_01.bvh", "BVH/Boxing_Toes.bvh"})
+        if (auto c = loadRig(file))
+            rigs.emplace_back(file, std::move(*c));
+        else
+            WARN("skipped: " << file << " is missing (Debian package assimp-testmodels)");
+    int compared = 0;
+    for (size_t r = 0; r < rigs.size(); ++r) {
+        const Character &ch = rigs[r].second;
+        const std::vector<BendCase> cases = makeBendCases(ch, 150, 1213u + unsigned(r));
+        StrokeSolver solver(lineOnly());
+        const std::vector<CaseFigures> got = solveCases(solver, ch, cases, false);
+        for (size_t i = 0; i < cases.size(); ++i) {
+            if (cases[i].scale != 1.0 || !(got[i].restJointError > 0.01))
+                continue;
+            INFO(rigs[r].first << " case " << i << ", " << ch.bodyLines[cases[i].line].id << " from "
+                               << viewKindId(cases[i].view) << ": joint error " << 100 * got[i].jointError
+                               << " %, rest " << 100 * got[i].restJointError << " %");
+            CHECK(got[i].jointError < got[i].restJointError);
+            ++compared;
+        }
+    }
+    CHECK(compared >= int(rigs.size()) * 100);
 }
 
 TEST_CASE("Fig. 4's S-curve from head to foot, front view, gives the stance that drew it", "[solver][accuracy]")
