@@ -314,10 +314,11 @@ double farthest(const std::vector<Vec2> &a, const std::vector<Vec2> &b, const st
 
 /**
  * Whether replaying key `index` on the mannequin is a knife edge of the solver itself: its bones
- * 1e-12 of their length longer or shorter move a joint more than 1e-3 px. (The jump's key at
- * frame 40 is one with the floor on: its first stroke stops at the iteration cap, unconverged,
- * and ends 25 px elsewhere when its bones change by 1e-15.) A rig read back from a file in
- * floats cannot replay such a key as the mannequin does, whatever the change carries over.
+ * 1e-12 of their length longer or shorter move a joint more than 1e-3 px. A rig read back from a
+ * file in floats cannot replay such a key as the mannequin does, whatever the change carries over.
+ * (The jump's key at frame 40 was one with the floor on until 2026-12-21: its first stroke stopped
+ * at the iteration cap, unconverged, and ended 25 px elsewhere when its bones changed by 1e-15. It
+ * converges now, and the test asks for all five keys: a new knife edge fails it.)
  */
 bool knifeEdge(const Project &project, int index)
 {
@@ -373,7 +374,7 @@ TEST_CASE("after a change to the same rig in centimetres or metres, replaying a 
             CHECK(rig.skeleton.restTranslations[0].y() == Approx(0.93 * (units == ExportUnits::Metres ? 1 : 100)));
             Project changed = project;
             REQUIRE(changeCharacter(changed, &mannequin(), rig, rig.spec).ok());
-            CHECK(checkReplaysAlike(project, changed, rig) >= 4); // of 5 keys
+            CHECK(checkReplaysAlike(project, changed, rig) == 5); // of 5 keys
             const double scale = units == ExportUnits::Metres ? 1 : 100;
             CHECK(rig.skeleton.restTranslations[0].y() == Approx(0.95 * scale));
             CHECK(rig.height == Approx(mannequin().height * scale));
@@ -389,7 +390,7 @@ TEST_CASE("after a change to the same rig in centimetres or metres, replaying a 
             REQUIRE(again.ok());
             CHECK(again->skeleton.restTranslations[0].y() == rig.skeleton.restTranslations[0].y());
             CHECK(again->height == rig.height);
-            CHECK(checkReplaysAlike(project, *reopened, *again) >= 4);
+            CHECK(checkReplaysAlike(project, *reopened, *again) == 5);
 
             // The file again, on the placed rig: placed alike (the placement follows the rig it was on).
             Project twice = changed;
