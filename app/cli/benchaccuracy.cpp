@@ -149,6 +149,7 @@ void putSecondary(nlohmann::ordered_json &out, const std::vector<Rig> &rigs, int
     out["sec_outside_moved_max"] = std::max(f.outsideMoveMax, a.outsideMoveMax);
     out["sec_shoulder_into_head"] = f.shoulderIntoHead + a.shoulderIntoHead;
     out["sec_worse_than_rest"] = f.worseThanRest;
+    out["sec_worse_than_rest_line"] = f.worseThanRestLine;
     out["sec_solve_fixed_ms"] = f.msMedian;
     out["sec_solve_auto_ms"] = a.msMedian;
     turnedOver += f.turnedOverUnasked + a.turnedOverUnasked;

@@ -109,6 +109,7 @@ CaseFigures measureCase(const Character &ch, const BendCase &c, const Pose &solv
     }
     const auto line = projectJoints(sk, c.target, caseLine(ch, c).joints, cam, vp);
     f.lineJointError = f.jointError / (double(joints.size()) * std::max(polylineLength(line), 1e-9));
+    f.restLineJointError = f.restJointError / (double(joints.size()) * std::max(polylineLength(line), 1e-9));
     f.jointError /= double(joints.size()) * length;
     f.restJointError /= double(joints.size()) * length;
 
@@ -161,6 +162,8 @@ AccuracySummary summarise(const std::vector<BendCase> &cases, const std::vector<
         }
         if (f.restJointError > 0.01 && !(f.jointError < f.restJointError))
             ++s.worseThanRest;
+        if (f.restLineJointError > 0.01 && !(f.jointError < f.restJointError))
+            ++s.worseThanRestLine;
         s.outsideMoveMax = std::max(s.outsideMoveMax, f.outsideMove);
         s.shoulderIntoHead += f.shoulderIntoHead ? 1 : 0;
         s.turnedOverUnasked += f.turnedOverUnasked ? 1 : 0;

@@ -18,6 +18,7 @@ struct CaseFigures {
     /// Secondary cases: the same mean over the joints that moved, over the whole generating
     /// line's projected length (issue 12's definition; jointError divides by the moved part's).
     double lineJointError = 0;
+    double restLineJointError = 0; ///< the same for the start pose
     /// Bone-length-weighted mean angle between each projected bone of the line and the stroke's
     /// tangent at the stroke point nearest the bone's middle, minus the same for the target.
     double tangentExcess = 0;
@@ -53,6 +54,9 @@ struct AccuracySummary {
     double adherenceMedian = 0, adherenceP90 = 0; ///< every case
     double autoRight = 0;                         ///< fraction of distinguishable cases
     int worseThanRest = 0;      ///< cases where the start was > 1 % off and the solve is not closer
+    /// The same with the start's "> 1 % off" over the whole line's length (issue 12's definition);
+    /// differs from worseThanRest on secondary cases only, whose moved part can be seen end-on.
+    int worseThanRestLine = 0;
     double outsideMoveMax = 0;  ///< largest move of a joint outside the moved chain (fraction of the line)
     int shoulderIntoHead = 0;   ///< cases where a shoulder was shrugged into the head
     int turnedOverUnasked = 0;  ///< cases turned upside down though the stroke did not ask
