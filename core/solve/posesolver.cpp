@@ -128,7 +128,7 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
         return makeError("every bone of the body line has zero length");
     if (problem.limb)
         markLimbCorners(setup);
-    weighEndTips(setup);
+    weighEndTips(setup, !problem.locked.empty() && !problem.limb);
     // Problem (1) integrates over s (eq. 1): a bone weighs its share ds of the line, spread over
     // its n + 1 position samples and n tangent sub-intervals.
     const int ns = o.samplesPerBone;
@@ -224,7 +224,7 @@ double PoseSolver::drawnLength(const LineSetup &setup) const
     return length;
 }
 
-void PoseSolver::weighEndTips(LineSetup &setup) const
+void PoseSolver::weighEndTips(LineSetup &setup, bool locked) const
 {
     int first = -1, last = -1;
     for (int k = 0; k < setup.boneCount; ++k)
@@ -233,12 +233,13 @@ void PoseSolver::weighEndTips(LineSetup &setup) const
             last = k;
         }
     const double drawn = drawnLength(setup);
-    if (first < 0 || !(drawn > 0) || mOptions.endTipPosition == 1.0)
+    const double factor = locked ? mOptions.lockedEndTipPosition : mOptions.endTipPosition;
+    if (first < 0 || !(drawn > 0) || factor == 1.0)
         return;
     const double mismatch = std::abs(std::log(setup.scale / drawn));
     const double band = std::max(mOptions.endTipBand, 1e-9);
     const double fade = std::clamp(2 - 2 * mismatch / band, 0.0, 1.0);
-    const double root = std::sqrt(std::max(1 + (mOptions.endTipPosition - 1) * fade, 0.0));
+    const double root = std::sqrt(std::max(1 + (factor - 1) * fade, 0.0));
     setup.bones[first].rootA[0] *= root;
     setup.bones[last].rootB[0] *= root;
 }

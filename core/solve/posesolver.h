@@ -68,6 +68,12 @@ struct PoseSolverOptions {
     /// to 1 as |ln(stroke length / drawn length)| goes from endTipBand / 2 to endTipBand.
     double endTipPosition = 8.0;
     double endTipBand = 0.1;
+    /// The same on a secondary stroke's line (joints locked by the line of action). Its locked
+    /// part cannot move, so nothing but the free end places the moved arm or leg along the
+    /// stroke, and where the locked part doubles back (the chest's hairpin, rounded and shorter
+    /// in the stroke) the free part slid past the stroke's end (bench: secondary joint error
+    /// 0.60 / 1.50 % -> 0.51 / 1.34 % of the line at 32; at 64 a shoulder shrugs into the head).
+    double lockedEndTipPosition = 32.0;
     bool useCorrespondence = true;    ///< solve problem (2) between steps; false: fixed bone-length warp
     /// Jacobian by central differences of the residuals instead of the analytic one (the
     /// reference solver's; slower, and a check of the analytic derivatives).
@@ -87,7 +93,7 @@ struct PoseSolverOptions {
         o.nonPrincipalTangentFactor = 1.0;
         o.numericJacobian = true;
         o.limbCornerPosition = o.limbCornerTangent = 1.0;
-        o.endTipPosition = 1.0;
+        o.endTipPosition = o.lockedEndTipPosition = 1.0;
         return o;
     }
 };
@@ -178,8 +184,9 @@ private:
     /// The length of the line's projection in the start pose as a hand draws it: its corners
     /// rounded by two corner-cutting passes, ends kept (pixels).
     double drawnLength(const LineSetup &setup) const;
-    /// Bone::rootA of the first and rootB of the last active bone: PoseSolverOptions::endTipPosition.
-    void weighEndTips(LineSetup &setup) const;
+    /// Bone::rootA of the first and rootB of the last active bone: PoseSolverOptions::endTipPosition
+    /// (lockedEndTipPosition on a line with locked joints).
+    void weighEndTips(LineSetup &setup, bool locked) const;
     bool oneSidedViolated(const LineSetup &setup, const LineState &state);
     void releaseLifted(const LineSetup &setup, LineState &state);
     bool lmStep(const LineSetup &setup, LineState &state, double &energy, double &stepNorm);
