@@ -1,4 +1,5 @@
 #include "eval/tracing.h"
+#include "stroke/strokeprep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -66,12 +67,8 @@ Camera viewCamera(const Vec3 &centre, const Vec3 &facing, ViewKind view, int sid
 std::vector<Vec2> traceThrough(std::vector<Vec2> poly, const TraceStyle &style, std::mt19937 &rng)
 {
     for (int pass = 0; pass < style.smoothing && poly.size() > 2; ++pass) {
-        std::vector<Vec2> next{poly.front()};
-        for (size_t i = 0; i + 1 < poly.size(); ++i) {
-            next.push_back(0.75 * poly[i] + 0.25 * poly[i + 1]);
-            next.push_back(0.25 * poly[i] + 0.75 * poly[i + 1]);
-        }
-        next.push_back(poly.back());
+        std::vector<Vec2> next(2 * poly.size());
+        next.resize(cutCorners(poly, next));
         poly = std::move(next);
     }
     Vec2 centroid = Vec2::Zero();

@@ -1,4 +1,5 @@
 #include "solve/posesolver.h"
+#include "stroke/strokeprep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -202,26 +203,14 @@ void PoseSolver::markLimbCorners(LineSetup &setup) const
 
 double PoseSolver::drawnLength(const LineSetup &setup) const
 {
-    // Chaikin's corner cutting, twice: each pass doubles the points (ends kept).
+    // Two passes of corner cutting, as the bench's tracer rounds a line (cutCorners).
     std::array<Vec2, 4 * kMaxLineJoints> a{}, b{};
-    int count = setup.nodeCount;
-    for (int k = 0; k < count; ++k)
+    size_t count = size_t(setup.nodeCount);
+    for (size_t k = 0; k < count; ++k)
         a[k] = setup.projector.project(setup.start[k]);
-    for (int pass = 0; pass < 2 && count > 2; ++pass) {
-        int next = 0;
-        b[next++] = a[0];
-        for (int i = 0; i + 1 < count; ++i) {
-            b[next++] = 0.75 * a[i] + 0.25 * a[i + 1];
-            b[next++] = 0.25 * a[i] + 0.75 * a[i + 1];
-        }
-        b[next++] = a[count - 1];
-        count = next;
-        std::swap(a, b);
-    }
-    double length = 0;
-    for (int i = 0; i + 1 < count; ++i)
-        length += (a[i + 1] - a[i]).norm();
-    return length;
+    count = cutCorners(std::span<const Vec2>(a.data(), count), b);
+    count = cutCorners(std::span<const Vec2>(b.data(), count), a);
+    return polylineLength(std::span<const Vec2>(a.data(), count));
 }
 
 void PoseSolver::weighEndTips(LineSetup &setup, bool locked) const
@@ -232,9 +221,11 @@ void PoseSolver::weighEndTips(LineSetup &setup, bool locked) const
             first = first < 0 ? k : first;
             last = k;
         }
-    const double drawn = drawnLength(setup);
     const double factor = locked ? mOptions.lockedEndTipPosition : mOptions.endTipPosition;
-    if (first < 0 || !(drawn > 0) || factor == 1.0)
+    if (first < 0 || factor == 1.0)
+        return;
+    const double drawn = drawnLength(setup);
+    if (!(drawn > 0))
         return;
     const double mismatch = std::abs(std::log(setup.scale / drawn));
     const double band = std::max(mOptions.endTipBand, 1e-9);

@@ -56,6 +56,22 @@ double polylineLength(std::span<const Vec2> points)
     return length;
 }
 
+size_t cutCorners(std::span<const Vec2> in, std::span<Vec2> out)
+{
+    if (in.size() < 3) {
+        std::copy(in.begin(), in.end(), out.begin());
+        return in.size();
+    }
+    size_t next = 0;
+    out[next++] = in.front();
+    for (size_t i = 0; i + 1 < in.size(); ++i) {
+        out[next++] = 0.75 * in[i] + 0.25 * in[i + 1];
+        out[next++] = 0.25 * in[i] + 0.75 * in[i + 1];
+    }
+    out[next++] = in.back();
+    return next;
+}
+
 double distanceToPolyline(const Vec2 &p, std::span<const Vec2> polyline)
 {
     if (polyline.empty())

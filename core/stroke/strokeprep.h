@@ -42,6 +42,13 @@ Expected<PreparedStroke> prepareStroke(std::span<const Vec2> points, const Strok
 /** Arc length of a polyline, pixels. */
 double polylineLength(std::span<const Vec2> points);
 
+/**
+ * One pass of Chaikin's corner cutting, ends kept: the rounding a hand gives a polyline's joints
+ * when it draws through them. Writes 2 x in.size() points to `out` (sized for them; allocation-
+ * free) and returns how many; fewer than three points are copied as they are.
+ */
+size_t cutCorners(std::span<const Vec2> in, std::span<Vec2> out);
+
 /** n points evenly spaced by arc length along a polyline, first and last at its ends. */
 std::vector<Vec2> resamplePolyline(std::span<const Vec2> points, int n);
 
