@@ -5,6 +5,7 @@
 #include "gl/glformat.h"
 
 #include <QApplication>
+#include <QtGlobal>
 
 #include <cstring>
 
@@ -18,12 +19,24 @@ bool onlyListing(int argc, char **argv)
             return true;
     return false;
 }
+
+// With no session bus (Xvfb in CI), Qt's D-Bus calls make libdbus "autolaunch" one: it fork()s
+// this multi-threaded process, and the child mallocs before its exec. Under ASan that child can
+// find the allocator's lock held by a thread that no longer exists, and hang for ever (a
+// sanitized CI run did, in files_tests). A bus address that cannot connect stops the autolaunch;
+// the children the tests start (linea, linea-import) inherit it.
+void keepDBusFromAutolaunching()
+{
+    if (!qEnvironmentVariableIsSet("DBUS_SESSION_BUS_ADDRESS"))
+        qputenv("DBUS_SESSION_BUS_ADDRESS", "unix:path=/nonexistent/linea-tests-have-no-session-bus");
+}
 } // namespace
 
 int main(int argc, char **argv)
 {
     if (onlyListing(argc, argv))
         return Catch::Session().run(argc, argv);
+    keepDBusFromAutolaunching();
     linea::setDefaultSurfaceFormat();
     QApplication app(argc, argv);
     return Catch::Session().run(argc, argv);
