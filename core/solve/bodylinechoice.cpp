@@ -351,6 +351,7 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     }
     chosen = chooseDirection(chosen, callback);
     chosen = preferUpright(chosen);
+    matchStrokeSize(mCandidates[chosen], !primaryLine.empty());
     holdTorso(chosen, character);
     keepContactsUpright(chosen);
     const Candidate &winner = mCandidates[chosen];

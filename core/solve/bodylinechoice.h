@@ -9,6 +9,7 @@
 #include "stroke/stroke.h"
 #include "stroke/strokeprep.h"
 
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -70,11 +71,33 @@ struct SolveOptions {
     /// length in the viewing plane, or as seen now if longer).
     double limbLengthRatio = 1.4;
 
+    /// A stroke drawn at another size than the body (StrokeSolver::matchStrokeSize). Rigid bones
+    /// cannot cover a longer or shorter stroke: the warp spread the difference and problem (1)
+    /// bent the line to reach both ends, so its shape left the stroke's (bench, strokes drawn
+    /// x0.88 / x1.12: 2.34 % joint error). Once the chosen line has converged, if the stroke is
+    /// longer or shorter than the line as drawn by more than |ln(stroke / drawn)| >
+    /// rescaleBeyond, and for a shorter stroke also than the start pose's line as drawn by more
+    /// than rescaleShorterStartBeyond (a line that doubles back looks shorter drawn than its bones
+    /// when it bends: a hand-to-hand line from the side), the line is matched again at the
+    /// stroke's size: its shape follows the stroke, and the body keeps its own size.
+    double rescaleBeyond = 0.05;
+    double rescaleShorterStartBeyond = 0.09;
+    /// In full up to this mismatch, fading to none at rescaleNoneBeyond: a line that much longer
+    /// or shorter on screen than the stroke is a pose in another depth (a real frame's legs turned
+    /// towards the camera), and there the stroke's size is the truth (reach, one target 4.1 % ->
+    /// 10.9 % with no fade).
+    double rescaleFullUpTo = 0.15;
+    double rescaleNoneBeyond = 0.25;
+    /// Shorter strokes on secondary lines too: an arm or leg turned towards the camera looks
+    /// shorter than ours (reach after six strokes 3.87 % -> 4.20 %, one target fewer within 5 %).
+    bool rescaleShorterSecondary = false;
+
     /** The plain reference solver (PoseSolverOptions::reference()) with the same choice rules. */
     static SolveOptions reference()
     {
         SolveOptions o;
         o.solver = PoseSolverOptions::reference();
+        o.rescaleBeyond = std::numeric_limits<double>::infinity();
         return o;
     }
 };
@@ -165,6 +188,8 @@ private:
     /// A torso turned more than this (pelvis to head, from the start) is upside down.
     static constexpr double kTurnedOverRad = 120.0 * M_PI / 180.0;
     void holdTorso(int chosen, const Character &character);
+    /// SolveOptions::rescaleLongerBeyond: the winner matched again at the stroke's size (strokesize.cpp).
+    void matchStrokeSize(Candidate &c, bool secondary);
     /// The winner let a planted limb go and turned the torso over: solved again holding it.
     void keepContactsUpright(int chosen);
     /// Solves `c` again from the start pose, to convergence, and scores it.

@@ -92,6 +92,10 @@ struct LineSetup {
     const ArcLengthCurve *curve = nullptr;
     Vec3 axis = Vec3::UnitZ(), right = Vec3::UnitX(), up = Vec3::UnitY();
     double scale = 1; ///< stroke length in pixels: positions are divided by it
+    /// The line matched at another size: its projection scaled by lineScale about lineCentre
+    /// (pixels) before it meets the stroke (StrokeSolver::matchStrokeSize).
+    double lineScale = 1;
+    Vec2 lineCentre = Vec2::Zero();
     double totalWeight = 1;
     bool moveRoot = true;
     int nodeCount = 0, lcaNode = 0, boneCount = 0, slotCount = 0, activeBones = 0, freeSlots = 0;

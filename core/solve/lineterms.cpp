@@ -7,20 +7,26 @@
 
 namespace linea {
 
-void PoseSolver::computeNodes(const LineSetup &setup, const LineState &state)
+void PoseSolver::placeNodes(const LineSetup &setup, const LineState &state, std::array<Vec3, kMaxLineJoints> &pos,
+                            std::array<double, kMaxLineJoints> &phi)
 {
     const int lca = setup.lcaNode;
     const Vec3 shift = setup.moveRoot ? Vec3(state.u * setup.right + state.v * setup.up) : Vec3::Zero();
-    mPos[lca] = setup.start[lca] + shift;
-    mPhi[lca] = setup.slot[lca] >= 0 ? state.theta[setup.slot[lca]] : 0.0;
+    pos[lca] = setup.start[lca] + shift;
+    phi[lca] = setup.slot[lca] >= 0 ? state.theta[setup.slot[lca]] : 0.0;
     auto place = [&](int k, int p) {
-        mPos[k] = mPos[p] + turnAbout(setup.axis, mPhi[p], setup.start[k] - setup.start[p]);
-        mPhi[k] = mPhi[p] + (setup.slot[k] >= 0 ? state.theta[setup.slot[k]] : 0.0);
+        pos[k] = pos[p] + turnAbout(setup.axis, phi[p], setup.start[k] - setup.start[p]);
+        phi[k] = phi[p] + (setup.slot[k] >= 0 ? state.theta[setup.slot[k]] : 0.0);
     };
     for (int k = lca - 1; k >= 0; --k)
         place(k, k + 1);
     for (int k = lca + 1; k < setup.nodeCount; ++k)
         place(k, k - 1);
+}
+
+void PoseSolver::computeNodes(const LineSetup &setup, const LineState &state)
+{
+    placeNodes(setup, state, mPos, mPhi);
     // Appendix: x^b(s_ij) interpolates the nodes; P_vp projects it; pixels / stroke length.
     const int n = mOptions.samplesPerBone;
     const double inv = 1.0 / setup.scale;
@@ -30,7 +36,8 @@ void PoseSolver::computeNodes(const LineSetup &setup, const LineState &state)
             continue;
         for (int j = 0; j <= n; ++j) {
             const double t = double(j) / n;
-            mSample[bone.firstSample + j] = setup.projector.project((1 - t) * mPos[bone.a] + t * mPos[bone.b]) * inv;
+            const Vec2 q = setup.projector.project((1 - t) * mPos[bone.a] + t * mPos[bone.b]);
+            mSample[bone.firstSample + j] = (setup.lineCentre + setup.lineScale * (q - setup.lineCentre)) * inv;
         }
     }
 }
@@ -108,7 +115,7 @@ double PoseSolver::accumulate(const LineSetup &setup, const LineState &state, bo
                 // Turning the joint at node k turns everything below it about a: dq = a x (q - x_k).
                 const double t = double(j) / n;
                 const Vec3 p = (1 - t) * mPos[bone.a] + t * mPos[bone.b];
-                const Eigen::Matrix<double, 2, 3> P = setup.projector.jacobian(p) * inv;
+                const Eigen::Matrix<double, 2, 3> P = setup.projector.jacobian(p) * (inv * setup.lineScale);
                 int c = 0;
                 for (int k = bone.pivot; k >= 0; k = setup.parentNode[k])
                     if (setup.slot[k] >= 0)

@@ -201,16 +201,35 @@ void PoseSolver::markLimbCorners(LineSetup &setup) const
     }
 }
 
-double PoseSolver::drawnLength(const LineSetup &setup) const
+PoseSolver::DrawnLine PoseSolver::drawnLine(const LineSetup &setup, const LineState *state) const
 {
     // Two passes of corner cutting, as the bench's tracer rounds a line (cutCorners).
+    std::array<Vec3, kMaxLineJoints> pos{};
+    std::array<double, kMaxLineJoints> phi{};
+    if (state)
+        placeNodes(setup, *state, pos, phi);
     std::array<Vec2, 4 * kMaxLineJoints> a{}, b{};
     size_t count = size_t(setup.nodeCount);
     for (size_t k = 0; k < count; ++k)
-        a[k] = setup.projector.project(setup.start[k]);
+        a[k] = setup.projector.project(state ? pos[k] : setup.start[k]);
     count = cutCorners(std::span<const Vec2>(a.data(), count), b);
     count = cutCorners(std::span<const Vec2>(b.data(), count), a);
-    return polylineLength(std::span<const Vec2>(a.data(), count));
+    DrawnLine line;
+    line.length = polylineLength(std::span<const Vec2>(a.data(), count));
+    for (size_t k = 0; k < count; ++k)
+        line.centre += a[k];
+    line.centre /= double(std::max<size_t>(count, 1));
+    return line;
+}
+
+void PoseSolver::reconverge(const LineSetup &setup, LineState &state)
+{
+    const int done = state.iterations;
+    state.iterations = 0;
+    state.converged = false;
+    state.damping = mOptions.initialDamping;
+    iterate(setup, state, mOptions.maxIterations);
+    state.iterations += done;
 }
 
 void PoseSolver::weighEndTips(LineSetup &setup, bool locked) const
@@ -224,7 +243,7 @@ void PoseSolver::weighEndTips(LineSetup &setup, bool locked) const
     const double factor = locked ? mOptions.lockedEndTipPosition : mOptions.endTipPosition;
     if (first < 0 || factor == 1.0)
         return;
-    const double drawn = drawnLength(setup);
+    const double drawn = drawnLine(setup, nullptr).length;
     if (!(drawn > 0))
         return;
     const double mismatch = std::abs(std::log(setup.scale / drawn));

@@ -58,9 +58,9 @@ struct PoseSolverOptions {
     double limbCornerPosition = 0.5;
     double limbCornerTangent = 0.0;
     /// The position weight of the line's two end tips, as a factor, when the stroke is as long
-    /// as the line would be drawn (PoseSolver::drawnLength). A stroke traced over the body
-    /// starts and ends where the line does, but its rounded corners are shorter than the
-    /// bones: at a hairpin (a head-to-hand line down the neck and back up the collar, a
+    /// as the line would be drawn (PoseSolver::drawnLine of the start pose). A stroke traced
+    /// over the body starts and ends where the line does, but its rounded corners are shorter
+    /// than the bones: at a hairpin (a head-to-hand line down the neck and back up the collar, a
     /// hand-to-hand line from the side) the line's spare length went to its ends, the whole
     /// line sliding past the stroke's start (docs/solver.md, "Ends": joint error 0.88 / 2.14 %
     /// -> 0.81 / 1.76 %, worse than rest 5 -> 2). A stroke drawn longer or shorter than the
@@ -155,6 +155,18 @@ public:
     void writePose(const LineSetup &setup, const LineState &state, const Pose &startPose, Pose &out) const;
     /** World transforms of every joint for a state (into a caller-sized span). */
     void worldTransforms(const LineSetup &setup, const LineState &state, std::span<RigidTransform> out) const;
+    /** A line's projection as a hand draws it: corners rounded by two corner-cutting passes, ends kept. */
+    struct DrawnLine {
+        double length = 0;           ///< pixels
+        Vec2 centre = Vec2::Zero();  ///< the mean of its vertices (pixels)
+    };
+    /** The drawn line of a state, or of the start pose when `state` is null. */
+    DrawnLine drawnLine(const LineSetup &setup, const LineState *state) const;
+    /**
+     * Iterates a state to convergence again with a fresh iteration budget, after its setup changed
+     * (LineSetup::lineScale: StrokeSolver::matchStrokeSize). Its iteration count keeps growing.
+     */
+    void reconverge(const LineSetup &setup, LineState &state);
     /** World positions of the line's nodes for the last evaluated state. */
     std::span<const Vec3> nodePositions(const LineSetup &setup) const { return {mPos.data(), size_t(setup.nodeCount)}; }
     /** The samples of the line for the last evaluated state (pixels over stroke length). */
@@ -168,6 +180,9 @@ private:
     /// Places the line's nodes for a state and samples the line (mSample): pixels over the
     /// stroke's length.
     void computeNodes(const LineSetup &setup, const LineState &state);
+    /// The nodes' world positions and accumulated angles for a state.
+    static void placeNodes(const LineSetup &setup, const LineState &state, std::array<Vec3, kMaxLineJoints> &pos,
+                           std::array<double, kMaxLineJoints> &phi);
     void updateWarp(const LineSetup &setup, LineState &state, int iterations);
     /// Energy (1) of the state computeNodes sampled; with withJacobian, also J^T J and the
     /// gradient; with residuals, writes every weighted residual there.
@@ -181,9 +196,6 @@ private:
     void preparePoints(const LineProblem &problem, LineSetup &setup);
     /// A limb line's bones take the corner factors at its interior joints (Bone::rootA, rootB).
     void markLimbCorners(LineSetup &setup) const;
-    /// The length of the line's projection in the start pose as a hand draws it: its corners
-    /// rounded by two corner-cutting passes, ends kept (pixels).
-    double drawnLength(const LineSetup &setup) const;
     /// Bone::rootA of the first and rootB of the last active bone: PoseSolverOptions::endTipPosition
     /// (lockedEndTipPosition on a line with locked joints).
     void weighEndTips(LineSetup &setup, bool locked) const;

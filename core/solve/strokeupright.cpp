@@ -55,7 +55,7 @@ void StrokeSolver::alignRoot(Candidate &c) const
     if (!(weight > 0) || (offset /= weight).norm() < mOptions.alignRootBeyond)
         return;
     // Pixels (over the stroke's length) to (u, v) at the depth of the line's common ancestor.
-    const Eigen::Matrix<double, 2, 3> P = s.projector.jacobian(s.start[s.lcaNode]) / s.scale;
+    const Eigen::Matrix<double, 2, 3> P = s.projector.jacobian(s.start[s.lcaNode]) * (s.lineScale / s.scale);
     Eigen::Matrix2d M;
     M << P * s.right, P * s.up;
     if (std::abs(M.determinant()) < 1e-12)

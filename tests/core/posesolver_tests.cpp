@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 using namespace linea;
 using namespace linea::test;
 
@@ -27,13 +29,13 @@ struct Run {
 };
 
 Run solveThrough(const Character &ch, const Pose &target, const std::string &lineId, const Camera &cam,
-                 const StrokeStyle &style, const std::string &request)
+                 const StrokeStyle &style, const std::string &request, const SolveOptions &options = lineOnly())
 {
     const Viewport vp = testViewport();
     const BodyLine *line = ch.findBodyLine(lineId);
     REQUIRE(line);
     const auto targetPx = projectJoints(ch.skeleton, target, line->joints, cam, vp);
-    StrokeSolver solver(lineOnly());
+    StrokeSolver solver(options);
     Run run;
     auto s = solver.solve(ch, makeStroke(drawThrough(targetPx, style), cam, vp, request), Pose::rest(ch.skeleton),
                           "", run.pose);
@@ -107,6 +109,31 @@ TEST_CASE("strokes scaled by 15 percent are followed as closely as rigid bones a
         // The shape survives: within a scale-sized error of the generating pose.
         CHECK(run.jointError < 0.09 * run.lineLength);
     }
+}
+
+TEST_CASE("a stroke drawn 12 percent larger or smaller than the body poses the body at its size in the stroke's shape",
+          "[solver]")
+{
+    const Character ch = makeMannequin();
+    const Camera cam = frontCamera();
+    SolveOptions bodySize = lineOnly();
+    bodySize.rescaleBeyond = std::numeric_limits<double>::infinity();
+    for (double bend : {1.0, 2.0})
+        for (double scale : {0.88, 1.12})
+            for (bool reversed : {false, true}) {
+                const Pose target = bentPose(ch.skeleton, viewingPlaneAxis(cam), bend);
+                StrokeStyle style;
+                style.scale = scale;
+                style.reversed = reversed;
+                const Run run = solveThrough(ch, target, "head-left_foot", cam, style, "head-left_foot");
+                const Run stretched = solveThrough(ch, target, "head-left_foot", cam, style, "head-left_foot", bodySize);
+                INFO("bend x" << bend << ", scale " << scale << (reversed ? ", reversed" : "") << ": error "
+                              << run.jointError << " px, without the rescale " << stretched.jointError << " px, over "
+                              << run.lineLength << " px");
+                CHECK(run.jointError < 0.015 * run.lineLength);
+                CHECK(run.jointError < 0.8 * stretched.jointError);
+                CHECK(allUnit(run.pose));
+            }
 }
 
 TEST_CASE("wild strokes never give a NaN or a non-unit quaternion", "[solver]")

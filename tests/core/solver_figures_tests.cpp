@@ -89,15 +89,17 @@ TEST_CASE("the paper's solver meets issue 12's bars on traced bends of every bod
     CHECK(f.adherenceMedian <= 0.01);
     CHECK(f.adherenceP90 <= 0.03);
     CHECK(a.autoRight >= 0.9);
-    // Issue 12 asks for none; strokes drawn x0.88 or x1.12 over slight bends still end a little
-    // farther than rest (docs/solver.md, "Known gaps"): 3 of these 400 (5 before the end tips
-    // weighed more), none of the strokes as long as the body. This bounds them at 2.5 %.
+    // Issue 12 asks for none (the bench's 450: none). Here 2 of 400, both drawn x0.88 or x1.12
+    // over slight bends: a Boxing_Toes head-to-foot line whose solve bent it to the stroke's
+    // length before the size was judged, and a hand-to-hand line from the side that looks as long
+    // as the stroke (docs/solver.md, "Known gaps"). 3 before strokes were matched at the body's
+    // size, 5 before the end tips weighed more. This bounds them at 2.5 %.
     CHECK(f.worseThanRest <= 0.025 * f.cases);
     CHECK(f.worseThanRest < ref.worseThanRest);
-    // Strokes x0.88 and x1.12: the warp (§3) is not yet better than proportional correspondence
-    // on this set (2.5 % against 2.4 %; the bench's 450 cases: 2.4 % against 3.0 %), so only
-    // bounded here (docs/solver.md, "Known gaps").
-    CHECK(f.errScaledMedian <= 0.035);
+    // Strokes x0.88 and x1.12, matched at the body's size (StrokeSolver::matchStrokeSize): 1.03 %
+    // against the reference's 2.37 % (2.41 % before).
+    CHECK(f.errScaledMedian <= 0.015);
+    CHECK(f.errScaledMedian < 0.7 * ref.errScaledMedian);
 
     // The floor and planted feet (issue 13) cost little on these strokes, whose targets are
     // lifted onto the floor where a bend took them under it.
