@@ -102,12 +102,13 @@ void putReach(nlohmann::ordered_json &out, const std::string &prefix, const Solv
 {
     StrokeSolver solver(options);
     std::vector<std::vector<double>> after(6);
-    std::vector<double> finals;
+    std::vector<double> finals, adherence;
     for (const auto &[ch, target] : targets) {
         const ReachResult r = reachTarget(solver, *ch, target);
         for (size_t k = 0; k < r.errorAfter.size() && k < after.size(); ++k)
             after[k].push_back(r.errorAfter[k]);
         finals.push_back(r.finalError());
+        adherence.insert(adherence.end(), r.adherenceAfter.begin(), r.adherenceAfter.end());
     }
     if (finals.empty())
         return;
@@ -116,6 +117,9 @@ void putReach(nlohmann::ordered_json &out, const std::string &prefix, const Solv
     out[prefix + "reach_err_6"] = percentile(finals, 0.5);
     const double within = double(std::count_if(finals.begin(), finals.end(), [](double e) { return e <= 0.05; }));
     out[prefix + "reach_within5_6"] = within / double(finals.size());
+    // Issue 12: adherence on real mocap frames (each of the six strokes, as solved).
+    out[prefix + "reach_adherence_median"] = percentile(adherence, 0.5);
+    out[prefix + "reach_adherence_p90"] = percentile(adherence, 0.9);
     if (verbose)
         std::cerr << prefix << "reach: median " << 100 * percentile(finals, 0.5) << " % of height, "
                   << 100 * within / double(finals.size()) << " % within 5 %, over " << finals.size() << " targets\n";

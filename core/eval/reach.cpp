@@ -1,5 +1,7 @@
 #include "eval/reach.h"
 
+#include "eval/accuracy.h"
+
 #include "anim/motionimport.h"
 
 #include <algorithm>
@@ -56,9 +58,12 @@ ReachResult reachTarget(StrokeSolver &solver, const Character &ch, const Pose &t
             stroke.camera = viewCamera(centre, facing, step.view, 1, 0, o.distanceHeights * ch.height);
             stroke.points = traceThrough(projectJoints(ch.skeleton, target, line->joints, stroke.camera, o.viewport),
                                          o.trace, rng);
-            if (solver.solve(ch, stroke, pose, step.kind == StrokeKind::Secondary ? primary : "", next))
+            auto solved = solver.solve(ch, stroke, pose, step.kind == StrokeKind::Secondary ? primary : "", next);
+            if (solved)
                 pose = next;
             result.errorAfter.push_back(rootRelativeError(ch, pose, target));
+            const BodyLine *posed = solved ? ch.findBodyLine(solved->result.bodyLine) : line;
+            result.adherenceAfter.push_back(strokeAdherence(ch, (posed ? posed : line)->joints, pose, stroke));
         }
     }
     return result;

@@ -34,6 +34,9 @@ struct ReachOptions {
 /** Root-relative 3D joint error after each stroke, mean over all joints, fraction of the height. */
 struct ReachResult {
     std::vector<double> errorAfter;
+    /// Each stroke's adherence once solved (eval/accuracy.h, strokeAdherence: the solved line's
+    /// mean distance to the stroke over the stroke's length): issue 12's "on real mocap frames".
+    std::vector<double> adherenceAfter;
     double startError = 0;
     double finalError() const { return errorAfter.empty() ? startError : errorAfter.back(); }
 };

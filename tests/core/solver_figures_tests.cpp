@@ -187,7 +187,7 @@ TEST_CASE("Fig. 4's S-curve from head to foot, front view, gives the stance that
 TEST_CASE("six strokes bring real mocap frames within reach, better than the plain reference", "[solver][accuracy]")
 {
     // Issue 12, "Reach real poses": CMU 01_03 on 01_01's skeleton and Boxing_Toes, twelve frames
-    // each, six strokes (the bench's reach_err_6: 3.95 % median, 21 of 24 within 5 %, with gcc;
+    // each, six strokes (the bench's reach_err_6: 3.87 % median, 22 of 24 within 5 %, with gcc;
     // the bounds leave room for another compiler's rounding, which moves single targets).
     std::vector<std::pair<Character, std::vector<Pose>>> rigs;
     for (const auto &[rigFile, clipFile] : {std::pair<std::string, std::string>{"BVH/01_01.bvh", "BVH/01_03.bvh"},
@@ -204,10 +204,12 @@ TEST_CASE("six strokes bring real mocap frames within reach, better than the pla
     SolveOptions referenceOptions = SolveOptions::reference();
     referenceOptions.floor = false;
     StrokeSolver ours(lineOnly()), plain(referenceOptions);
-    std::vector<double> finals, plainFinals;
+    std::vector<double> finals, plainFinals, adherence;
     for (const auto &[ch, targets] : rigs)
         for (const Pose &target : targets) {
-            finals.push_back(reachTarget(ours, ch, target).finalError());
+            const ReachResult r = reachTarget(ours, ch, target);
+            finals.push_back(r.finalError());
+            adherence.insert(adherence.end(), r.adherenceAfter.begin(), r.adherenceAfter.end());
             plainFinals.push_back(reachTarget(plain, ch, target).finalError());
         }
     REQUIRE(finals.size() == 24);
@@ -215,8 +217,13 @@ TEST_CASE("six strokes bring real mocap frames within reach, better than the pla
     const double within = double(std::count_if(finals.begin(), finals.end(), [](double e) { return e <= 0.05; })) /
                           double(finals.size());
     INFO("median " << 100 * median << " % of the height (reference " << 100 * plainMedian << " %), "
-                   << 100 * within << " % within 5 %");
+                   << 100 * within << " % within 5 %, stroke adherence median " << 100 * percentile(adherence, 0.5)
+                   << " %");
     CHECK(median <= 0.043);
     CHECK(within >= 0.75);
     CHECK(median < plainMedian);
+    // Issue 12: adherence on real mocap frames <= 2 % (the 144 strokes as solved: 0.78 % median,
+    // the reference 1.34 %).
+    REQUIRE(adherence.size() == 144);
+    CHECK(percentile(adherence, 0.5) <= 0.02);
 }
