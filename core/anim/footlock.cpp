@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 namespace linea {
 
@@ -152,19 +154,104 @@ void applyLimbLock(const Skeleton &s, const LimbLock &lock, double u, Pose &pose
         (s.restRotations[lock.end].conjugate() * middleNow.conjugate() * endRotation).normalized();
 }
 
-void plantLimb(const Skeleton &skeleton, const Limb &limb, const RigidTransform &end, Pose &pose)
+namespace {
+/** plantLimb on the three joints alone (no Limb, no allocation). */
+void plantEnd(const Skeleton &skeleton, int upperJoint, int middle, int end, const RigidTransform &to, Pose &pose)
 {
     LimbLock hold;
-    hold.upper = limb.upper;
-    hold.middle = limb.middle;
-    hold.end = hold.anchor = limb.end;
-    hold.anchorA = hold.anchorB = end.translation;
-    hold.endA = hold.endB = end.rotation;
+    hold.upper = upperJoint;
+    hold.middle = middle;
+    hold.end = hold.anchor = end;
+    hold.anchorA = hold.anchorB = to.translation;
+    hold.endA = hold.endB = to.rotation;
     RigidTransform upper;
-    if (!worldOf(skeleton, pose, limb.upper, upper))
+    if (!worldOf(skeleton, pose, upperJoint, upper))
         return;
     hold.bendAxis = upper.rotation.conjugate() * Vec3::UnitX();
     applyLimbLock(skeleton, hold, 0, pose);
+}
+} // namespace
+
+void plantLimb(const Skeleton &skeleton, const Limb &limb, const RigidTransform &end, Pose &pose)
+{
+    plantEnd(skeleton, limb.upper, limb.middle, limb.end, end, pose);
+}
+
+std::vector<FootGuard> footGuards(const Character &character)
+{
+    std::vector<FootGuard> guards;
+    const std::vector<double> standing = footStandingHeights(character);
+    for (const Limb &limb : humanoidLimbs(character)) {
+        if (limb.extremity != Extremity::LeftFoot && limb.extremity != Extremity::RightFoot)
+            continue;
+        FootGuard guard;
+        guard.ankle = limb.end;
+        guard.knee = limb.middle;
+        guard.hip = limb.upper;
+        guard.ankleStanding = standing[size_t(limb.end)];
+        guard.slack = 1e-4 * character.height;
+        for (int j : limb.joints)
+            if (j != limb.end && guard.toeCount < int(guard.toes.size())) {
+                guard.toes[size_t(guard.toeCount)] = j;
+                guard.standing[size_t(guard.toeCount++)] = standing[size_t(j)];
+            }
+        if (guard.toeCount > 0)
+            guards.push_back(guard);
+    }
+    return guards;
+}
+
+void applyFootGuard(const Skeleton &s, const FootGuard &guard, Pose &pose)
+{
+    RigidTransform ankle;
+    if (!worldOf(s, pose, guard.ankle, ankle))
+        return;
+    if (ankle.translation.y() < guard.ankleStanding - guard.slack) {
+        // The whole foot is down (a crouch blended with a stand straightens the legs late): the
+        // knee bends to put the ankle back at its standing height, the foot turned as it was.
+        RigidTransform up = ankle;
+        up.translation.y() = guard.ankleStanding;
+        plantEnd(s, guard.hip, guard.knee, guard.ankle, up, pose);
+        if (!worldOf(s, pose, guard.ankle, ankle) || ankle.translation.y() < guard.ankleStanding - 1e-9)
+            return; // out of the leg's reach
+    }
+    // The toes' positions from the ankle, and the foot's heading (ankle to its farthest toe, level).
+    std::array<Vec3, 8> offset{};
+    Vec3 forward = Vec3::Zero();
+    double under = 0;
+    for (int t = 0; t < guard.toeCount; ++t) {
+        RigidTransform toe;
+        if (!worldOf(s, pose, guard.toes[size_t(t)], toe))
+            return;
+        offset[size_t(t)] = toe.translation - ankle.translation;
+        under = std::max(under, guard.standing[size_t(t)] - toe.translation.y());
+        if (Vec3(offset[size_t(t)].x(), 0, offset[size_t(t)].z()).norm() > forward.norm())
+            forward = Vec3(offset[size_t(t)].x(), 0, offset[size_t(t)].z());
+    }
+    if (!(under > guard.slack) || forward.norm() < 1e-9)
+        return;
+    const Vec3 axis = forward.normalized().cross(Vec3::UnitY()); // turning about it lifts the toes
+    auto clearance = [&](double a) {
+        const Quat q(Eigen::AngleAxisd(a, axis));
+        double c = std::numeric_limits<double>::infinity();
+        for (int t = 0; t < guard.toeCount; ++t)
+            c = std::min(c, ankle.translation.y() + (q * offset[size_t(t)]).y() - guard.standing[size_t(t)]);
+        return c;
+    };
+    double lo = 0, hi = std::numbers::pi / 2;
+    if (clearance(hi) < 0)
+        return; // not even a foot pointing up clears it
+    for (int i = 0; i < 30; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (clearance(mid) < 0 ? lo : hi) = mid;
+    }
+    RigidTransform parent;
+    const int p = s.parents[guard.ankle];
+    if (p >= 0 && !worldOf(s, pose, p, parent))
+        return;
+    const Quat turned = Quat(Eigen::AngleAxisd(hi, axis)) * ankle.rotation;
+    pose.rotations[guard.ankle] =
+        (s.restRotations[guard.ankle].conjugate() * parent.rotation.conjugate() * turned).normalized();
 }
 
 } // namespace linea

@@ -4,6 +4,7 @@
 #include "anim/contacts.h"
 #include "skeleton/skeleton.h"
 
+#include <array>
 #include <vector>
 
 namespace linea {
@@ -54,5 +55,35 @@ void applyLimbLock(const Skeleton &skeleton, const LimbLock &lock, double u, Pos
  * bending in the pose's plane, or about the world's X axis (a knee forward) when the limb is straight.
  */
 void plantLimb(const Skeleton &skeleton, const Limb &limb, const RigidTransform &end, Pose &pose);
+
+/**
+ * A foot kept on or above the floor between keys. Two keys can each stand on the floor while the
+ * frames between swing a foot's toes through it: a walk's contact, front foot pointing down the
+ * line, blended with the mirrored contact, its foot flat behind, put the passing frames' toes
+ * 11 cm under the floor; the example jump's landing blended with its stand, the ankles 5.8 cm.
+ * The sampler lifts such a foot back onto the floor.
+ */
+struct FootGuard {
+    int hip = -1, knee = -1, ankle = -1;
+    double ankleStanding = 0;     ///< the ankle's standing height (footStandingHeights)
+    std::array<int, 8> toes{};    ///< the joints below the ankle (toes, end sites)
+    std::array<double, 8> standing{}; ///< ... and the lowest each may go
+    int toeCount = 0;
+    /// Sinks smaller than this are left alone (1e-4 of the character's height): a foot the lock
+    /// holds at its standing height sits a rounding error under it, and turning it would undo
+    /// the lock's exact planted turn.
+    double slack = 0;
+};
+
+/** The humanoid's feet (humanoidLimbs) as guards; empty for a rig with no feet. */
+std::vector<FootGuard> footGuards(const Character &character);
+
+/**
+ * An ankle under its standing height first goes back up to it by the foot lock's two-bone IK
+ * (the knee bends, the foot keeps its turn); then the foot turns up about the ankle, about its
+ * horizontal axis across the foot, until no joint below the ankle is under its standing height.
+ * Nothing when neither is needed. Allocation-free.
+ */
+void applyFootGuard(const Skeleton &skeleton, const FootGuard &guard, Pose &pose);
 
 } // namespace linea

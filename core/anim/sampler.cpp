@@ -107,7 +107,13 @@ void BakedSequence::setLimbLocks(const Skeleton &skeleton, std::vector<LimbLock>
     std::stable_sort(locks.begin(), locks.end(),
                      [](const LimbLock &a, const LimbLock &b) { return a.segment < b.segment; });
     mLocks = std::move(locks);
-    mLockSkeleton = mLocks.empty() ? Skeleton{} : skeleton;
+    mLockSkeleton = mLocks.empty() && mGuards.empty() ? Skeleton{} : skeleton;
+}
+
+void BakedSequence::setFootGuards(const Skeleton &skeleton, std::vector<FootGuard> guards)
+{
+    mGuards = std::move(guards);
+    mLockSkeleton = mLocks.empty() && mGuards.empty() ? Skeleton{} : skeleton;
 }
 
 bool SamplingJob::validate() const
@@ -154,6 +160,8 @@ bool SamplingJob::run() const
                                         [](const LimbLock &lock, int segment) { return lock.segment < segment; });
     for (auto lock = first; lock != seq.mLocks.end() && lock->segment == static_cast<int>(s); ++lock)
         applyLimbLock(seq.mLockSkeleton, *lock, u, out);
+    for (const FootGuard &guard : seq.mGuards)
+        applyFootGuard(seq.mLockSkeleton, guard, out);
     return true;
 }
 
@@ -194,6 +202,8 @@ Expected<BakedSequence> bakeProject(const Character &character, const Project &p
     for (const Keyframe &keyframe : project.keyframes)
         contacts.push_back(keyframe.contacts);
     baked->setLimbLocks(character.skeleton, findLimbLocks(character, track.keys, contacts));
+    if (project.floor)
+        baked->setFootGuards(character.skeleton, footGuards(character));
     return baked;
 }
 

@@ -63,6 +63,12 @@ public:
      */
     void setLimbLocks(const Skeleton &skeleton, std::vector<LimbLock> locks);
     const std::vector<LimbLock> &limbLocks() const { return mLocks; }
+    /**
+     * Feet kept on or above the floor between keys (applyFootGuard), after the locks; set when the
+     * project's floor is on. `skeleton` is the one the sequence was baked for.
+     */
+    void setFootGuards(const Skeleton &skeleton, std::vector<FootGuard> guards);
+    const std::vector<FootGuard> &footGuards() const { return mGuards; }
 
 private:
     friend struct SamplingJob;
@@ -75,7 +81,8 @@ private:
     std::vector<CubicSegment> mRootSegments;     ///< per segment (keys - 1)
     std::vector<CubicSegment> mRotationSegments; ///< segment-major: segment * joints + joint
     std::vector<LimbLock> mLocks;                ///< sorted by segment
-    Skeleton mLockSkeleton;                      ///< for the locks' IK; empty without locks
+    std::vector<FootGuard> mGuards;
+    Skeleton mLockSkeleton;                      ///< for the locks' IK and the guards; empty without them
 };
 
 /**

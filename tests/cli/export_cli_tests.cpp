@@ -117,7 +117,7 @@ TEST_CASE("linea-cli export writes every frame of the sequence as BVH")
     REQUIRE(clip->frames.size() == 48);
     CHECK(std::abs(clip->fps() - 24) < 1e-6);
     const Character m = makeMannequin();
-    auto seq = bakeProject(m.skeleton, project);
+    auto seq = bakeProject(m, project);
     REQUIRE(seq.ok());
     for (int f = 0; f < 48; ++f)
         CHECK(frameError(*clip, f, m.skeleton, *seq, f) < 1e-6 * m.height);
@@ -132,7 +132,7 @@ TEST_CASE("linea-cli export --units writes metres or the rig's own numbers, and 
     const Project project = posedProject();
     const fs::path in = writeProject(dir, project);
     const Character m = makeMannequin();
-    auto seq = bakeProject(m.skeleton, project);
+    auto seq = bakeProject(m, project);
     REQUIRE(seq.ok());
     for (const char *units : {"m", "source"}) {
         const fs::path out = dir.path / (std::string(units) + ".bvh");
@@ -184,7 +184,7 @@ TEST_CASE("linea-cli export --range and --fps pick and resample frames")
     const Project project = posedProject();
     const fs::path in = writeProject(dir, project);
     const Character m = makeMannequin();
-    auto seq = bakeProject(m.skeleton, project);
+    auto seq = bakeProject(m, project);
     REQUIRE(seq.ok());
 
     const fs::path ranged = dir.path / "range.bvh";

@@ -16,8 +16,9 @@ namespace {
 /** Largest distance between the two projects' joints over every frame, on the same rig. */
 double worstDifference(const Character &c, const Project &a, const Project &b)
 {
-    auto sa = bakeProject(c.skeleton, a);
-    auto sb = bakeProject(c.skeleton, b);
+    // What Linea shows and exports: the character's sequence (foot locks, the floor guard).
+    auto sa = bakeProject(c, a);
+    auto sb = bakeProject(c, b);
     REQUIRE(sa.ok());
     REQUIRE(sb.ok());
     double worst = 0;

@@ -3,6 +3,7 @@
 #include "anim/footlock.h"
 #include "anim/posedata.h"
 #include "anim/sampler.h"
+#include "project/projectio.h"
 #include "solve/strokehistory.h"
 #include "../support/stancepose.h"
 
@@ -219,4 +220,81 @@ TEST_CASE("a limb too short for its planted place points straight at it, without
     const Vec3 toTarget = (lock.anchorA - w[lock.upper]).normalized();
     CHECK((w[lock.middle] - w[lock.upper]).normalized().dot(toTarget) > 0.9999);
     CHECK((w[lock.end] - w[lock.middle]).normalized().dot(toTarget) > 0.9999);
+}
+
+namespace {
+
+/** Over every quarter frame of the sequence, how far the lowest foot joint goes under its standing height. */
+double worstSink(const Character &c, const BakedSequence &seq, int length)
+{
+    const std::vector<double> standing = footStandingHeights(c);
+    double worst = 0;
+    for (double f = 0; f <= length - 1; f += 0.25) {
+        const auto w = worldPositions(c.skeleton, samplePose(seq, f));
+        for (const Limb &limb : humanoidLimbs(c))
+            if (limb.extremity == Extremity::LeftFoot || limb.extremity == Extremity::RightFoot)
+                for (int j : limb.joints)
+                    worst = std::max(worst, standing[size_t(j)] - w[size_t(j)].y());
+    }
+    return worst;
+}
+
+} // namespace
+
+TEST_CASE("between keys no foot goes through the floor: the example jump's take-off and landing")
+{
+    // Both keys of a segment stand on the floor, yet the frames between swung the take-off's
+    // toes 9 cm under it (a crouch blended with a foot pointing down) and the landing-to-stand
+    // ankles 5.8 cm (a crouch blended with a stand straightens the legs late).
+    const Character c = makeMannequin();
+    auto project = loadProject(LINEA_SOURCE_DIR "/resources/examples/jump.linea");
+    REQUIRE(project.ok());
+    REQUIRE(project->floor);
+    auto seq = bakeProject(c, *project);
+    REQUIRE(seq.ok());
+    INFO("worst sink " << worstSink(c, *seq, project->length) << " m");
+    CHECK(worstSink(c, *seq, project->length) < 2e-4 * c.height); // the slack and IK rounding
+
+    // With the floor off the sequence is the keys' blend alone, through the floor as drawn.
+    project->floor = false;
+    auto free = bakeProject(c, *project);
+    REQUIRE(free.ok());
+    CHECK(free->footGuards().empty());
+    CHECK(worstSink(c, *free, project->length) > 0.05);
+}
+
+TEST_CASE("a foot the floor guard lifts keeps its ankle and heading, and a foot on the floor is left alone")
+{
+    const Character c = makeMannequin();
+    const Skeleton &sk = c.skeleton;
+    const std::vector<FootGuard> guards = footGuards(c);
+    REQUIRE(guards.size() == 2);
+    const FootGuard &g = guards[0];
+    // Rest stands on the floor: nothing to do.
+    Pose rest = Pose::rest(sk), guarded = rest;
+    applyFootGuard(sk, g, guarded);
+    for (int j = 0; j < sk.size(); ++j)
+        CHECK(guarded.rotations[size_t(j)].angularDistance(rest.rotations[size_t(j)]) < 1e-12);
+    // The foot pointed 50 degrees down about its own lateral axis, ankle where it stands: toes under.
+    Pose pointed = rest;
+    const auto world = worldTransforms(sk, rest);
+    const Vec3 across = world[size_t(g.ankle)].rotation.conjugate() * Vec3::UnitX();
+    pointed.rotations[size_t(g.ankle)] = Quat(Eigen::AngleAxisd(0.87, across));
+    const auto before = worldPositions(sk, pointed);
+    const std::vector<double> standing = footStandingHeights(c);
+    double under = 0;
+    for (int t = 0; t < g.toeCount; ++t)
+        under = std::max(under, standing[size_t(g.toes[size_t(t)])] - before[size_t(g.toes[size_t(t)])].y());
+    REQUIRE(under > 0.02);
+    applyFootGuard(sk, g, pointed);
+    const auto after = worldPositions(sk, pointed);
+    CHECK((after[size_t(g.ankle)] - before[size_t(g.ankle)]).norm() < 1e-9);
+    double lowest = 1e9;
+    for (int t = 0; t < g.toeCount; ++t)
+        lowest = std::min(lowest, after[size_t(g.toes[size_t(t)])].y() - standing[size_t(g.toes[size_t(t)])]);
+    CHECK(lowest > -1e-6);
+    CHECK(lowest < 1e-3); // lifted onto the floor, not above it
+    const Vec3 toe = after[size_t(g.toes[size_t(g.toeCount - 1)])] - after[size_t(g.ankle)];
+    const Vec3 toeBefore = before[size_t(g.toes[size_t(g.toeCount - 1)])] - before[size_t(g.ankle)];
+    CHECK(Vec3(toe.x(), 0, toe.z()).normalized().dot(Vec3(toeBefore.x(), 0, toeBefore.z()).normalized()) > 0.999);
 }

@@ -40,7 +40,7 @@ struct TempDir {
 fs::path writeExpected(const Take &take, const Exported &out, bool bvh, const std::vector<int> &frames,
                        const fs::path &dir)
 {
-    auto sequence = bakeProject(take.character.skeleton, take.project);
+    auto sequence = bakeProject(take.character, take.project);
     REQUIRE(sequence.ok());
     const auto json = test::expectedPositions(
         take.character.skeleton, bvh, take.character.height, take.project.fps, frames,
@@ -149,7 +149,7 @@ TEST_CASE("Blender imports the mannequin's cm BVH at scale 0.01 and its m BVH at
     }
     const Take take = randomTake("mannequin_blender", makeMannequin(), 25, 44);
     TempDir dir("blender");
-    auto sequence = bakeProject(take.character.skeleton, take.project);
+    auto sequence = bakeProject(take.character, take.project);
     REQUIRE(sequence.ok());
     for (ExportUnits units : {ExportUnits::Default, ExportUnits::Metres}) {
         const Exported bvh = exportTake(take, ExportFormat::Bvh, dir.path, units);
