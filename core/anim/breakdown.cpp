@@ -55,6 +55,8 @@ Expected<Pose> breakdownPose(const Project &project, const Character &character,
     if (!baked)
         return baked.error();
     baked->setLimbLocks(sk, findLimbLocks(character, track.keys, contacts));
+    if (project.floor) // as playback shows the frames between: no foot through the floor
+        baked->setFootGuards(sk, footGuards(character));
     return samplePose(*baked, favour);
 }
 

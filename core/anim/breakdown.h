@@ -24,7 +24,8 @@ Expected<BreakdownNeighbours> breakdownNeighbours(const Project &project, int fr
  * key's pose, 1 the next one's, 0.3 a pose 30 % of the way. Interpolated as playback
  * interpolates (the sampler): each joint's rotation relative to rest along the rotation vector
  * from the previous key's (slerp), the root in a straight line, and the limbs that both keys
- * plant at the same place (Keyframe::contacts, the foot lock) held there by the same two-bone IK.
+ * plant at the same place (Keyframe::contacts, the foot lock) held there by the same two-bone IK,
+ * and with the project's floor on no foot under it (applyFootGuard).
  * The favour is a pose blend, not a timing, so the segment's ease does not bend it.
  */
 Expected<Pose> breakdownPose(const Project &project, const Character &character, int frame, double favour);

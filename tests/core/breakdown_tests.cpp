@@ -176,3 +176,31 @@ TEST_CASE("a key is marked a breakdown and back without its pose changing")
     REQUIRE_FALSE(none.ok());
     CHECK(none.message() == "there is no keyframe at frame 5");
 }
+
+TEST_CASE("a breakdown between the jump's crouch and take-off stands on the floor, as playback shows it")
+{
+    // Keys 0 (crouch) and 8 (take-off, a foot pointing down): their plain blend halfway puts the
+    // toes under the floor; with the project's floor on the breakdown lifts them, as the sampler does.
+    const Character c = makeMannequin();
+    auto project = loadProject(LINEA_SOURCE_DIR "/resources/examples/jump.linea");
+    REQUIRE(project.ok());
+    REQUIRE(project->floor);
+    const std::vector<double> standing = footStandingHeights(c);
+    auto sink = [&](const Pose &pose) {
+        const auto w = worldPositions(c.skeleton, pose);
+        double worst = 0;
+        for (const Limb &limb : humanoidLimbs(c))
+            if (limb.extremity == Extremity::LeftFoot || limb.extremity == Extremity::RightFoot)
+                for (int j : limb.joints)
+                    worst = std::max(worst, standing[size_t(j)] - w[size_t(j)].y());
+        return worst;
+    };
+    auto grounded = breakdownPose(*project, c, 4, 0.5);
+    REQUIRE(grounded.ok());
+    project->floor = false;
+    auto through = breakdownPose(*project, c, 4, 0.5);
+    REQUIRE(through.ok());
+    INFO("sink with the floor " << sink(*grounded) << " m, without " << sink(*through) << " m");
+    CHECK(sink(*through) > 0.03);
+    CHECK(sink(*grounded) < 2e-4 * c.height);
+}
