@@ -96,33 +96,95 @@ std::vector<int> pathDown(const Skeleton &skeleton, int start, int leaf)
     return path;
 }
 
-/** Hand: the first joint where fingers branch, else the parent of a short last bone. */
+/**
+ * A leaf that is not a limb of its own: one on its parent joint, or one lying along the parent's
+ * bone towards a longer sibling (a twist or roll leaf between the elbow and the wrist).
+ */
+bool isHelperLeaf(const RestShape &s, int parent, int leaf)
+{
+    if (!s.children[leaf].empty())
+        return false;
+    const Vec3 d = s.positions[leaf] - s.positions[parent];
+    if (d.norm() < 0.01 * s.height)
+        return true;
+    for (int sibling : s.children[parent]) {
+        const Vec3 bone = s.positions[sibling] - s.positions[parent];
+        if (sibling == leaf || bone.norm() <= d.norm())
+            continue;
+        const double t = d.dot(bone) / bone.squaredNorm();
+        if (t > 0 && t < 1 && (d - t * bone).norm() < 0.1 * bone.norm())
+            return true;
+    }
+    return false;
+}
+
+/** Children of a joint that branch off on their own: fingers, toes, a heel, face bones, eyes. */
+int branchCount(const RestShape &s, int joint)
+{
+    return static_cast<int>(std::count_if(s.children[joint].begin(), s.children[joint].end(),
+                                          [&](int c) { return !isHelperLeaf(s, joint, c); }));
+}
+
+double boneLength(const RestShape &s, const std::vector<int> &path, size_t i)
+{
+    return (s.positions[path[i + 1]] - s.positions[path[i]]).norm();
+}
+
+/** The parent of the path's leaf when its last bone is short against the limb's longest bone. */
+int beforeShortLastBone(const RestShape &s, const std::vector<int> &path)
+{
+    const size_t n = path.size();
+    if (n < 3)
+        return path.back();
+    double longest = 0;
+    for (size_t i = 0; i + 2 < n; ++i)
+        longest = std::max(longest, boneLength(s, path, i));
+    return boneLength(s, path, n - 2) < 0.8 * longest ? path[n - 2] : path.back();
+}
+
+/** Hand: the first joint where fingers branch, else the wrist before a short last bone. */
 int handJoint(const RestShape &s, const Branch &arm)
 {
     const auto path = pathDown(s.skeleton, arm.start, arm.tip);
     for (int j : path)
-        if (s.children[j].size() >= 2)
+        if (branchCount(s, j) >= 2)
             return j;
-    const size_t n = path.size();
-    if (n >= 3) {
-        const double last = (s.positions[path[n - 1]] - s.positions[path[n - 2]]).norm();
-        const double before = (s.positions[path[n - 2]] - s.positions[path[n - 3]]).norm();
-        if (last < 0.8 * before)
-            return path[n - 2];
-    }
-    return arm.tip;
+    return beforeShortLastBone(s, path);
 }
 
-/** Foot: the first joint whose bone turns forward (more horizontal than vertical). */
+/**
+ * Foot: the first joint where toes and a heel branch or whose bone turns forward (more horizontal
+ * than vertical), else the ankle before a short last bone (a heel leaf alone).
+ */
 int footJoint(const RestShape &s, const Branch &leg)
 {
     const auto path = pathDown(s.skeleton, leg.start, leg.tip);
     for (size_t i = 0; i + 1 < path.size(); ++i) {
         const Vec3 bone = s.positions[path[i + 1]] - s.positions[path[i]];
-        if (std::hypot(bone.x(), bone.z()) > std::abs(bone.y()))
+        if (branchCount(s, path[i]) >= 2 || std::hypot(bone.x(), bone.z()) > std::abs(bone.y()))
             return path[i];
     }
-    return leg.tip;
+    return beforeShortLastBone(s, path);
+}
+
+/**
+ * Head: on the neck above the chest, the first joint where face bones, eyes or a jaw branch (up
+ * to the joint it sits on, as Rigify's "face" sits on spine.006). Without one, the parent of the
+ * top leaf when that leaf is a head's End Site, or the top leaf itself when its bone is as short
+ * as a neck's (a glTF head with no tail).
+ */
+int headJoint(const RestShape &s, const std::vector<int> &spine, size_t chest)
+{
+    for (size_t i = chest + 1; i + 1 < spine.size(); ++i) {
+        if (branchCount(s, spine[i]) < 2)
+            continue;
+        size_t h = i;
+        while (h > chest + 1 && (s.positions[spine[h]] - s.positions[spine[h - 1]]).norm() < 0.01 * s.height)
+            --h;
+        return spine[h];
+    }
+    const size_t n = spine.size();
+    return boneLength(s, spine, n - 2) < 0.06 * s.height && n - 1 > chest + 1 ? spine[n - 1] : spine[n - 2];
 }
 
 /** Long arms along the spine from the pelvis to the head top, that do not reach the floor. */
@@ -145,13 +207,26 @@ std::vector<Branch> armBranches(const RestShape &s, const std::vector<int> &spin
     return arms;
 }
 
-/** The character's left axis: up x forward, forward from the pelvis towards the toes. */
-Vec3 leftAxis(const RestShape &s, int pelvis, const Branch &legA, const Branch &legB)
+/** The leaf under `joint` farthest from it. */
+int farthestLeaf(const RestShape &s, int joint)
 {
-    Vec3 forward = 0.5 * (s.positions[legA.tip] + s.positions[legB.tip]) - s.positions[pelvis];
-    forward.y() = 0;
+    return s.children[joint].empty() ? joint : branchOf(s, joint, joint).tip;
+}
+
+/**
+ * The character's left axis: up x forward, forward along the feet (from the ankles to their
+ * toes); the convention's +Z when the feet do not point (no toes, or a heel alone).
+ */
+Vec3 leftAxis(const RestShape &s, int footA, int footB)
+{
+    Vec3 forward = Vec3::Zero();
+    for (int foot : {footA, footB}) {
+        const Vec3 d = s.positions[farthestLeaf(s, foot)] - s.positions[foot];
+        if (std::hypot(d.x(), d.z()) > std::abs(d.y()))
+            forward += Vec3(d.x(), 0, d.z());
+    }
     if (forward.norm() < 0.02 * s.height)
-        forward = Vec3::UnitZ(); // no toes to tell: the convention's facing
+        forward = Vec3::UnitZ();
     return Vec3::UnitY().cross(forward.normalized());
 }
 
@@ -186,12 +261,17 @@ std::optional<HumanoidMap> mapAtPelvis(const RestShape &s, int pelvis)
     std::vector<Branch> arms = armBranches(s, spine);
     if (arms.size() < 2 || spine.size() < 3)
         return std::nullopt;
-    const Vec3 left = leftAxis(s, pelvis, legs[0], legs[1]);
+    const Vec3 left = leftAxis(s, footJoint(s, legs[0]), footJoint(s, legs[1]));
     if (!orderLeftRight(s, left, arms[0], arms[1]) || !orderLeftRight(s, left, legs[0], legs[1]))
         return std::nullopt;
+    size_t chest = 0; // where the arms leave the spine
+    for (size_t i = 0; i < spine.size(); ++i)
+        for (int arm : {arms[0].start, arms[1].start})
+            if (s.skeleton.parents[arm] == spine[i])
+                chest = std::max(chest, i);
     HumanoidMap map;
     map.root = pelvis;
-    map.extremities = {spine[spine.size() - 2], handJoint(s, arms[0]), handJoint(s, arms[1]),
+    map.extremities = {headJoint(s, spine, chest), handJoint(s, arms[0]), handJoint(s, arms[1]),
                        footJoint(s, legs[0]), footJoint(s, legs[1])};
     return map;
 }
