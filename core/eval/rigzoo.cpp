@@ -29,14 +29,16 @@ enum Segment { Thigh, Calf, Ankle, Toe, Spine, Neck, Head, Clavicle, UpperArm, F
 constexpr double kBase[12] = {0.43, 0.41, 0.08, 0.13, 0.52, 0.10, 0.19, 0.15, 0.28, 0.26, 0.17, 0.09};
 
 /** Joints added at world positions; rest translations are the offsets from their parents. */
-class Builder {
+class Builder
+{
 public:
     Builder(const ZooSpec &spec) : mSpec(spec), mNames(spec.naming) {}
 
     int add(const ZooJointRole &role, int parent, const Vec3 &world)
     {
         const Vec3 p = world * mSpec.scale;
-        const int j = mSkeleton.addJoint(mNames.name(role), parent, parent < 0 ? p : Vec3(p - mWorld[parent]));
+        const int j =
+            mSkeleton.addJoint(mNames.name(role), parent, parent < 0 ? p : Vec3(p - mWorld[parent]));
         mWorld.push_back(p);
         return j;
     }
@@ -96,7 +98,8 @@ int addLeg(Builder &b, int parent, const Vec3 &hips, Side side, Truth &truth)
     }
     if (spec.heel)
         b.add({ZooRole::Heel, side}, foot, ankle + Vec3(0, -a, -0.06));
-    truth.extremities[static_cast<int>(side == Side::Left ? Extremity::LeftFoot : Extremity::RightFoot)] = foot;
+    truth.extremities[static_cast<int>(side == Side::Left ? Extremity::LeftFoot : Extremity::RightFoot)] =
+        foot;
     return foot;
 }
 
@@ -151,7 +154,8 @@ void addArm(Builder &b, int chest, const Vec3 &chestAt, Side side, Truth &truth)
         addEnd(b, ZooRole::HandEnd, side, 0, hand, wrist + dir * b.len(Hand)); // a BVH's End Site
     else
         addFingers(b, hand, wrist, dir, side);
-    truth.extremities[static_cast<int>(side == Side::Left ? Extremity::LeftHand : Extremity::RightHand)] = hand;
+    truth.extremities[static_cast<int>(side == Side::Left ? Extremity::LeftHand : Extremity::RightHand)] =
+        hand;
 }
 
 void addFace(Builder &b, int head, const Vec3 &at)
@@ -216,16 +220,26 @@ Truth build(Builder &b)
     if (spec.faceBones)
         addFace(b, head, at);
     if (!spec.faceBones || spec.endSites)
-        addEnd(b, ZooRole::HeadEnd, Side::None, spec.spineBones + spec.neckBones, head, at + Vec3(0, b.len(Head), 0));
+        addEnd(b, ZooRole::HeadEnd, Side::None, spec.spineBones + spec.neckBones, head,
+               at + Vec3(0, b.len(Head), 0));
     if (spec.naming == ZooNaming::Vroid)
         addSecondaries(b, head, at);
     if (spec.naming == ZooNaming::RigifyGenerated) {
         // Controls and mechanism bones beside the deform chain, as Rigify generates them.
         const auto &e = truth.extremities;
-        for (const auto &[name, at] : std::vector<std::pair<std::string, int>>{
-                 {"torso", pelvis}, {"hips", pelvis}, {"chest", chest}, {"neck", neck}, {"head", head},
-                 {"hand_ik.L", e[1]}, {"hand_fk.L", e[1]}, {"hand_ik.R", e[2]}, {"foot_ik.L", e[3]},
-                 {"foot_fk.L", e[3]}, {"foot_ik.R", e[4]}, {"MCH-foot.L", e[3]}, {"MCH-head", head}})
+        for (const auto &[name, at] : std::vector<std::pair<std::string, int>>{{"torso", pelvis},
+                                                                               {"hips", pelvis},
+                                                                               {"chest", chest},
+                                                                               {"neck", neck},
+                                                                               {"head", head},
+                                                                               {"hand_ik.L", e[1]},
+                                                                               {"hand_fk.L", e[1]},
+                                                                               {"hand_ik.R", e[2]},
+                                                                               {"foot_ik.L", e[3]},
+                                                                               {"foot_fk.L", e[3]},
+                                                                               {"foot_ik.R", e[4]},
+                                                                               {"MCH-foot.L", e[3]},
+                                                                               {"MCH-head", head}})
             b.addNamed(name, top, at);
     }
     return truth;

@@ -33,19 +33,20 @@ const char *zooNamingId(ZooNaming naming);
 struct ZooSpec {
     unsigned seed = 0;
     ZooNaming naming = ZooNaming::Numbered;
-    int spineBones = 3;      ///< 2..7 between the pelvis and the neck
-    int neckBones = 1;       ///< 1..3
-    bool faceBones = false;  ///< jaw, eyes, brows, nose under the head (else a head End Site)
-    bool faceRoot = false;   ///< the face hangs from a joint on the head joint (Rigify's "face")
-    bool endSites = true;    ///< End Site leaves on the fingers and toes, and on the head (always without face bones)
+    int spineBones = 3;     ///< 2..7 between the pelvis and the neck
+    int neckBones = 1;      ///< 1..3
+    bool faceBones = false; ///< jaw, eyes, brows, nose under the head (else a head End Site)
+    bool faceRoot = false;  ///< the face hangs from a joint on the head joint (Rigify's "face")
+    bool endSites =
+        true; ///< End Site leaves on the fingers and toes, and on the head (always without face bones)
     bool clavicles = true;
     bool twistLeaves = false; ///< one leaf along each upper arm, forearm, thigh and calf
-    int fingers = 5;         ///< 0 (the hand carries an End Site), 3 or 5
-    int phalanges = 3;       ///< 2 or 3 per finger
+    int fingers = 5;          ///< 0 (the hand carries an End Site), 3 or 5
+    int phalanges = 3;        ///< 2 or 3 per finger
     bool toes = true;
-    bool heel = false;       ///< a heel leaf under the ankle; toes or heel or both
-    bool aPose = false;      ///< arms 45 degrees down, else a T
-    double scale = 1;        ///< 1: metres, 100: centimetres
+    bool heel = false;                    ///< a heel leaf under the ankle; toes or heel or both
+    bool aPose = false;                   ///< arms 45 degrees down, else a T
+    double scale = 1;                     ///< 1: metres, 100: centimetres
     std::array<double, 12> proportions{}; ///< per segment, 0.8..1.2 (zooSpec draws them)
 };
 

@@ -49,17 +49,20 @@ const char *limbWord(N naming, R role)
         const char *mixamo, *rigify, *unreal, *biped, *cc, *vroid, *daz, *makehuman;
     };
     static const Row rows[] = {
-        {R::Clavicle, "Shoulder", "shoulder", "clavicle", "Clavicle", "Clavicle", "Shoulder", "Collar", "clavicle"},
-        {R::UpperArm, "Arm", "upper_arm", "upperarm", "UpperArm", "Upperarm", "UpperArm", "ShldrBend", "upperarm01"},
-        {R::UpperArmTwist, "ArmTwist", "upper_arm_twist", "upperarm_twist_01", "UpArmTwist", "UpperarmTwist01",
-         "UpperArmTwist", "ShldrTwist", "upperarm_twist"},
-        {R::ForeArm, "ForeArm", "forearm", "lowerarm", "Forearm", "Forearm", "LowerArm", "ForearmBend", "lowerarm01"},
+        {R::Clavicle, "Shoulder", "shoulder", "clavicle", "Clavicle", "Clavicle", "Shoulder", "Collar",
+         "clavicle"},
+        {R::UpperArm, "Arm", "upper_arm", "upperarm", "UpperArm", "Upperarm", "UpperArm", "ShldrBend",
+         "upperarm01"},
+        {R::UpperArmTwist, "ArmTwist", "upper_arm_twist", "upperarm_twist_01", "UpArmTwist",
+         "UpperarmTwist01", "UpperArmTwist", "ShldrTwist", "upperarm_twist"},
+        {R::ForeArm, "ForeArm", "forearm", "lowerarm", "Forearm", "Forearm", "LowerArm", "ForearmBend",
+         "lowerarm01"},
         {R::ForeArmTwist, "ForeArmTwist", "forearm_twist", "lowerarm_twist_01", "ForeTwist", "ForearmTwist01",
          "LowerArmTwist", "ForearmTwist", "lowerarm_twist"},
         {R::Hand, "Hand", "hand", "hand", "Hand", "Hand", "Hand", "Hand", "wrist"},
         {R::Thigh, "UpLeg", "thigh", "thigh", "Thigh", "Thigh", "UpperLeg", "ThighBend", "upperleg01"},
-        {R::ThighTwist, "UpLegTwist", "thigh_twist", "thigh_twist_01", "ThighTwist", "ThighTwist01", "UpperLegTwist",
-         "ThighTwist", "upperleg_twist"},
+        {R::ThighTwist, "UpLegTwist", "thigh_twist", "thigh_twist_01", "ThighTwist", "ThighTwist01",
+         "UpperLegTwist", "ThighTwist", "upperleg_twist"},
         {R::Calf, "Leg", "shin", "calf", "Calf", "Calf", "LowerLeg", "Shin", "lowerleg01"},
         {R::CalfTwist, "LegTwist", "shin_twist", "calf_twist_01", "CalfTwist", "CalfTwist01", "LowerLegTwist",
          "ShinTwist", "lowerleg_twist"},
@@ -146,9 +149,11 @@ std::string fingerName(N naming, const ZooJointRole &r)
     case N::Unreal:
         return sided(naming, w + number(r.sub + 1, "_%02d"), r.side);
     case N::Biped:
-        return sided(naming, "Finger" + std::to_string(r.index) + (r.sub > 0 ? std::to_string(r.sub) : ""), r.side);
+        return sided(naming, "Finger" + std::to_string(r.index) + (r.sub > 0 ? std::to_string(r.sub) : ""),
+                     r.side);
     case N::MakeHuman:
-        return sided(naming, "finger" + std::to_string(r.index + 1) + "-" + std::to_string(r.sub + 1), r.side);
+        return sided(naming, "finger" + std::to_string(r.index + 1) + "-" + std::to_string(r.sub + 1),
+                     r.side);
     case N::CharacterCreator:
     case N::Vroid:
     case N::Daz:
@@ -199,8 +204,9 @@ std::string columnName(N naming, const ZooJointRole &r)
     case N::MakeHuman:
         return head ? "head" : (neck ? "neck" : "spine") + number(neck ? i + 1 : r.sub - i, "%02d");
     default:
-        return head ? "mixamorig:Head"
-                    : std::string("mixamorig:") + (neck ? "Neck" : "Spine") + (i > 0 ? std::to_string(i) : "");
+        return head
+                   ? "mixamorig:Head"
+                   : std::string("mixamorig:") + (neck ? "Neck" : "Spine") + (i > 0 ? std::to_string(i) : "");
     }
 }
 
@@ -214,14 +220,15 @@ std::string centreName(N naming, const ZooJointRole &r)
     static const Row rows[] = {
         {R::FloorRoot, "Root", "root", "root", "", "CC_Base_BoneRoot", "Root", "", ""},
         {R::HipsParent, "", "", "", "Bip01", "", "", "", ""},
-        {R::Hips, "mixamorig:Hips", "spine", "pelvis", "Bip01 Pelvis", "CC_Base_Hip", "J_Bip_C_Hips", "hip", "root"},
+        {R::Hips, "mixamorig:Hips", "spine", "pelvis", "Bip01 Pelvis", "CC_Base_Hip", "J_Bip_C_Hips", "hip",
+         "root"},
         {R::LegCarrier, "", "", "", "", "CC_Base_Pelvis", "", "pelvis", ""},
         {R::FaceRoot, "mixamorig:Face", "face", "FACIAL_C_FacialRoot", "Bip01 Face", "CC_Base_FacialBone",
          "J_Adj_C_Face", "upperFaceRig", "face"},
         {R::Jaw, "mixamorig:Jaw", "jaw", "FACIAL_C_Jaw", "Bip01 Jaw", "CC_Base_JawRoot", "J_Adj_C_FaceJaw",
          "lowerJaw", "jaw"},
-        {R::Chin, "mixamorig:Chin", "chin", "FACIAL_C_Chin", "Bip01 Chin", "CC_Base_Chin", "J_Adj_C_FaceChin", "Chin",
-         "chin"},
+        {R::Chin, "mixamorig:Chin", "chin", "FACIAL_C_Chin", "Bip01 Chin", "CC_Base_Chin", "J_Adj_C_FaceChin",
+         "Chin", "chin"},
         {R::Nose, "mixamorig:Nose", "nose", "FACIAL_C_Nose", "Bip01 Nose", "CC_Base_Nose", "J_Adj_C_FaceNose",
          "Nose", "nose"},
     };
@@ -256,8 +263,9 @@ std::string centreName(N naming, const ZooJointRole &r)
 
 const char *ZooNames::id(ZooNaming naming)
 {
-    static const char *ids[kZooNamingCount] = {"numbered", "numbers",  "mixamo", "rigify", "rigify_def", "unreal",
-                                               "biped",    "cc",       "vroid",  "daz",    "makehuman"};
+    static const char *ids[kZooNamingCount] = {"numbered",   "numbers", "mixamo",   "rigify",
+                                               "rigify_def", "unreal",  "biped",    "cc",
+                                               "vroid",      "daz",     "makehuman"};
     return ids[static_cast<int>(naming)];
 }
 
@@ -288,9 +296,10 @@ std::string ZooNames::name(const ZooJointRole &r) const
         break;
     }
     if (r.side != ZooSide::None) {
-        const bool adjuster = mNaming == N::Vroid && (r.role == R::Eye || r.role == R::Brow ||
-                                                      r.role == R::UpperArmTwist || r.role == R::ForeArmTwist ||
-                                                      r.role == R::ThighTwist || r.role == R::CalfTwist);
+        const bool adjuster =
+            mNaming == N::Vroid &&
+            (r.role == R::Eye || r.role == R::Brow || r.role == R::UpperArmTwist ||
+             r.role == R::ForeArmTwist || r.role == R::ThighTwist || r.role == R::CalfTwist);
         return sided(mNaming, limbWord(mNaming, r.role), r.side, adjuster);
     }
     return centreName(mNaming, r);

@@ -11,9 +11,38 @@ enum class ZooSide { None, Left, Right };
 
 /** What a zoo joint is, whatever the scheme calls it. */
 enum class ZooRole {
-    FloorRoot, HipsParent, Hips, LegCarrier, Thigh, ThighTwist, Calf, CalfTwist, Foot, Toe, ToeEnd, Heel,
-    Spine, Neck, HeadJoint, HeadEnd, FaceRoot, Jaw, Chin, Eye, Brow, Nose, Secondary,
-    Clavicle, UpperArm, UpperArmTwist, ForeArm, ForeArmTwist, Hand, HandEnd, Finger, FingerEnd,
+    FloorRoot,
+    HipsParent,
+    Hips,
+    LegCarrier,
+    Thigh,
+    ThighTwist,
+    Calf,
+    CalfTwist,
+    Foot,
+    Toe,
+    ToeEnd,
+    Heel,
+    Spine,
+    Neck,
+    HeadJoint,
+    HeadEnd,
+    FaceRoot,
+    Jaw,
+    Chin,
+    Eye,
+    Brow,
+    Nose,
+    Secondary,
+    Clavicle,
+    UpperArm,
+    UpperArmTwist,
+    ForeArm,
+    ForeArmTwist,
+    Hand,
+    HandEnd,
+    Finger,
+    FingerEnd,
 };
 
 /**
@@ -29,16 +58,17 @@ struct ZooJointRole {
 };
 
 /** A scheme's names and the joints it adds around the body (a root on the floor, Daz's pelvis). */
-class ZooNames {
+class ZooNames
+{
 public:
     explicit ZooNames(ZooNaming naming) : mNaming(naming) {}
 
     static const char *id(ZooNaming naming);
     std::string name(const ZooJointRole &role) const;
-    bool hasFloorRoot() const;       ///< Unreal's root, CC's BoneRoot, VRoid's Root, Rigify's root
-    bool hasHipsParent() const;      ///< Biped's "Bip01" on its pelvis
-    bool hasLegCarrier() const;      ///< a joint on the hips carrying both legs (CC, Daz)
-    bool legCarrierPerSide() const;  ///< one per leg (MakeHuman's pelvis.L)
+    bool hasFloorRoot() const;      ///< Unreal's root, CC's BoneRoot, VRoid's Root, Rigify's root
+    bool hasHipsParent() const;     ///< Biped's "Bip01" on its pelvis
+    bool hasLegCarrier() const;     ///< a joint on the hips carrying both legs (CC, Daz)
+    bool legCarrierPerSide() const; ///< one per leg (MakeHuman's pelvis.L)
     /** Numbered schemes name every joint by its index once it is built. */
     void renumber(Skeleton &skeleton) const;
 

@@ -75,8 +75,8 @@ TEST_CASE("the zoo holds the variety issue 26 asks for")
     const std::vector<ZooRig> zoo = makeRigZoo();
     std::set<int> spines, necks, fingers, namings;
     std::set<double> scales;
-    int tuning = 0, heldOut = 0, face = 0, headEnd = 0, clavicles = 0, noClavicles = 0, twist = 0, noTwist = 0,
-        toes = 0, heels = 0, heelOnly = 0, aPose = 0, tPose = 0, unnamed = 0;
+    int tuning = 0, heldOut = 0, face = 0, headEnd = 0, clavicles = 0, noClavicles = 0, twist = 0,
+        noTwist = 0, toes = 0, heels = 0, heelOnly = 0, aPose = 0, tPose = 0, unnamed = 0;
     std::set<std::string> names;
     for (const ZooRig &rig : zoo) {
         const ZooSpec &s = rig.spec;
@@ -142,4 +142,3 @@ TEST_CASE("zoo rigs stand in the conventions' world: Y up, facing +Z, their left
         CHECK(rig.character.height == Approx(rig.spec.scale * 1.75).epsilon(0.3));
     }
 }
-
