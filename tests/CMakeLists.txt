@@ -8,8 +8,20 @@ function(linea_test_definitions target)
     LINEA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     LINEA_ASSIMP_MODELS="${LINEA_ASSIMP_MODELS}"
     LINEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    LINEA_IMPORT_EXE="$<TARGET_FILE:linea-import>")
+    LINEA_IMPORT_EXE="$<TARGET_FILE:linea-import>"
+    LINEA_RIGZOO_DIR="${LINEA_RIGZOO_DIR}")
 endfunction()
+
+# The rig zoo (issue 26): rigs made by Blender itself, its Rigify human, basic human and animal
+# metarigs skinned and exported with its FBX and glTF defaults by tests/blender/make_rigs.py,
+# once per ctest run as the fixture rigify_rigs. Tests that read them are tagged [rigify][.]
+# (hidden, so catch_discover_tests leaves them out) and run by one test requiring the fixture.
+# "Blender" in both names: the sanitizer run leaves Blender's tests out by name (setup.sh).
+set(LINEA_RIGZOO_DIR "${CMAKE_BINARY_DIR}/rigzoo")
+add_test(NAME "Blender makes the Rigify rigs (rigzoo/)"
+  COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/blender/make_rigs.py
+          -DOUT_DIR=${LINEA_RIGZOO_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/blender/make_rigs.cmake)
+set_tests_properties("Blender makes the Rigify rigs (rigzoo/)" PROPERTIES FIXTURES_SETUP rigify_rigs)
 
 # catch_discover_tests splits a test name at ';' (a CMake list): "a; b" became the CTest tests
 # "a" and " b", each matching no Catch test, so both passed without running anything. Refuse them.
@@ -31,6 +43,9 @@ target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/suppor
 target_link_libraries(core_tests PRIVATE linea_core assimp::assimp nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
 linea_test_definitions(core_tests)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
+add_test(NAME "core: Rigify rigs made by Blender import as humanoids ([rigify])" COMMAND core_tests "[rigify]")
+set_tests_properties("core: Rigify rigs made by Blender import as humanoids ([rigify])"
+  PROPERTIES FIXTURES_REQUIRED rigify_rigs)
 
 # Integration tests that drive linea-cli as a user would.
 file(GLOB LINEA_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
