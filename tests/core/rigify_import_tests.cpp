@@ -174,3 +174,30 @@ TEST_CASE("Rigify's wolf, cat and horse metarigs made by Blender import skinned 
     importZooRig("rigify_cat.glb", 174, 179);
     importZooRig("rigify_horse.glb", 70, 75);
 }
+
+TEST_CASE("Finishing an imported Rigify rig again changes nothing", "[rigify][.]")
+{
+    // finishCharacter says it is idempotent (loadCharacter finishes an import again). Found on
+    // the wolf: the first finish takes it for a humanoid lying down and stands it up on its
+    // hind legs; the second, on the stood-up skeleton, finds no humanoid and keeps the turn.
+    for (const char *name :
+         {"rigify_human.fbx", "rigify_human.glb", "rigify_basic_human.fbx", "rigify_basic_human.glb",
+          "rigify_wolf.glb", "rigify_cat.glb", "rigify_horse.glb"}) {
+        const auto path = zooFile(name);
+        if (!path)
+            continue;
+        const auto c = importCharacter(*path);
+        REQUIRE(c.ok());
+        Character again = *c;
+        REQUIRE(finishCharacter(again).ok());
+        INFO(name);
+        CHECK(again.humanoid.has_value() == c->humanoid.has_value());
+        if (again.humanoid && c->humanoid) {
+            CHECK(again.humanoid->root == c->humanoid->root);
+            CHECK(again.humanoid->extremities == c->humanoid->extremities);
+        }
+        CHECK(again.uprightRotation.angularDistance(c->uprightRotation) < 1e-9);
+        CHECK(again.floorOffset == Approx(c->floorOffset));
+        CHECK(again.height == Approx(c->height));
+    }
+}
