@@ -58,6 +58,13 @@
 <context>
     <name>linea::ImportCharacterDialog</name>
     <message numerus="yes">
+        <source>Rides with it: %1 and %n more</source>
+        <translation>
+            <numerusform>Rides with it: %1 and %n more</numerusform>
+            <numerusform>Rides with it: %1 and %n more</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
         <source>%n joints; a humanoid: the ten body lines of the paper.</source>
         <translation>
             <numerusform>%n joint; a humanoid: the ten body lines of the paper.</numerusform>

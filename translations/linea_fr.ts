@@ -169,6 +169,10 @@
         <translation>le solveur a besoin d’un squelette et d’un trait ajusté</translation>
     </message>
     <message>
+        <source>a body line's tip does not ride with the joint it ends at</source>
+        <translation>le bout d’une ligne du corps ne suit pas l’articulation où elle finit</translation>
+    </message>
+    <message>
         <source>the body line has no bone</source>
         <translation>la ligne du corps n’a aucun os</translation>
     </message>
@@ -1229,6 +1233,17 @@
     <message>
         <source>(none)</source>
         <translation>(aucune)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Rides with it: %1 and %n more</source>
+        <translation>
+            <numerusform>Suit rigidement : %1 et %n autre</numerusform>
+            <numerusform>Suit rigidement : %1 et %n autres</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Rides with it: %1</source>
+        <translation>Suit rigidement : %1</translation>
     </message>
     <message>
         <source>Choose a joint for %1.</source>

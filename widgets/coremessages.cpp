@@ -41,6 +41,7 @@ const char *const kTemplates[] = {
     QT_TRANSLATE_NOOP("CoreMessage", "the stroke is too short to solve for"),
     QT_TRANSLATE_NOOP("CoreMessage", "the body line names a joint the skeleton does not have"),
     QT_TRANSLATE_NOOP("CoreMessage", "the body line is not a chain of parent and child joints"),
+    QT_TRANSLATE_NOOP("CoreMessage", "a body line's tip does not ride with the joint it ends at"),
     QT_TRANSLATE_NOOP("CoreMessage", "every bone of the body line has zero length"),
     QT_TRANSLATE_NOOP("CoreMessage", "no bone of this body line is free to move"),
     QT_TRANSLATE_NOOP("CoreMessage", "the stroke is too far from the character to pose it: draw over or near the body"),

@@ -15,6 +15,8 @@ struct BenchOptions {
 void benchSolver(const BenchOptions &options, nlohmann::ordered_json &out);
 /** acc_* and ref_*: the paper's solver and the reference on traced strokes (benchaccuracy.cpp). */
 void benchAccuracy(const BenchOptions &options, nlohmann::ordered_json &out);
+/** Issue 26: every accuracy figure per rig of the zoo, and the worst rig's (acc_worst_*; benchrigs.cpp). */
+void benchRigs(const BenchOptions &options, nlohmann::ordered_json &out);
 /** sample_us, bvh_export_ms_10k, ... (benchanim.cpp). */
 void benchAnimation(const BenchOptions &options, nlohmann::ordered_json &out);
 /** project_load_ms_2000, project_save_ms_2000, peak_rss_mb_2000, ... (benchproject.cpp). */

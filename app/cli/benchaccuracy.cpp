@@ -7,6 +7,7 @@
 #include "eval/upsidedown.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -96,15 +97,29 @@ void printRig(const std::string &rig, const std::string &which, const Pass &p)
               << 100 * a.errMedian << " %), fixed " << f.msMedian << " ms, auto " << a.msMedian << " ms\n";
 }
 
+using ReachTargets = std::vector<std::pair<const Character *, Pose>>;
+
+/** Median final error and the share within 5 % of the height, over reach targets. */
+std::pair<double, double> reachFinals(const SolveOptions &options, const ReachTargets &targets, const ReachOptions &ro)
+{
+    StrokeSolver solver(options);
+    std::vector<double> finals;
+    for (const auto &[ch, target] : targets)
+        finals.push_back(reachTarget(solver, *ch, target, ro).posableFinalError);
+    const double within = double(std::count_if(finals.begin(), finals.end(), [](double e) { return e <= 0.05; }));
+    return {percentile(finals, 0.5), finals.empty() ? 0.0 : within / double(finals.size())};
+}
+
 /** Reach figures (median error after each stroke, within 5 %) for one solver over the targets. */
 void putReach(nlohmann::ordered_json &out, const std::string &prefix, const SolveOptions &options,
-              const std::vector<std::pair<const Character *, Pose>> &targets, bool verbose)
+              const ReachTargets &targets, bool verbose)
 {
     StrokeSolver solver(options);
     std::vector<std::vector<double>> after(6);
-    std::vector<double> finals, adherence;
+    std::vector<double> finals, posable, adherence;
     for (const auto &[ch, target] : targets) {
         const ReachResult r = reachTarget(solver, *ch, target);
+        posable.push_back(r.posableFinalError);
         for (size_t k = 0; k < r.errorAfter.size() && k < after.size(); ++k)
             after[k].push_back(r.errorAfter[k]);
         finals.push_back(r.finalError());
@@ -117,6 +132,11 @@ void putReach(nlohmann::ordered_json &out, const std::string &prefix, const Solv
     out[prefix + "reach_err_6"] = percentile(finals, 0.5);
     const double within = double(std::count_if(finals.begin(), finals.end(), [](double e) { return e <= 0.05; }));
     out[prefix + "reach_within5_6"] = within / double(finals.size());
+    // Issue 26: the same over the joints strokes pose (not the fingers or a face riding with a
+    // line's end, which no stroke bends by design).
+    out[prefix + "reach_posable_err_6"] = percentile(posable, 0.5);
+    out[prefix + "reach_posable_within5_6"] =
+        double(std::count_if(posable.begin(), posable.end(), [](double e) { return e <= 0.05; })) / double(posable.size());
     // Issue 12: adherence on real mocap frames (each of the six strokes, as solved).
     out[prefix + "reach_adherence_median"] = percentile(adherence, 0.5);
     out[prefix + "reach_adherence_p90"] = percentile(adherence, 0.9);
@@ -178,6 +198,75 @@ TurnOverCount randomTurnOvers(const std::vector<Rig> &rigs, int perRig, bool pic
         all.unasked += c.unasked;
     }
     return all;
+}
+
+/** The mocap clip a bench rig's reach targets come from ("" for a rig without one). */
+std::string reachClip(const std::string &rig)
+{
+    return rig == "cmu_01_01" ? "BVH/01_03.bvh" : rig == "boxing_toes" ? "BVH/Boxing_Toes.bvh" : "";
+}
+
+/**
+ * `perClip` frames of each rig's clip on it: spread evenly (seed 0, the bench's own frames), or
+ * drawn at random from the whole clip by `seed`.
+ */
+ReachTargets reachTargets(const std::vector<Rig> &rigs, int perClip, unsigned seed)
+{
+    ReachTargets targets;
+    for (const Rig &rig : rigs) {
+        const std::string clipFile = reachClip(rig.name);
+        if (clipFile.empty())
+            continue;
+        auto clip = readBvh(std::filesystem::path(modelsDir()) / clipFile);
+        if (!clip)
+            continue;
+        for (Pose &p : seed ? mocapTargets(rig.character, *clip, perClip, seed) : mocapTargets(rig.character, *clip, perClip))
+            targets.emplace_back(&rig.character, std::move(p));
+    }
+    return targets;
+}
+
+/**
+ * Issue 26, item 6: the reach protocol on frames drawn at random from the whole of each clip,
+ * three seeds (frames and tracing noise), none of them the frames the rules were tuned on.
+ * Figures per seed, their spread, and the worst seed's; errors over the joints strokes pose
+ * (ReachResult::posableFinalError).
+ */
+void putReachAnyFrames(nlohmann::ordered_json &out, const SolveOptions &paper, const SolveOptions &reference,
+                       const std::vector<Rig> &rigs, const BenchOptions &options)
+{
+    const std::array<unsigned, 3> seeds{101u, 202u, 303u};
+    const int perClip = options.quick ? 4 : 24;
+    double worstMedian = 0, worstWithin = 1, bestMedian = 1e300, refWorstMedian = 0;
+    int frames = 0;
+    for (unsigned seed : seeds) {
+        const ReachTargets targets = reachTargets(rigs, perClip, seed);
+        if (targets.empty())
+            return;
+        ReachOptions ro;
+        ro.seed = seed;
+        const auto [median, within] = reachFinals(paper, targets, ro);
+        const auto [refMedian, refWithin] = reachFinals(reference, targets, ro);
+        const std::string key = "reach_any_" + std::to_string(seed);
+        out[key + "_median"] = median;
+        out[key + "_within5"] = within;
+        out["ref_" + key + "_median"] = refMedian;
+        out["ref_" + key + "_within5"] = refWithin;
+        worstMedian = std::max(worstMedian, median);
+        bestMedian = std::min(bestMedian, median);
+        worstWithin = std::min(worstWithin, within);
+        refWorstMedian = std::max(refWorstMedian, refMedian);
+        frames = int(targets.size());
+        if (options.verbose)
+            std::cerr << "reach, any frames, seed " << seed << ": median " << 100 * median << " %, "
+                      << 100 * within << " % within 5 % (reference " << 100 * refMedian << " %), over "
+                      << targets.size() << " frames\n";
+    }
+    out["reach_any_frames"] = frames;
+    out["reach_any_worst_median"] = worstMedian;
+    out["reach_any_worst_within5"] = worstWithin;
+    out["reach_any_median_spread"] = worstMedian - bestMedian;
+    out["ref_reach_any_worst_median"] = refWorstMedian;
 }
 
 } // namespace
@@ -257,23 +346,14 @@ void benchAccuracy(const BenchOptions &options, nlohmann::ordered_json &out)
                   << " %\n";
 
     // Real poses: CMU 01_03 on 01_01's skeleton, Boxing_Toes on its own.
-    std::vector<std::pair<const Character *, Pose>> targets;
-    for (const Rig &rig : rigs) {
-        std::string clipFile = rig.name == "cmu_01_01" ? "BVH/01_03.bvh" : rig.name == "boxing_toes" ? "BVH/Boxing_Toes.bvh" : "";
-        if (clipFile.empty())
-            continue;
-        auto clip = readBvh(std::filesystem::path(modelsDir()) / clipFile);
-        if (!clip)
-            continue;
-        for (Pose &p : mocapTargets(rig.character, *clip, options.quick ? 3 : 12))
-            targets.emplace_back(&rig.character, std::move(p));
-    }
+    const ReachTargets targets = reachTargets(rigs, options.quick ? 3 : 12, 0);
     out["reach_targets"] = int(targets.size());
     // Issue 12's protocol compares problem (1) with an ideal solver of the same unknowns: no
     // floor, no contacts (free, above). "grounded_": the same strokes with both on.
     putReach(out, "", free, targets, options.verbose);
     putReach(out, "ref_", freeReference, targets, options.verbose);
     putReach(out, "grounded_", SolveOptions{}, targets, options.verbose);
+    putReachAnyFrames(out, free, freeReference, rigs, options);
 }
 
 } // namespace linea::cli

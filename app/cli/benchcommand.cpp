@@ -15,7 +15,9 @@ generated data and prints median figures. --json prints one JSON object; otherwi
 "name: value" line each.
   --cases N   strokes (or samples) per figure, default 200
   --quick     fewer repetitions (a smoke run, not for quoting)
-  --only S    one section: solver, accuracy, animation or project
+  --only S    one section: solver, accuracy, rigs, animation or project
+              (rigs: the accuracy figures per rig of the zoo, with Blender's Rigify
+              metarigs from the folder LINEA_RIGZOO_DIR names, when set)
   --verbose   per-rig accuracy figures on stderr
 )";
 } // namespace
@@ -35,8 +37,9 @@ int runBench(const std::vector<std::string> &argv)
     options.quick = args.has("--quick");
     options.verbose = args.has("--verbose");
     const std::string only = args.value("--only").value_or("");
-    if (!only.empty() && only != "solver" && only != "accuracy" && only != "animation" && only != "project")
-        return badInput("--only takes solver, accuracy, animation or project");
+    if (!only.empty() && only != "solver" && only != "accuracy" && only != "rigs" && only != "animation" &&
+        only != "project")
+        return badInput("--only takes solver, accuracy, rigs, animation or project");
     if (auto cases = args.value("--cases")) {
         try {
             options.cases = std::stoi(*cases);
@@ -56,6 +59,8 @@ int runBench(const std::vector<std::string> &argv)
         benchSolver(options, out);
     if (wanted("accuracy"))
         benchAccuracy(options, out);
+    if (wanted("rigs"))
+        benchRigs(options, out);
     if (wanted("animation"))
         benchAnimation(options, out);
     if (wanted("project"))

@@ -15,7 +15,9 @@ namespace {
 
 const char *kUsage = R"(usage: linea-cli chains --character SPEC
 
-Prints a character's humanoid extremities and body lines as JSON on stdout.
+Prints a character's humanoid extremities and body lines as JSON on stdout: each line's
+joints, its tips beyond its end joints (an extremity's own tip where no end site marks it:
+a head carrying a face, a hand its fingers, a foot its toes), and the joints riding with them.
 
 Options:
   --character SPEC  builtin:mannequin, or a rig file (BVH, FBX, glTF/GLB, Collada, .x);
@@ -43,7 +45,17 @@ nlohmann::ordered_json chainsJson(const Character &character, const std::string 
             nlohmann::ordered_json names = nlohmann::ordered_json::array();
             for (int j : line.joints)
                 names.push_back(skeleton.names[j]);
-            lines.push_back({{"id", line.id}, {"joints", names}});
+            // Issue 26: where the line ends beyond its first and last joint (an extremity's own
+            // tip, in that joint's frame), and the joints that ride with those ends.
+            nlohmann::ordered_json tips = nlohmann::ordered_json::array();
+            for (const LineTip &tip : line.tips)
+                tips.push_back(tip.present() ? nlohmann::ordered_json{{"joint", skeleton.names[tip.joint]},
+                                                                       {"offset", {tip.offset.x(), tip.offset.y(), tip.offset.z()}}}
+                                             : nlohmann::ordered_json());
+            nlohmann::ordered_json riders = nlohmann::ordered_json::array();
+            for (int j : lineRiders(skeleton, line))
+                riders.push_back(skeleton.names[j]);
+            lines.push_back({{"id", line.id}, {"joints", names}, {"tips", tips}, {"riders", riders}});
         }
         return lines;
     };

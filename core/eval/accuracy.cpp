@@ -10,33 +10,65 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 namespace linea {
 
 namespace {
 
-/** Joints the case measures: the whole line, or for a secondary case the line's free joints. */
-std::vector<int> measuredJoints(const Character &ch, const BendCase &c)
+/**
+ * Points of the line the case measures (indices into linePoints): the whole line, or for a
+ * secondary case the points the bend moved.
+ */
+std::vector<size_t> measuredPoints(const Character &ch, const BendCase &c)
 {
-    const std::vector<int> &path = caseLine(ch, c).joints;
-    if (c.primaryLine.empty())
-        return path;
-    const auto start = worldPositions(ch.skeleton, c.start), target = worldPositions(ch.skeleton, c.target);
-    std::vector<int> moved;
-    for (int j : path)
-        if ((start[j] - target[j]).norm() > 1e-9 * std::max(ch.height, 1e-12))
-            moved.push_back(j);
-    return moved.empty() ? path : moved;
+    const BodyLine &line = caseLine(ch, c);
+    const auto start = linePoints(line, worldTransforms(ch.skeleton, c.start));
+    const auto target = linePoints(line, worldTransforms(ch.skeleton, c.target));
+    std::vector<size_t> all(start.size()), moved;
+    for (size_t i = 0; i < start.size(); ++i) {
+        all[i] = i;
+        if (!c.primaryLine.empty() && (start[i] - target[i]).norm() > 1e-9 * std::max(ch.height, 1e-12))
+            moved.push_back(i);
+    }
+    return moved.empty() ? all : moved;
 }
 
-/** Projected length of the bones between consecutive measured joints of the line. */
-double measuredLength(const std::vector<Vec2> &px, const std::vector<int> &joints, const Skeleton &sk)
+/** Projected length of the bones between consecutive measured points of the line. */
+double measuredLength(const std::vector<Vec2> &px, const std::vector<size_t> &points)
 {
     double length = 0;
-    for (size_t i = 0; i + 1 < joints.size(); ++i)
-        if (sk.parents[joints[i]] == joints[i + 1] || sk.parents[joints[i + 1]] == joints[i])
-            length += (px[i + 1] - px[i]).norm();
+    for (size_t i = 0; i + 1 < points.size(); ++i)
+        if (points[i + 1] == points[i] + 1)
+            length += (px[points[i + 1]] - px[points[i]]).norm();
     return length;
+}
+
+/**
+ * Mean on-screen distance of the joints riding with the line's ends (lineRiders) from where they
+ * would be riding rigidly with their end joint as solved; nullopt when the line has none.
+ */
+std::optional<double> riderDistance(const Character &ch, const BendCase &c, const Pose &solved)
+{
+    const BodyLine &line = caseLine(ch, c);
+    const std::vector<int> riders = lineRiders(ch.skeleton, line);
+    if (riders.empty())
+        return std::nullopt;
+    const auto start = worldTransforms(ch.skeleton, c.start), got = worldTransforms(ch.skeleton, solved);
+    const Projector projector(c.stroke.camera, c.stroke.viewport);
+    // Each rider's end: the nearest ancestor that is one of the line's tip joints.
+    double sum = 0;
+    for (int r : riders) {
+        int end = ch.skeleton.parents[r];
+        while (end >= 0 && end != line.tips[0].joint && end != line.tips[1].joint)
+            end = ch.skeleton.parents[end];
+        if (end < 0)
+            continue;
+        const Vec3 local = start[end].rotation.conjugate() * (start[r].translation - start[end].translation);
+        const Vec3 rigid = got[end].translation + got[end].rotation * local;
+        sum += (projector.project(got[r].translation) - projector.project(rigid)).norm();
+    }
+    return sum / double(riders.size());
 }
 
 /** Bone-length-weighted mean angle (degrees) between projected bones and the curve's tangent. */
@@ -79,9 +111,9 @@ double percentile(std::vector<double> values, double p)
     return values[lo] + (pos - double(lo)) * (values[hi] - values[lo]);
 }
 
-double strokeAdherence(const Character &ch, const std::vector<int> &joints, const Pose &pose, const Stroke &stroke)
+double strokeAdherence(const Character &ch, const BodyLine &line, const Pose &pose, const Stroke &stroke)
 {
-    const auto px = projectJoints(ch.skeleton, pose, joints, stroke.camera, stroke.viewport);
+    const auto px = projectLine(ch.skeleton, pose, line, stroke.camera, stroke.viewport);
     const auto even = resamplePolyline(px, 64);
     const double length = polylineLength(resamplePolyline(stroke.points, 65));
     if (even.empty() || !(length > 0))
@@ -98,28 +130,31 @@ CaseFigures measureCase(const Character &ch, const BendCase &c, const Pose &solv
     const Skeleton &sk = ch.skeleton;
     const Camera &cam = c.stroke.camera;
     const Viewport &vp = c.stroke.viewport;
-    const std::vector<int> joints = measuredJoints(ch, c);
-    const auto target = projectJoints(sk, c.target, joints, cam, vp);
-    const auto got = projectJoints(sk, solved, joints, cam, vp);
-    const auto start = projectJoints(sk, c.start, joints, cam, vp);
-    const double length = std::max(measuredLength(target, joints, sk), 1e-9);
-    for (size_t i = 0; i < joints.size(); ++i) {
+    const BodyLine &bodyLine = caseLine(ch, c);
+    const std::vector<size_t> points = measuredPoints(ch, c);
+    const auto target = projectLine(sk, c.target, bodyLine, cam, vp);
+    const auto got = projectLine(sk, solved, bodyLine, cam, vp);
+    const auto start = projectLine(sk, c.start, bodyLine, cam, vp);
+    const double length = std::max(measuredLength(target, points), 1e-9);
+    for (size_t i : points) {
         f.jointError += (got[i] - target[i]).norm();
         f.restJointError += (start[i] - target[i]).norm();
     }
-    const auto line = projectJoints(sk, c.target, caseLine(ch, c).joints, cam, vp);
-    f.lineJointError = f.jointError / (double(joints.size()) * std::max(polylineLength(line), 1e-9));
-    f.restLineJointError = f.restJointError / (double(joints.size()) * std::max(polylineLength(line), 1e-9));
-    f.jointError /= double(joints.size()) * length;
-    f.restJointError /= double(joints.size()) * length;
+    const double lineLength = std::max(polylineLength(target), 1e-9);
+    f.lineJointError = f.jointError / (double(points.size()) * lineLength);
+    f.restLineJointError = f.restJointError / (double(points.size()) * lineLength);
+    f.jointError /= double(points.size()) * length;
+    f.restJointError /= double(points.size()) * length;
+    if (const auto detail = riderDistance(ch, c, solved)) {
+        f.detailError = *detail / lineLength;
+        f.hasDetail = true;
+    }
 
-    const std::vector<int> &path = caseLine(ch, c).joints;
     if (auto prepared = prepareStroke(c.stroke.points)) {
         const ArcLengthCurve curve(fitLoaCurve(prepared->samples));
-        f.tangentExcess = meanTangentAngle(projectJoints(sk, solved, path, cam, vp), curve) -
-                          meanTangentAngle(projectJoints(sk, c.target, path, cam, vp), curve);
+        f.tangentExcess = meanTangentAngle(got, curve) - meanTangentAngle(target, curve);
     }
-    f.adherence = strokeAdherence(ch, path, solved, c.stroke);
+    f.adherence = strokeAdherence(ch, bodyLine, solved, c.stroke);
     f.lineRight = solvedLine == caseLine(ch, c).id;
 
     // Joints that must stay: for a limb line every joint but the ones below its first joint.
@@ -143,6 +178,8 @@ AccuracySummary summarise(const std::vector<BendCase> &cases, const std::vector<
 {
     AccuracySummary s;
     std::vector<double> err, errScaled, errLine, tangent, adherence, ms;
+    double detailSum = 0;
+    int detailCount = 0;
     int right = 0;
     for (size_t i = 0; i < cases.size() && i < figures.size(); ++i) {
         const CaseFigures &f = figures[i];
@@ -156,6 +193,10 @@ AccuracySummary summarise(const std::vector<BendCase> &cases, const std::vector<
         }
         adherence.push_back(f.adherence);
         ms.push_back(f.ms);
+        if (f.hasDetail) {
+            detailSum += f.detailError;
+            ++detailCount;
+        }
         if (cases[i].distinguishable) {
             ++s.distinguishable;
             right += f.lineRight ? 1 : 0;
@@ -181,6 +222,7 @@ AccuracySummary summarise(const std::vector<BendCase> &cases, const std::vector<
     s.adherenceP90 = percentile(adherence, 0.9);
     s.autoRight = s.distinguishable > 0 ? double(right) / s.distinguishable : 0.0;
     s.msMedian = percentile(ms, 0.5);
+    s.detailError = detailCount > 0 ? detailSum / detailCount : 0.0;
     return s;
 }
 

@@ -18,6 +18,11 @@ struct CaseFigures {
     /// Secondary cases: the same mean over the joints that moved, over the whole generating
     /// line's projected length (issue 12's definition; jointError divides by the moved part's).
     double lineJointError = 0;
+    /// Issue 26's acc_detail_err: the mean distance on screen of every joint beyond the line's ends
+    /// (lineRiders: face, fingers, toes) from where it would be riding rigidly with its end
+    /// joint as solved, over the generating line's projected length. 0 when the line has none.
+    double detailError = 0;
+    bool hasDetail = false;
     double restLineJointError = 0; ///< the same for the start pose
     /// Bone-length-weighted mean angle between each projected bone of the line and the stroke's
     /// tangent at the stroke point nearest the bone's middle, minus the same for the target.
@@ -40,9 +45,8 @@ struct CaseFigures {
 CaseFigures measureCase(const Character &character, const BendCase &c, const Pose &solved,
                         const std::string &solvedLine);
 
-/** Mean distance of the projected `joints` of `pose` (resampled) to the stroke, over its length. */
-double strokeAdherence(const Character &character, const std::vector<int> &joints, const Pose &pose,
-                       const Stroke &stroke);
+/** Mean distance of the projected line of `pose` (resampled, tips included) to the stroke, over its length. */
+double strokeAdherence(const Character &character, const BodyLine &line, const Pose &pose, const Stroke &stroke);
 
 /** Aggregates over many cases (medians and 90th percentiles). */
 struct AccuracySummary {
@@ -51,6 +55,7 @@ struct AccuracySummary {
     double errScaledMedian = 0, errScaledP90 = 0; ///< scaled cases, same measure
     double errLineMedian = 0, errLineP90 = 0;     ///< unscaled, lineJointError
     double tangentExcess = 0;                     ///< median, unscaled cases
+    double detailError = 0;                       ///< mean of CaseFigures::detailError over cases that have riders
     double adherenceMedian = 0, adherenceP90 = 0; ///< every case
     double autoRight = 0;                         ///< fraction of distinguishable cases
     int worseThanRest = 0;      ///< cases where the start was > 1 % off and the solve is not closer

@@ -14,12 +14,31 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
+/** A line's nodes as joints: its joints, with -1 for each tip (BodyLine::tips) around them. */
+std::vector<int> nodeJoints(const BodyLine &line)
+{
+    std::vector<int> nodes;
+    if (line.tips[0].present())
+        nodes.push_back(-1);
+    nodes.insert(nodes.end(), line.joints.begin(), line.joints.end());
+    if (line.tips[1].present())
+        nodes.push_back(-1);
+    return nodes;
+}
+
+std::vector<Vec3> nodePositions(const Skeleton &sk, const BodyLine &line, const Pose &pose)
+{
+    return linePoints(line, worldTransforms(sk, pose));
+}
+
 int lcaNode(const Skeleton &sk, const std::vector<int> &path)
 {
     for (int k = 0; k < int(path.size()); ++k) {
+        if (path[k] < 0)
+            continue; // a tip hangs from its neighbour
         const int p = sk.parents[path[k]];
-        const bool up = k + 1 < int(path.size()) && p == path[k + 1];
-        const bool down = k > 0 && p == path[k - 1];
+        const bool up = k + 1 < int(path.size()) && path[k + 1] >= 0 && p == path[k + 1];
+        const bool down = k > 0 && path[k - 1] >= 0 && p == path[k - 1];
         if (!up && !down)
             return k;
     }
@@ -58,7 +77,8 @@ std::vector<unsigned char> freeJoints(const Skeleton &sk, const std::vector<unsi
     return free;
 }
 
-double boneLength(const std::vector<Vec3> &rest, int a, int b) { return (rest[a] - rest[b]).norm(); }
+/** Length of the bone between nodes a and b of a line's points. */
+double boneLength(const std::vector<Vec3> &points, int a, int b) { return (points[a] - points[b]).norm(); }
 
 /**
  * Turning angles for a C or S bend of `total` radians along the path: the curvature is spread
@@ -91,12 +111,12 @@ std::vector<double> spreadBend(const std::vector<int> &nodes, const std::vector<
     return turning;
 }
 
-/** Per path node, half the in-plane length of its two bones (about `axis`). */
-std::vector<double> nodeArc(const std::vector<Vec3> &world, const std::vector<int> &path, const Vec3 &axis)
+/** Per line node, half the in-plane length of its two bones (about `axis`). */
+std::vector<double> nodeArc(const std::vector<Vec3> &points, const Vec3 &axis)
 {
-    std::vector<double> arc(path.size(), 0.0);
-    for (size_t k = 0; k + 1 < path.size(); ++k) {
-        const Vec3 d = world[path[k + 1]] - world[path[k]];
+    std::vector<double> arc(points.size(), 0.0);
+    for (size_t k = 0; k + 1 < points.size(); ++k) {
+        const Vec3 d = points[k + 1] - points[k];
         const double len = (d - d.dot(axis) * axis).norm();
         arc[k] += 0.5 * len;
         arc[k + 1] += 0.5 * len;
@@ -110,12 +130,12 @@ struct CaseView {
 };
 
 /** In-plane share of a line's length seen from a camera (1: across the view, 0: end-on). */
-double inPlaneShare(const std::vector<Vec3> &world, const std::vector<int> &path, const Camera &camera)
+double inPlaneShare(const std::vector<Vec3> &points, const Camera &camera)
 {
     const Vec3 a = viewingPlaneAxis(camera);
     double all = 0, in = 0;
-    for (size_t k = 0; k + 1 < path.size(); ++k) {
-        const Vec3 d = world[path[k + 1]] - world[path[k]];
+    for (size_t k = 0; k + 1 < points.size(); ++k) {
+        const Vec3 d = points[k + 1] - points[k];
         all += d.norm();
         in += (d - d.dot(a) * a).norm();
     }
@@ -124,12 +144,12 @@ double inPlaneShare(const std::vector<Vec3> &world, const std::vector<int> &path
 
 CaseView randomView(const Character &ch, const BendCaseOptions &o, std::mt19937 &rng);
 
-/** A random view that sees `path` mostly in its plane: a line seen end-on is not drawn from there. */
+/** A random view that sees a line (its points) mostly in its plane: a line seen end-on is not drawn from there. */
 CaseView drawableView(const Character &ch, const BendCaseOptions &o, std::mt19937 &rng,
-                      const std::vector<Vec3> &restPos, const std::vector<int> &path)
+                      const std::vector<Vec3> &points)
 {
     CaseView v = randomView(ch, o, rng);
-    for (int tries = 0; tries < 20 && inPlaneShare(restPos, path, v.camera) < o.minInPlaneShare; ++tries)
+    for (int tries = 0; tries < 20 && inPlaneShare(points, v.camera) < o.minInPlaneShare; ++tries)
         v = randomView(ch, o, rng);
     return v;
 }
@@ -149,7 +169,7 @@ void traceCase(const Character &ch, BendCase &c, const Camera &camera, double sc
                const BendCaseOptions &o, std::mt19937 &rng)
 {
     const BodyLine &line = caseLine(ch, c);
-    const auto target = projectJoints(ch.skeleton, c.target, line.joints, camera, o.viewport);
+    const auto target = projectLine(ch.skeleton, c.target, line, camera, o.viewport);
     TraceStyle style = o.trace;
     style.scale = scale;
     style.reversed = reversed;
@@ -166,15 +186,15 @@ void traceCase(const Character &ch, BendCase &c, const Camera &camera, double sc
     for (int other = 0; c.limb && other < int(ch.limbLines.size()); ++other) {
         if (other == c.line)
             continue;
-        const auto mine = projectJoints(ch.skeleton, c.start, line.joints, camera, o.viewport);
-        const auto px = projectJoints(ch.skeleton, c.start, ch.limbLines[other].joints, camera, o.viewport);
+        const auto mine = projectLine(ch.skeleton, c.start, line, camera, o.viewport);
+        const auto px = projectLine(ch.skeleton, c.start, ch.limbLines[other], camera, o.viewport);
         if (polylineDistance(px, mine) < 0.05 * polylineLength(mine))
             c.distinguishable = false;
     }
     for (int other = 0; !c.limb && other < int(ch.bodyLines.size()); ++other) {
         if (other == c.line)
             continue;
-        const auto px = projectJoints(ch.skeleton, c.target, ch.bodyLines[other].joints, camera, o.viewport);
+        const auto px = projectLine(ch.skeleton, c.target, ch.bodyLines[other], camera, o.viewport);
         if (polylineDistance(px, target) < 0.02 * length)
             c.distinguishable = false;
     }
@@ -196,7 +216,7 @@ std::vector<double> bendAngles(const Skeleton &skeleton, const std::vector<int> 
     std::vector<double> angles(skeleton.size(), 0.0);
     const int lca = lcaNode(skeleton, path);
     for (int k = 0; k < int(path.size()) && k < int(turning.size()); ++k) {
-        if (k == lca)
+        if (k == lca || path[k] < 0)
             continue;
         // Before the common ancestor the joint at node k turns the part of the line before k, so
         // the turning seen walking the path is the opposite of its rotation; after it, the same.
@@ -255,24 +275,24 @@ std::vector<BendCase> makeBendCases(const Character &ch, int count, unsigned see
     std::uniform_real_distribution<double> unit(0.0, 1.0), sym(-1.0, 1.0);
     const Skeleton &sk = ch.skeleton;
     const Pose rest = Pose::rest(sk);
-    const auto restPos = worldPositions(sk, rest);
     for (int i = 0; i < count; ++i) {
         BendCase c;
         c.line = i % int(ch.bodyLines.size());
-        const std::vector<int> &path = ch.bodyLines[c.line].joints;
-        const CaseView v = drawableView(ch, o, rng, restPos, path);
+        const std::vector<int> path = nodeJoints(ch.bodyLines[c.line]);
+        const std::vector<Vec3> restPts = nodePositions(sk, ch.bodyLines[c.line], rest);
+        const CaseView v = drawableView(ch, o, rng, restPts);
         c.view = v.view;
         const int lca = lcaNode(sk, path);
         const auto [first, last] = extremityNodes(ch, path);
         std::vector<int> nodes;
         for (int k = first; k <= last; ++k)
-            if (k != lca && k > 0 && k + 1 < int(path.size()) && boneLength(restPos, path[k - 1], path[k]) > 1e-9 &&
-                boneLength(restPos, path[k], path[k + 1]) > 1e-9)
+            if (k != lca && k > 0 && k + 1 < int(path.size()) && path[k] >= 0 &&
+                boneLength(restPts, k - 1, k) > 1e-9 && boneLength(restPts, k, k + 1) > 1e-9)
                 nodes.push_back(k);
         c.sShape = rng() % 2;
         c.bendDeg = o.minBendDeg + (o.maxBendDeg - o.minBendDeg) * unit(rng);
         const Vec3 axis = viewingPlaneAxis(v.camera);
-        const auto turning = spreadBend(nodes, nodeArc(restPos, path, axis), c.bendDeg * kDeg, c.sShape, rng);
+        const auto turning = spreadBend(nodes, nodeArc(restPts, axis), c.bendDeg * kDeg, c.sShape, rng);
         const double tilt = o.tiltDeg * kDeg * sym(rng);
         const ViewFrame frame = viewFrame(v.camera);
         const Vec3 shift = o.rootShift * ch.height * (sym(rng) * frame.right + sym(rng) * frame.up);
@@ -297,7 +317,6 @@ std::vector<BendCase> makeSecondaryCases(const Character &ch, int count, unsigne
     std::uniform_real_distribution<double> unit(0.0, 1.0), sym(-1.0, 1.0);
     const Skeleton &sk = ch.skeleton;
     const Pose rest = Pose::rest(sk);
-    const auto restPos = worldPositions(sk, rest);
     int attempts = 0;
     while (int(cases.size()) < count && attempts++ < 20 * count) {
         const char *primaryId = (rng() % 2) ? "head-left_foot" : "head-right_foot";
@@ -309,44 +328,48 @@ std::vector<BendCase> makeSecondaryCases(const Character &ch, int count, unsigne
         if (rng() % 2) {
             const CaseView pv = randomView(ch, o, rng);
             std::vector<int> nodes;
-            const auto [first, last] = extremityNodes(ch, primary->joints);
-            const int lca = lcaNode(sk, primary->joints);
-            for (int k = std::max(first, 1); k <= last && k + 1 < int(primary->joints.size()); ++k)
-                if (k != lca)
+            const std::vector<int> primaryNodes = nodeJoints(*primary);
+            const auto [first, last] = extremityNodes(ch, primaryNodes);
+            const int lca = lcaNode(sk, primaryNodes);
+            for (int k = std::max(first, 1); k <= last && k + 1 < int(primaryNodes.size()); ++k)
+                if (k != lca && primaryNodes[k] >= 0)
                     nodes.push_back(k);
             const auto turning =
-                spreadBend(nodes, nodeArc(restPos, primary->joints, viewingPlaneAxis(pv.camera)),
+                spreadBend(nodes, nodeArc(nodePositions(sk, *primary, rest), viewingPlaneAxis(pv.camera)),
                            (20 + 40 * unit(rng)) * kDeg, rng() % 2, rng);
             start = rotateAboutAxis(sk, rest, viewingPlaneAxis(pv.camera),
-                                    bendAngles(sk, primary->joints, turning, 0.0));
+                                    bendAngles(sk, primaryNodes, turning, 0.0));
             if (o.aboveFloor)
                 liftOntoFloor(ch, start);
         }
         std::vector<unsigned char> locked(sk.size(), 0);
         for (int j : primary->joints)
             locked[j] = 1;
+        for (int j : lineRiders(sk, *primary))
+            locked[j] = 1; // as the solver locks them (StrokeSolver::buildCandidates)
         const auto free = freeJoints(sk, locked);
         BendCase c;
         c.line = int(rng() % ch.bodyLines.size());
         if (ch.bodyLines[c.line].id == primaryId)
             continue;
-        const std::vector<int> &path = ch.bodyLines[c.line].joints;
+        const std::vector<int> path = nodeJoints(ch.bodyLines[c.line]);
+        const std::vector<Vec3> startPts = nodePositions(sk, ch.bodyLines[c.line], start);
+        const std::vector<Vec3> restPts = nodePositions(sk, ch.bodyLines[c.line], rest);
         const auto [first, last] = extremityNodes(ch, path);
         std::vector<int> nodes;
         for (int k = std::max(first, 1); k <= last && k + 1 < int(path.size()); ++k)
-            if (free[path[k]] && boneLength(restPos, path[k - 1], path[k]) > 1e-9 &&
-                boneLength(restPos, path[k], path[k + 1]) > 1e-9)
+            if (path[k] >= 0 && free[path[k]] && boneLength(restPts, k - 1, k) > 1e-9 &&
+                boneLength(restPts, k, k + 1) > 1e-9)
                 nodes.push_back(k);
         if (nodes.size() < 2)
             continue;
         const CaseView v = randomView(ch, o, rng);
-        if (inPlaneShare(worldPositions(sk, start), path, v.camera) < o.minInPlaneShare)
+        if (inPlaneShare(startPts, v.camera) < o.minInPlaneShare)
             continue;
         c.view = v.view;
         c.sShape = rng() % 2;
         c.bendDeg = o.minBendDeg + (o.maxBendDeg - o.minBendDeg) * unit(rng);
-        const auto startPos = worldPositions(sk, start);
-        const auto turning = spreadBend(nodes, nodeArc(startPos, path, viewingPlaneAxis(v.camera)),
+        const auto turning = spreadBend(nodes, nodeArc(startPts, viewingPlaneAxis(v.camera)),
                                         c.bendDeg * kDeg, c.sShape, rng);
         c.start = start;
         c.target = rotateAboutAxis(sk, start, viewingPlaneAxis(v.camera), bendAngles(sk, path, turning, 0.0));
@@ -376,27 +399,27 @@ std::vector<BendCase> makeLimbCases(const Character &ch, int count, unsigned see
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const Skeleton &sk = ch.skeleton;
     const Pose rest = Pose::rest(sk);
-    const auto restPos = worldPositions(sk, rest);
     for (int i = 0; i < count; ++i) {
         BendCase c;
         c.limb = true;
         c.line = i % int(ch.limbLines.size());
-        const std::vector<int> &path = ch.limbLines[c.line].joints;
-        const CaseView v = drawableView(ch, o, rng, restPos, path);
+        const std::vector<int> path = nodeJoints(ch.limbLines[c.line]);
+        const std::vector<Vec3> restPts = nodePositions(sk, ch.limbLines[c.line], rest);
+        const CaseView v = drawableView(ch, o, rng, restPts);
         c.view = v.view;
         // Every joint of the limb that may turn (the first one too, unless it carries joints off
         // the limb) takes part of the bend; the first joint's turn swings the whole limb.
         std::vector<unsigned char> locked;
-        limbLocks(sk, path, locked);
+        limbLocks(sk, ch.limbLines[c.line].joints, locked);
         const auto free = freeJoints(sk, locked);
         std::vector<int> nodes;
         for (int k = 0; k + 1 < int(path.size()); ++k)
-            if (free[path[k]] && boneLength(restPos, path[k], path[k + 1]) > 1e-9)
+            if (path[k] >= 0 && free[path[k]] && boneLength(restPts, k, k + 1) > 1e-9)
                 nodes.push_back(k);
         c.sShape = rng() % 2;
         c.bendDeg = o.minBendDeg + (o.maxBendDeg - o.minBendDeg) * unit(rng);
         const Vec3 axis = viewingPlaneAxis(v.camera);
-        const auto turning = spreadBend(nodes, nodeArc(restPos, path, axis), c.bendDeg * kDeg, c.sShape, rng);
+        const auto turning = spreadBend(nodes, nodeArc(restPts, axis), c.bendDeg * kDeg, c.sShape, rng);
         std::vector<double> angles(sk.size(), 0.0);
         for (int k : nodes)
             angles[path[k]] = turning[k];

@@ -29,6 +29,7 @@ struct ReachOptions {
     double distanceHeights = 2.4;
     TraceStyle trace;
     int rounds = 1; ///< the six strokes drawn this many times
+    unsigned seed = 7; ///< the tracing noise's
 };
 
 /** Root-relative 3D joint error after each stroke, mean over all joints, fraction of the height. */
@@ -38,11 +39,16 @@ struct ReachResult {
     /// mean distance to the stroke over the stroke's length): issue 12's "on real mocap frames".
     std::vector<double> adherenceAfter;
     double startError = 0;
+    /// The final error over the joints strokes pose: every joint but those riding rigidly with
+    /// a line's end (lineRiders: fingers beyond a hand's own tip, a face), which no stroke bends
+    /// by design (issue 26), whatever the mocap frame did with them.
+    double posableFinalError = 0;
     double finalError() const { return errorAfter.empty() ? startError : errorAfter.back(); }
 };
 
-/** Root-relative mean joint distance between two poses, over the height. */
-double rootRelativeError(const Character &character, const Pose &a, const Pose &b);
+/** Root-relative mean joint distance between two poses, over the height (`joints`: only those, when given). */
+double rootRelativeError(const Character &character, const Pose &a, const Pose &b,
+                         const std::vector<unsigned char> *joints = nullptr);
 
 /** Traces the protocol through `target` and solves it from rest with `solver`. */
 ReachResult reachTarget(StrokeSolver &solver, const Character &character, const Pose &target,
@@ -53,5 +59,12 @@ ReachResult reachTarget(StrokeSolver &solver, const Character &character, const 
  * each moved over the rest root (horizontally) and with its hips turned to face as at rest.
  */
 std::vector<Pose> mocapTargets(const Character &character, const BvhClip &clip, int count);
+
+/**
+ * The same with `count` frames drawn at random from the whole clip (issue 26: reach on any
+ * frames, not only the bench's evenly spaced ones), distinct and in clip order; deterministic for
+ * a seed.
+ */
+std::vector<Pose> mocapTargets(const Character &character, const BvhClip &clip, int count, unsigned seed);
 
 } // namespace linea

@@ -57,6 +57,8 @@ std::vector<unsigned char> movedChain(const Character &ch, const BodyLine &line,
     std::vector<unsigned char> belowLocked(sk.size(), 0);
     for (int j : primary->joints)
         belowLocked[j] = 1;
+    for (int j : lineRiders(sk, *primary))
+        belowLocked[j] = 1;
     for (int j = sk.size() - 1; j >= 0; --j)
         if (belowLocked[j] && sk.parents[j] >= 0)
             belowLocked[sk.parents[j]] = 1;

@@ -104,6 +104,16 @@ std::vector<Vec2> projectJoints(const Skeleton &skeleton, const Pose &pose, cons
     return out;
 }
 
+std::vector<Vec2> projectLine(const Skeleton &skeleton, const Pose &pose, const BodyLine &line,
+                              const Camera &camera, const Viewport &viewport)
+{
+    const Projector projector(camera, viewport);
+    std::vector<Vec2> out;
+    for (const Vec3 &p : linePoints(line, worldTransforms(skeleton, pose)))
+        out.push_back(projector.project(p));
+    return out;
+}
+
 Pose rotateAboutAxis(const Skeleton &skeleton, const Pose &start, const Vec3 &axis,
                      const std::vector<double> &angles, const Vec3 &rootShift)
 {

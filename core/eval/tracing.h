@@ -50,6 +50,10 @@ std::vector<Vec2> traceThrough(std::vector<Vec2> polyline, const TraceStyle &sty
 std::vector<Vec2> projectJoints(const Skeleton &skeleton, const Pose &pose, const std::vector<int> &joints,
                                 const Camera &camera, const Viewport &viewport);
 
+/** Pixels of a body line's points in a pose: its tips and joints (linePoints). */
+std::vector<Vec2> projectLine(const Skeleton &skeleton, const Pose &pose, const BodyLine &line,
+                              const Camera &camera, const Viewport &viewport);
+
 /**
  * A pose made of rotations about one world axis applied to `start` (the view-plane rotations
  * of §5, built independently of the solver): joint j turns by angles[j] about `axis`, in world

@@ -99,21 +99,127 @@ std::vector<int> jointPath(const Skeleton &skeleton, int from, int to)
     return up;
 }
 
+namespace {
+
+/** Every descendant of `joint` (not itself), depth first. */
+std::vector<int> descendants(const std::vector<std::vector<int>> &children, int joint)
+{
+    std::vector<int> out, stack(children[joint].begin(), children[joint].end());
+    while (!stack.empty()) {
+        const int j = stack.back();
+        stack.pop_back();
+        out.push_back(j);
+        stack.insert(stack.end(), children[j].begin(), children[j].end());
+    }
+    return out;
+}
+
+/** A line's end at an extremity: the joint the path ends at, and its tip beyond it if any. */
+std::pair<int, LineTip> lineEnd(const Skeleton &skeleton, int extremity, Extremity kind)
+{
+    const ExtremityEnd end = extremityEnd(skeleton, extremity, kind);
+    return {end.leaf >= 0 ? end.leaf : extremity, end.tip};
+}
+
+} // namespace
+
+ExtremityEnd extremityEnd(const Skeleton &skeleton, int joint, Extremity kind)
+{
+    ExtremityEnd end;
+    if (joint < 0 || joint >= skeleton.size())
+        return end;
+    const auto children = skeleton.children();
+    if (children[joint].empty())
+        return end; // the extremity is a leaf: the line ends at it
+    // One unbranched chain down to a leaf (an end site; a foot's toe and its end site): the file
+    // says where the tip is, and the chain's joints are the line's own (a toe bends with it).
+    int below = joint;
+    while (children[below].size() == 1)
+        below = children[below][0];
+    if (children[below].empty()) {
+        end.leaf = below;
+        return end;
+    }
+    const auto world = restWorldTransforms(skeleton);
+    const Vec3 at = world[joint].translation;
+    const int farthest = extremityTip(skeleton, joint);
+    Vec3 tip = world[farthest].translation;
+    if (kind == Extremity::Head || kind == Extremity::LeftHand || kind == Extremity::RightHand) {
+        // A head continues the neck and a hand the forearm; what the joint carries (a face rig,
+        // eyes, fingers) says how far, measured along that bone, not where its farthest leaf
+        // points (a brow or a thumb off to one side).
+        Vec3 along = Vec3::Zero();
+        for (int p = skeleton.parents[joint]; p >= 0 && along.norm() < 1e-9; p = skeleton.parents[p])
+            along = at - world[p].translation;
+        if (along.norm() >= 1e-9) {
+            along.normalize();
+            double extent = 0;
+            for (int d : descendants(children, joint))
+                extent = std::max(extent, (world[d].translation - at).dot(along));
+            if (extent > 1e-6 * std::max((tip - at).norm(), 1e-12))
+                tip = at + extent * along;
+        }
+    }
+    end.tip.joint = joint;
+    end.tip.offset = world[joint].rotation.conjugate() * (tip - at);
+    return end;
+}
+
+std::vector<int> extremityRiders(const Skeleton &skeleton, int joint, Extremity kind)
+{
+    if (joint < 0 || joint >= skeleton.size() || extremityEnd(skeleton, joint, kind).leaf >= 0)
+        return {};
+    std::vector<int> riders = descendants(skeleton.children(), joint);
+    std::sort(riders.begin(), riders.end());
+    return riders;
+}
+
+std::vector<Vec3> linePoints(const BodyLine &line, std::span<const RigidTransform> world)
+{
+    std::vector<Vec3> points;
+    points.reserve(line.joints.size() + 2);
+    if (line.tips[0].present())
+        points.push_back(line.tips[0].position(world[line.tips[0].joint]));
+    for (int j : line.joints)
+        points.push_back(world[j].translation);
+    if (line.tips[1].present())
+        points.push_back(line.tips[1].position(world[line.tips[1].joint]));
+    return points;
+}
+
+std::vector<int> lineRiders(const Skeleton &skeleton, const BodyLine &line)
+{
+    const auto children = skeleton.children();
+    std::vector<unsigned char> onLine(skeleton.size(), 0);
+    for (int j : line.joints)
+        onLine[j] = 1;
+    std::vector<int> riders;
+    for (const LineTip &tip : line.tips)
+        if (tip.present())
+            for (int d : descendants(children, tip.joint))
+                if (!onLine[d])
+                    riders.push_back(d);
+    std::sort(riders.begin(), riders.end());
+    riders.erase(std::unique(riders.begin(), riders.end()), riders.end());
+    return riders;
+}
+
 std::vector<BodyLine> humanoidBodyLines(const Skeleton &skeleton, const HumanoidMap &map)
 {
     std::vector<BodyLine> lines;
     if (!map.complete())
         return lines;
-    std::array<int, kExtremityCount> tips{};
+    std::array<std::pair<int, LineTip>, kExtremityCount> ends{};
     for (int e = 0; e < kExtremityCount; ++e)
-        tips[e] = extremityTip(skeleton, map.extremities[e]);
+        ends[e] = lineEnd(skeleton, map.extremities[e], static_cast<Extremity>(e));
     // Pairs in conventions.md order: (head, left_hand), (head, right_hand), ..., (left_foot, right_foot).
     for (int a = 0; a < kExtremityCount; ++a) {
         for (int b = a + 1; b < kExtremityCount; ++b) {
             BodyLine line;
             line.id = std::string(extremityId(static_cast<Extremity>(a))) + "-" +
                       extremityId(static_cast<Extremity>(b));
-            line.joints = jointPath(skeleton, tips[a], tips[b]);
+            line.joints = jointPath(skeleton, ends[a].first, ends[b].first);
+            line.tips = {ends[a].second, ends[b].second};
             lines.push_back(std::move(line));
         }
     }
@@ -175,16 +281,17 @@ std::vector<BodyLine> humanoidLimbLines(const Skeleton &skeleton, const Humanoid
     if (!map.complete())
         return lines;
     const auto world = restWorldTransforms(skeleton);
-    auto add = [&](const char *id, int first, int end) {
-        const int tip = extremityTip(skeleton, end);
-        if (first < 0 || tip < 0 || first == tip || !isAncestor(skeleton, first, tip))
+    auto add = [&](const char *id, int first, Extremity kind) {
+        const auto [last, tip] = lineEnd(skeleton, map.joint(kind), kind);
+        if (first < 0 || last < 0 || first == last || !isAncestor(skeleton, first, last))
             return;
-        lines.push_back({id, jointPath(skeleton, first, tip)});
+        BodyLine line{id, jointPath(skeleton, first, last), {}};
+        line.tips[1] = tip;
+        lines.push_back(std::move(line));
     };
-    add("left_arm", bonesAbove(skeleton, world, map.joint(Extremity::LeftHand), 2), map.joint(Extremity::LeftHand));
-    add("right_arm", bonesAbove(skeleton, world, map.joint(Extremity::RightHand), 2), map.joint(Extremity::RightHand));
-    add("left_leg", bonesAbove(skeleton, world, map.joint(Extremity::LeftFoot), 2), map.joint(Extremity::LeftFoot));
-    add("right_leg", bonesAbove(skeleton, world, map.joint(Extremity::RightFoot), 2), map.joint(Extremity::RightFoot));
+    for (const auto &[id, kind] : {std::pair{"left_arm", Extremity::LeftHand}, std::pair{"right_arm", Extremity::RightHand},
+                                   std::pair{"left_leg", Extremity::LeftFoot}, std::pair{"right_leg", Extremity::RightFoot}})
+        add(id, bonesAbove(skeleton, world, map.joint(kind), 2), kind);
     // The neck starts below the joint where the arms leave the spine (the chest).
     const int head = map.joint(Extremity::Head);
     const std::vector<int> toArm = jointPath(skeleton, head, map.joint(Extremity::LeftHand));
@@ -192,8 +299,8 @@ std::vector<BodyLine> humanoidLimbLines(const Skeleton &skeleton, const Humanoid
     while (lca + 1 < toArm.size() && skeleton.parents[toArm[lca]] == toArm[lca + 1])
         ++lca;
     const int neck = lca > 0 ? toArm[lca - 1] : -1; // toArm[lca]: the chest; its child on the head's side
-    add("neck", neck, head);
-    add("spine", map.root, head);
+    add("neck", neck, Extremity::Head);
+    add("spine", map.root, Extremity::Head);
     return lines;
 }
 

@@ -2,7 +2,9 @@
 
 #include "skeleton/humanoid.h"
 
+#include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,17 +12,65 @@
 namespace linea {
 
 /**
+ * Where a body line ends beyond its last joint (issue 26): a point fixed in `joint`'s frame, the
+ * extremity's own tip when no single end site marks it (a head carrying a face rig, a hand its
+ * fingers, a foot its toes and heel). Whatever hangs below `joint` rides with it rigidly: no
+ * stroke on the line bends a face bone or a finger. joint -1: the line ends at its last joint.
+ */
+struct LineTip {
+    int joint = -1;
+    Vec3 offset = Vec3::Zero(); ///< in the joint's world frame: tip = world.translation + world.rotation * offset
+
+    bool present() const { return joint >= 0; }
+    Vec3 position(const RigidTransform &world) const { return world.translation + world.rotation * offset; }
+};
+
+/**
  * A body line (paper §2): a maximal linear chain of bones. `joints` is the path of joints from
- * the first end's tip to the second end's tip; consecutive joints are parent and child, and
- * each consecutive pair is one bone.
+ * the first end to the second; consecutive joints are parent and child, and each consecutive
+ * pair is one bone. tips[0] (before joints.front()) and tips[1] (after joints.back()) add the
+ * extremities' own bones where no end-site joint stands for them.
  */
 struct BodyLine {
     std::string id;
     std::vector<int> joints;
+    std::array<LineTip, 2> tips{};
 };
+
+/**
+ * The line's points in order: tips[0], every joint, tips[1] (world positions of a pose's
+ * transforms). What a stroke along the line is drawn through.
+ */
+std::vector<Vec3> linePoints(const BodyLine &line, std::span<const RigidTransform> world);
+
+/**
+ * The joints that ride with a line's ends: every descendant of an end joint that carries a tip
+ * (face, eyes, fingers, toes, twist leaves), not on the line itself.
+ */
+std::vector<int> lineRiders(const Skeleton &skeleton, const BodyLine &line);
 
 /** The leaf below an extremity joint along its own bone (head -> head top, foot -> toe tip). */
 int extremityTip(const Skeleton &skeleton, int joint);
+
+/**
+ * An extremity's own tip (issue 26): the leaf of the one unbranched chain below it when it has
+ * one (an end site, a foot's toe and its end site: `leaf` set, the chain's joints belong to the
+ * line), else a point along its own bone as far as what it carries reaches (`tip`): a head or a
+ * hand continues the bone before it (neck, forearm) to its farthest descendant along that
+ * direction; a foot reaches its farthest leaf (the toes). What branches below (a face rig, eyes,
+ * fingers, toes and a heel) then rides with the extremity.
+ */
+struct ExtremityEnd {
+    int leaf = -1; ///< the end-site joint that is the tip, or -1
+    LineTip tip;   ///< the virtual tip when there is no such leaf (and the joint has descendants)
+};
+ExtremityEnd extremityEnd(const Skeleton &skeleton, int joint, Extremity kind);
+
+/**
+ * What rides with an extremity, rigidly (issue 26; the import dialog lists them): every joint
+ * below it but the end site that is its tip. Empty for a leaf or a joint with only an end site.
+ */
+std::vector<int> extremityRiders(const Skeleton &skeleton, int joint, Extremity kind);
 
 /** The ten humanoid body lines, ids as in docs/conventions.md ("head-left_hand", ...). */
 std::vector<BodyLine> humanoidBodyLines(const Skeleton &skeleton, const HumanoidMap &map);

@@ -132,6 +132,10 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
             mLocked.assign(sk.size(), 0);
             for (int j : primary->joints)
                 mLocked[j] = 1;
+            // What rides with its ends (toes, fingers, a face) is held with them: the locked foot
+            // keeps its turn, not only its place.
+            for (int j : lineRiders(sk, *primary))
+                mLocked[j] = 1;
         }
     }
     LineProblem problem;
@@ -146,10 +150,19 @@ Status StrokeSolver::buildCandidates(const Character &character, const Stroke &s
     problem.height = character.height;
     std::string firstError;
     auto add = [&](int line, bool limb, bool reversed) {
-        const std::vector<int> &joints = limb ? character.limbLines[line].joints : character.bodyLines[line].joints;
+        const BodyLine &bodyLine = limb ? character.limbLines[line] : character.bodyLines[line];
+        const std::vector<int> &joints = bodyLine.joints;
         mPath.assign(joints.begin(), joints.end());
-        if (reversed)
+        problem.tips = bodyLine.tips;
+        // The head's own bone is principal (principalBones marks it by its end site, when it has one).
+        const int head = character.humanoid ? character.humanoid->joint(Extremity::Head) : -1;
+        for (int t = 0; t < 2; ++t)
+            problem.tipPrincipal[t] = problem.tips[t].present() && problem.tips[t].joint == head ? 1 : 0;
+        if (reversed) {
             std::reverse(mPath.begin(), mPath.end());
+            std::swap(problem.tips[0], problem.tips[1]);
+            std::swap(problem.tipPrincipal[0], problem.tipPrincipal[1]);
+        }
         problem.path = mPath;
         // A limb line turns only what hangs below its first joint, whatever the stroke's kind.
         if (limb)

@@ -19,7 +19,8 @@ void PoseSolver::preparePoints(const LineProblem &problem, LineSetup &setup)
     setup.pointScale = 1.0 / std::max(problem.height, 1e-9);
     mNodeOf.assign(sk.size(), -1);
     for (int k = 0; k < setup.nodeCount; ++k)
-        mNodeOf[setup.joint[k]] = k;
+        if (!setup.tip[k])
+            mNodeOf[setup.joint[k]] = k;
     auto pointOf = [&](int j) {
         LineSetup::Point p;
         p.joint = j;

@@ -4,6 +4,7 @@
 // given, and the fixed-size data it prepares and iterates on.
 
 #include "math/camera.h"
+#include "skeleton/bodylines.h"
 #include "skeleton/skeleton.h"
 #include "stroke/hermitefit.h"
 
@@ -25,6 +26,11 @@ struct LineProblem {
     std::span<const RigidTransform> startWorld; ///< world transforms of the starting pose
     Vec3 startRoot = Vec3::Zero();              ///< the starting pose's root
     std::span<const int> path;                  ///< joints in stroke order: path[0] is at the stroke's start
+    /// The extremities' own tips beyond path.front() (tips[0]) and path.back() (tips[1]), in
+    /// stroke order (BodyLine::tips): virtual nodes that ride with their joint (issue 26).
+    std::array<LineTip, 2> tips{};
+    /// Whether each tip's bone is principal (the head's own bone is; a hand's or a foot's is not).
+    std::array<unsigned char, 2> tipPrincipal{};
     std::span<const unsigned char> principal;   ///< optional, per joint: the bone parent(j) -> j is principal
     std::span<const unsigned char> locked;      ///< optional, per joint: must not move (secondary strokes)
     Camera camera;
@@ -100,7 +106,8 @@ struct LineSetup {
     bool moveRoot = true;
     int nodeCount = 0, lcaNode = 0, boneCount = 0, slotCount = 0, activeBones = 0, freeSlots = 0;
     int sampleCount = 0;                          ///< samples along the line
-    std::array<int, kMaxLineJoints> joint{};      ///< skeleton joint of each node
+    std::array<int, kMaxLineJoints> joint{};      ///< skeleton joint of each node (a tip: the joint it rides with)
+    std::array<unsigned char, kMaxLineJoints> tip{}; ///< the node is an extremity's tip, no joint of its own
     std::array<Vec3, kMaxLineJoints> start{};     ///< its starting world position
     std::array<int, kMaxLineJoints> parentNode{}; ///< tree parent within the line (-1 for the lca)
     std::array<int, kMaxLineJoints> slot{};       ///< unknown angle index of the node, or -1

@@ -36,14 +36,19 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
     if (!problem.skeleton || !problem.curve)
         return makeError("the solver needs a skeleton and a fitted stroke");
     const Skeleton &sk = *problem.skeleton;
-    const int n = static_cast<int>(problem.path.size());
-    if (n < 2)
+    const int front = problem.tips[0].present() ? 1 : 0, back = problem.tips[1].present() ? 1 : 0;
+    const int joints = static_cast<int>(problem.path.size());
+    const int n = joints + front + back;
+    if (joints < 1 || n < 2)
         return makeError("the body line has no bone");
     if (n > kMaxLineJoints)
         return makeError("the body line has " + std::to_string(n) + " joints; the solver takes at most " +
                          std::to_string(kMaxLineJoints));
     if (problem.startWorld.size() != size_t(sk.size()))
         return makeError("the starting pose does not match the skeleton");
+    if ((front && problem.tips[0].joint != problem.path.front()) ||
+        (back && problem.tips[1].joint != problem.path.back()))
+        return makeError("a body line's tip does not ride with the joint it ends at");
     if (!(problem.curve->length() >= 1.0))
         return makeError("the stroke is too short to solve for");
     mOptions.samplesPerBone = std::clamp(mOptions.samplesPerBone, 1, kMaxSamplesPerBone);
@@ -60,17 +65,26 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
     setup.scale = problem.curve->length();
     setup.moveRoot = problem.moveRoot;
     setup.nodeCount = n;
-    int lcaCount = 0;
     for (int k = 0; k < n; ++k) {
-        const int j = problem.path[k];
+        const bool tip = (front && k == 0) || (back && k == n - 1);
+        const int j = tip ? (k == 0 ? problem.path.front() : problem.path.back()) : problem.path[k - front];
         if (j < 0 || j >= sk.size())
             return makeError("the body line names a joint the skeleton does not have");
         setup.joint[k] = j;
-        setup.start[k] = problem.startWorld[j].translation;
+        setup.tip[k] = tip ? 1 : 0;
+        setup.start[k] = tip ? problem.tips[k == 0 ? 0 : 1].position(problem.startWorld[j])
+                             : problem.startWorld[j].translation;
         setup.slot[k] = -1;
-        if (k + 1 < n && sk.parents[j] == problem.path[k + 1])
+    }
+    int lcaCount = 0;
+    for (int k = 0; k < n; ++k) {
+        const int j = setup.joint[k];
+        // A tip hangs from the joint it rides with, the node next to it.
+        if (setup.tip[k])
+            setup.parentNode[k] = k == 0 ? 1 : k - 1;
+        else if (k + 1 < n && !setup.tip[k + 1] && sk.parents[j] == setup.joint[k + 1])
             setup.parentNode[k] = k + 1;
-        else if (k > 0 && sk.parents[j] == problem.path[k - 1])
+        else if (k > 0 && !setup.tip[k - 1] && sk.parents[j] == setup.joint[k - 1])
             setup.parentNode[k] = k - 1;
         else {
             setup.parentNode[k] = -1;
@@ -104,7 +118,9 @@ Status PoseSolver::prepare(const LineProblem &problem, LineSetup &setup)
         if (!bone.active)
             continue;
         const int child = bone.pivot == k ? setup.joint[k + 1] : setup.joint[k];
-        const bool principal = !problem.principal.empty() && problem.principal[child];
+        const bool principal = setup.tip[k] || setup.tip[k + 1]
+                                   ? !problem.principal.empty() && problem.tipPrincipal[setup.tip[k] ? 0 : 1]
+                                   : !problem.principal.empty() && problem.principal[child];
         const double f = principal ? o.principalFactor : 1.0;
         // Offsets such as the pelvis (hip to thigh) or the clavicles lie across the LOA: their
         // tangent target is wrong, and fighting it slides the whole body along the stroke (§2:

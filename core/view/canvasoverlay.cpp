@@ -67,9 +67,21 @@ void appendBodyLine(std::vector<OverlayVertex> &out, const CanvasOverlayInput &i
     if (!line)
         return;
     std::vector<Vec2> pixels;
+    // An extremity's own tip (a head carrying a face, a hand its fingers) beyond the line's last
+    // joint, where the pose on screen puts it.
+    std::vector<RigidTransform> rest;
+    auto addTip = [&](const LineTip &tip) {
+        if (!tip.present() || tip.joint >= static_cast<int>(in.skinning.size()))
+            return;
+        if (rest.empty())
+            rest = restWorldTransforms(in.character->skeleton);
+        pixels.push_back(projectToPixels(in.camera, in.viewport, in.skinning[tip.joint].apply(tip.position(rest[tip.joint]))));
+    };
+    addTip(line->tips[0]);
     for (const int j : line->joints)
         if (j >= 0 && j < static_cast<int>(in.joints.size()))
             pixels.push_back(projectToPixels(in.camera, in.viewport, in.joints[j]));
+    addTip(line->tips[1]);
     appendPolyline(out, pixels, width, color);
     for (const Vec2 &p : pixels)
         appendDisc(out, p, width * 0.75, color);

@@ -42,6 +42,9 @@ std::vector<Vec2> fittedCurvePixels(const Stroke &stroke, int samples = 64);
 struct CanvasOverlayInput {
     const Character *character = nullptr;
     std::span<const Vec3> joints; ///< world positions of the pose on screen (animated or previewed)
+    /// Per joint, world_pose * world_rest^-1 of the pose on screen (what skins the mesh): where a
+    /// body line's tips are (BodyLine::tips). Empty: lines are drawn through their joints only.
+    std::span<const RigidTransform> skinning;
     Camera camera;
     Viewport viewport;
     const Keyframe *keyframe = nullptr; ///< the current frame's keyframe, if any

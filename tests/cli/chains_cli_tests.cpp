@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 using linea::test::runCli;
 using nlohmann::json;
 
@@ -49,6 +51,9 @@ TEST_CASE("chains on the mannequin prints its extremities and ten body lines")
     CHECK(j["body_lines"][2]["joints"] == json{"HeadTop_End", "Head", "Neck", "Spine1", "Spine", "Hips",
                                                "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase",
                                                "LeftToe_End"});
+    // Its ends are end sites: no tips of their own, nothing riding (issue 26).
+    CHECK(j["body_lines"][2]["tips"] == json::array({nullptr, nullptr}));
+    CHECK(j["body_lines"][2]["riders"].empty());
 }
 
 TEST_CASE("chains on 01_01.bvh finds the CMU extremities")
@@ -58,7 +63,11 @@ TEST_CASE("chains on 01_01.bvh finds the CMU extremities")
     CHECK(j["extremities"]["left_hand"] == "LeftHand");
     CHECK(j["extremities"]["right_foot"] == "RightFoot");
     CHECK(ids(j) == kTen);
-    CHECK(j["body_lines"][4]["joints"].front() == "EndSite_LFingers");
+    // The hand carries fingers and a thumb: its line ends at its own tip, the fingers ride.
+    CHECK(j["body_lines"][4]["joints"].front() == "LeftHand");
+    CHECK(j["body_lines"][4]["tips"][0]["joint"] == "LeftHand");
+    const json riders = j["body_lines"][4]["riders"];
+    CHECK(std::find(riders.begin(), riders.end(), "EndSite_LFingers") != riders.end());
 }
 
 TEST_CASE("chains on Boxing_Toes.bvh finds wrists and ankles")

@@ -86,7 +86,7 @@ TEST_CASE("a long S stroke keeps the head at its top with the full warp and not 
     const BodyLine *line = ch.findBodyLine("head-left_foot");
     REQUIRE(line);
     const double body = polylineLength(
-        projectJoints(ch.skeleton, Pose::rest(ch.skeleton), line->joints, highCamera(), testViewport()));
+        test::linePixels(ch.skeleton, Pose::rest(ch.skeleton), *line, highCamera(), testViewport()));
     // 1.3 times the body's length on screen, from y = 10 down to about y = 560 (the resting head
     // is at y = 250, its foot at y = 675): the line cannot cover it all, and must pick a part.
     const auto stroke = sCurve(1.3 * body, 100, 10);
@@ -111,7 +111,7 @@ StrokeSolveSummary chooseFor(const Character &ch, const Pose &target, const char
     StrokeStyle style;
     style.reversed = reversed;
     style.noisePx = 1.0;
-    const auto points = drawThrough(projectJoints(ch.skeleton, target, line->joints, cam, vp), style);
+    const auto points = drawThrough(test::linePixels(ch.skeleton, target, *line, cam, vp), style);
     StrokeSolver solver;
     Pose out;
     auto r = solver.solve(ch, makeStroke(points, cam, vp, "auto"), start, "", out);
@@ -198,7 +198,7 @@ TEST_CASE("the automatic choice takes an S drawn from the resting head to a foot
     const Viewport vp = testViewport();
     const BodyLine *line = ch.findBodyLine("head-left_foot");
     REQUIRE(line);
-    const auto rest = projectJoints(ch.skeleton, Pose::rest(ch.skeleton), line->joints, cam, vp);
+    const auto rest = test::linePixels(ch.skeleton, Pose::rest(ch.skeleton), *line, cam, vp);
     const Vec2 head = rest.front(), foot = rest.back();
     const Vec2 along = foot - head, across = Vec2(-along.y(), along.x()).normalized();
     for (double amplitude : {20.0, 40.0, 60.0})
@@ -241,7 +241,7 @@ TEST_CASE("an S from the resting head to a foot whose lower bow crosses over the
             for (const char *id : {"head-left_foot", "head-right_foot"}) {
                 const BodyLine *line = ch.findBodyLine(id);
                 REQUIRE(line);
-                const auto joints = projectJoints(ch.skeleton, rest, line->joints, cam, vp);
+                const auto joints = test::linePixels(ch.skeleton, rest, *line, cam, vp);
                 const Vec2 head = joints.front(), foot = joints.back();
                 const double length = (foot - head).norm();
                 for (double bow : {-1.0, 1.0})

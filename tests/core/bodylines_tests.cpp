@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 using namespace linea;
 
@@ -67,12 +68,18 @@ TEST_CASE("head-left_foot on the mannequin runs from the head top to the toe tip
     const Character c = makeMannequin();
     const BodyLine *line = c.findBodyLine("head-left_foot");
     REQUIRE(line);
+    // Each end is one unbranched chain down to an end site: its joints are the line's own, and
+    // no tip of its own is needed (issue 26).
     CHECK(names(c.skeleton, line->joints) ==
           std::vector<std::string>{"HeadTop_End", "Head", "Neck", "Spine1", "Spine", "Hips", "LeftUpLeg",
                                    "LeftLeg", "LeftFoot", "LeftToeBase", "LeftToe_End"});
+    CHECK_FALSE(line->tips[0].present());
+    CHECK_FALSE(line->tips[1].present());
+    CHECK(lineRiders(c.skeleton, *line).empty());
+    CHECK(linePoints(*line, restWorldTransforms(c.skeleton)).size() == line->joints.size());
 }
 
-TEST_CASE("every humanoid body line is a parent-child path holding both extremities' own bones")
+TEST_CASE("every humanoid body line is a parent-child path from one extremity's own tip to the other's")
 {
     const Character c = makeMannequin();
     const Skeleton &s = c.skeleton;
@@ -85,10 +92,17 @@ TEST_CASE("every humanoid body line is a parent-child path holding both extremit
         REQUIRE(first);
         REQUIRE(second);
         const int a = c.humanoid->joint(*first), b = c.humanoid->joint(*second);
-        CHECK(line.joints.front() == extremityTip(s, a));
-        CHECK(line.joints.back() == extremityTip(s, b));
-        CHECK(startsWithOwnBones(s, line.joints, a));
-        CHECK(startsWithOwnBones(s, std::vector<int>(line.joints.rbegin(), line.joints.rend()), b));
+        // An end is the extremity with a tip of its own, or the end site below it.
+        auto atOrBelow = [&](int j, int extremity) {
+            for (; j >= 0; j = s.parents[j])
+                if (j == extremity)
+                    return true;
+            return false;
+        };
+        CHECK((line.tips[0].present() ? line.joints.front() == a : atOrBelow(line.joints.front(), a)));
+        CHECK((line.tips[1].present() ? line.joints.back() == b : atOrBelow(line.joints.back(), b)));
+        CHECK((!line.tips[0].present() || line.tips[0].joint == a));
+        CHECK((!line.tips[1].present() || line.tips[1].joint == b));
     }
 }
 

@@ -86,7 +86,7 @@ Outcome solveThrough(const Character &ch, const Pose &target, const Pose &start,
                      const Camera &cam, const StrokeStyle &style, const std::string &request)
 {
     const Viewport vp = testViewport();
-    const auto targetPx = projectJoints(ch.skeleton, target, line.joints, cam, vp);
+    const auto targetPx = test::linePixels(ch.skeleton, target, line, cam, vp);
     const auto points = drawThrough(targetPx, style);
     StrokeSolver solver(lineOnly());
     Pose out;
@@ -95,7 +95,7 @@ Outcome solveThrough(const Character &ch, const Pose &target, const Pose &start,
     REQUIRE(allUnit(out));
     Outcome o;
     o.summary = *s;
-    const auto solvedPx = projectJoints(ch.skeleton, out, line.joints, cam, vp);
+    const auto solvedPx = test::linePixels(ch.skeleton, out, line, cam, vp);
     o.jointError = meanPixelError(solvedPx, targetPx);
     o.strokeDistance = meanDistanceToStroke(solvedPx, points);
     o.lineLength = polylineLength(targetPx);

@@ -36,7 +36,7 @@ std::vector<int> footJoints(const Skeleton &sk, const std::string &side)
 Stroke strokeThrough(const Character &ch, const Pose &target, const char *line, const char *asked = nullptr)
 {
     const std::vector<Vec2> drawn =
-        test::projectJoints(ch.skeleton, target, ch.findBodyLine(line)->joints, frontCamera(), testViewport());
+        test::linePixels(ch.skeleton, target, *ch.findBodyLine(line), frontCamera(), testViewport());
     return makeStroke(drawThrough(drawn, {}), frontCamera(), testViewport(), asked ? asked : line);
 }
 
@@ -319,7 +319,7 @@ TEST_CASE("a hand on the floor when a stroke starts is planted like a foot", "[s
     // From the side, a stroke that lifts the chest: the body moves, the hand has to stay.
     const Pose target = crouch(hi, 0.3);
     const Stroke stroke =
-        makeStroke(drawThrough(test::projectJoints(sk, target, ch.findBodyLine("head-left_foot")->joints,
+        makeStroke(drawThrough(test::linePixels(sk, target, *ch.findBodyLine("head-left_foot"),
                                                    sideCamera(), testViewport()),
                                {}),
                    sideCamera(), testViewport(), "head-left_foot");

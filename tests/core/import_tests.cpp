@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -95,8 +96,13 @@ TEST_CASE("01_01.bvh is a humanoid with the CMU extremity joints")
     CHECK(s.names[c->humanoid->joint(Extremity::LeftFoot)] == "LeftFoot");
     CHECK(s.names[c->humanoid->joint(Extremity::RightFoot)] == "RightFoot");
     REQUIRE(c->bodyLines.size() == 10);
-    // The hand's tip is the fingers' end (0.71 + 0.58), not the thumb's (0.83).
-    CHECK(s.names[c->findBodyLine("head-left_hand")->joints.back()] == "EndSite_LFingers");
+    // The hand carries its fingers and thumb: the line ends at the hand's own tip, along the
+    // forearm as far as the fingers reach (issue 26), and they ride with it.
+    const BodyLine *line = c->findBodyLine("head-left_hand");
+    CHECK(s.names[line->joints.back()] == "LeftHand");
+    CHECK(line->tips[1].joint == s.find("LeftHand"));
+    const std::vector<int> riders = lineRiders(s, *line);
+    CHECK(std::count(riders.begin(), riders.end(), s.find("EndSite_LFingers")) == 1);
     CHECK(s.names[c->findBodyLine("head-left_hand")->joints.front()] == "EndSite_Head");
 }
 

@@ -89,13 +89,13 @@ TEST_CASE("a limb line by name moves its limb onto the stroke and nothing else",
         if (std::string(id) == "spine")
             angles = {{"Spine", 0.2}, {"Spine1", 0.2}, {"Neck", 0.15}};
         const Pose target = viewPlanePose(sk, axis, angles);
-        const std::vector<Vec2> drawn = test::projectJoints(sk, target, limb->joints, cam, testViewport());
+        const std::vector<Vec2> drawn = test::linePixels(sk, target, *limb, cam, testViewport());
         StrokeSolver solver(lineOnly());
         Pose solved;
         auto r = solver.solve(ch, makeStroke(drawThrough(drawn, {}), cam, testViewport(), id), Pose::rest(sk), "", solved);
         REQUIRE(r.ok());
         CHECK(r->result.bodyLine == id);
-        const std::vector<Vec2> got = test::projectJoints(sk, solved, limb->joints, cam, testViewport());
+        const std::vector<Vec2> got = test::linePixels(sk, solved, *limb, cam, testViewport());
         double length = 0;
         for (size_t i = 1; i < drawn.size(); ++i)
             length += (drawn[i] - drawn[i - 1]).norm();
@@ -115,7 +115,7 @@ TEST_CASE("Auto poses a limb when the stroke starts at its first joint, and a fu
     const Vec3 axis = viewingPlaneAxis(cam);
     const BodyLine *arm = ch.findBodyLine("left_arm");
     const Pose target = viewPlanePose(sk, axis, {{"LeftArm", 0.9}, {"LeftForeArm", 0.6}});
-    const std::vector<Vec2> drawn = test::projectJoints(sk, target, arm->joints, cam, testViewport());
+    const std::vector<Vec2> drawn = test::linePixels(sk, target, *arm, cam, testViewport());
     StrokeSolver solver(lineOnly());
     Pose solved;
     auto r = solver.solve(ch, makeStroke(drawThrough(drawn, {}), cam, testViewport()), Pose::rest(sk), "", solved);
@@ -124,7 +124,7 @@ TEST_CASE("Auto poses a limb when the stroke starts at its first joint, and a fu
 
     // The same bend drawn from the head through the arm is a line of action.
     const BodyLine *line = ch.findBodyLine("head-left_hand");
-    const std::vector<Vec2> whole = test::projectJoints(sk, target, line->joints, cam, testViewport());
+    const std::vector<Vec2> whole = test::linePixels(sk, target, *line, cam, testViewport());
     r = solver.solve(ch, makeStroke(drawThrough(whole, {}), cam, testViewport()), Pose::rest(sk), "", solved);
     REQUIRE(r.ok());
     CHECK(r->result.bodyLine == "head-left_hand");
@@ -138,7 +138,7 @@ TEST_CASE("a limb stroke is no line of action: the next secondary stroke still h
     const Vec3 axis = viewingPlaneAxis(cam);
     const Pose bent = viewPlanePose(sk, axis, {{"Spine", 0.15}, {"Spine1", 0.15}, {"LeftUpLeg", -0.2}, {"RightArm", -0.7}});
     auto strokeOf = [&](const char *line, const char *asked, StrokeKind kind) {
-        return makeStroke(drawThrough(test::projectJoints(sk, bent, ch.findBodyLine(line)->joints, cam, testViewport()), {}),
+        return makeStroke(drawThrough(test::linePixels(sk, bent, *ch.findBodyLine(line), cam, testViewport()), {}),
                           cam, testViewport(), asked, kind);
     };
     Project project;

@@ -34,14 +34,14 @@ Run solveThrough(const Character &ch, const Pose &target, const std::string &lin
     const Viewport vp = testViewport();
     const BodyLine *line = ch.findBodyLine(lineId);
     REQUIRE(line);
-    const auto targetPx = projectJoints(ch.skeleton, target, line->joints, cam, vp);
+    const auto targetPx = test::linePixels(ch.skeleton, target, *line, cam, vp);
     StrokeSolver solver(options);
     Run run;
     auto s = solver.solve(ch, makeStroke(drawThrough(targetPx, style), cam, vp, request), Pose::rest(ch.skeleton),
                           "", run.pose);
     REQUIRE(s.ok());
     run.summary = *s;
-    run.jointError = meanPixelError(projectJoints(ch.skeleton, run.pose, line->joints, cam, vp), targetPx);
+    run.jointError = meanPixelError(test::linePixels(ch.skeleton, run.pose, *line, cam, vp), targetPx);
     run.lineLength = polylineLength(targetPx);
     return run;
 }
@@ -102,8 +102,8 @@ TEST_CASE("strokes scaled by 15 percent are followed as closely as rigid bones a
         style.scale = scale;
         const Run run = solveThrough(ch, target, "head-left_foot", cam, style, "head-left_foot");
         const BodyLine *line = ch.findBodyLine("head-left_foot");
-        const auto stroke = drawThrough(projectJoints(ch.skeleton, target, line->joints, cam, vp), style);
-        const double dist = meanDistanceToStroke(projectJoints(ch.skeleton, run.pose, line->joints, cam, vp), stroke);
+        const auto stroke = drawThrough(test::linePixels(ch.skeleton, target, *line, cam, vp), style);
+        const double dist = meanDistanceToStroke(test::linePixels(ch.skeleton, run.pose, *line, cam, vp), stroke);
         INFO("scale " << scale << " distance to stroke " << dist);
         CHECK(dist < 0.03 * run.lineLength);
         // The shape survives: within a scale-sized error of the generating pose.
@@ -194,7 +194,7 @@ Stroke strokeThrough(const Character &ch, const Pose &target, const char *line, 
                      StrokeKind kind = StrokeKind::LineOfAction)
 {
     const Camera cam = frontCamera();
-    const auto px = projectJoints(ch.skeleton, target, ch.findBodyLine(line)->joints, cam, testViewport());
+    const auto px = test::linePixels(ch.skeleton, target, *ch.findBodyLine(line), cam, testViewport());
     return makeStroke(drawThrough(px, {}), cam, testViewport(), request, kind);
 }
 

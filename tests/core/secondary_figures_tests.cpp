@@ -115,7 +115,7 @@ TEST_CASE("a character stood on its head is caught unless the stroke asks for it
     Stroke straight;
     straight.camera = cam;
     straight.viewport = testViewport();
-    straight.points = test::projectJoints(sk, rest, line->joints, cam, testViewport());
+    straight.points = test::linePixels(sk, rest, *line, cam, testViewport());
     const Pose flipped = viewPlanePose(sk, viewingPlaneAxis(cam), {{"Hips", M_PI}});
     const StrokeResult took{"head-left_foot", true, 0, {}};
     CHECK(torsoTurnDeg(ch, rest, flipped) > 170);

@@ -9,7 +9,7 @@ using namespace linea::test;
 namespace {
 std::vector<Vec2> strokeFor(const Character &ch, const Pose &p, const char *line, const Camera &cam)
 {
-    return drawThrough(projectJoints(ch.skeleton, p, ch.findBodyLine(line)->joints, cam, testViewport()), {});
+    return drawThrough(test::linePixels(ch.skeleton, p, *ch.findBodyLine(line), cam, testViewport()), {});
 }
 } // namespace
 

@@ -166,7 +166,7 @@ TEST_CASE("Fig. 4's S-curve from head to foot, front view, gives the stance that
                                        {"LeftLeg", 0.3}});
     const BodyLine *line = ch.findBodyLine("head-left_foot");
     REQUIRE(line);
-    const std::vector<Vec2> drawn = test::projectJoints(sk, target, line->joints, cam, testViewport());
+    const std::vector<Vec2> drawn = test::linePixels(sk, target, *line, cam, testViewport());
     for (const char *asked : {"head-left_foot", "auto"}) {
         StrokeSolver solver;
         Pose solved;
@@ -175,7 +175,7 @@ TEST_CASE("Fig. 4's S-curve from head to foot, front view, gives the stance that
         REQUIRE(r.ok());
         CHECK(r->result.bodyLine == "head-left_foot");
         // Every joint of the line lands on the joint that drew it, to 1 % of the line's length.
-        const std::vector<Vec2> got = test::projectJoints(sk, solved, line->joints, cam, testViewport());
+        const std::vector<Vec2> got = test::linePixels(sk, solved, *line, cam, testViewport());
         double length = 0;
         for (size_t i = 1; i < drawn.size(); ++i)
             length += (drawn[i] - drawn[i - 1]).norm();

@@ -71,6 +71,16 @@ inline std::vector<Vec2> projectJoints(const Skeleton &sk, const Pose &pose, con
     return out;
 }
 
+/** Pixels of a body line's points (tips and joints, linePoints) in a pose: what a stroke along it is drawn through. */
+inline std::vector<Vec2> linePixels(const Skeleton &sk, const Pose &pose, const BodyLine &line, const Camera &cam,
+                                    const Viewport &vp)
+{
+    std::vector<Vec2> out;
+    for (const Vec3 &p : linePoints(line, worldTransforms(sk, pose)))
+        out.push_back(projectToPixels(cam, vp, p));
+    return out;
+}
+
 struct StrokeStyle {
     int smoothing = 2;     ///< Chaikin passes (ends kept)
     double noisePx = 0;    ///< Gaussian pixel noise

@@ -246,11 +246,12 @@ std::vector<Vec3> SketchCanvas::shownJoints(const std::vector<RigidTransform> &s
     return joints;
 }
 
-void SketchCanvas::rebuildOverlay(std::span<const Vec3> joints)
+void SketchCanvas::rebuildOverlay(std::span<const Vec3> joints, std::span<const RigidTransform> skinning)
 {
     CanvasOverlayInput in;
     in.character = mDocument->character();
     in.joints = joints;
+    in.skinning = skinning;
     in.camera = camera();
     in.viewport = viewport();
     in.keyframe = keyframeAt(mDocument->project(), mDocument->currentFrame());
@@ -308,7 +309,7 @@ void SketchCanvas::drawFrame(unsigned target)
         mRenderer->setSkinning(shown);
     const std::vector<Vec3> joints = shownJoints(shown);
     if (mOverlayDirty)
-        rebuildOverlay(joints);
+        rebuildOverlay(joints, shown);
     CanvasView view;
     view.camera = camera();
     view.viewport = viewport();

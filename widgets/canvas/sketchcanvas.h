@@ -135,7 +135,7 @@ private:
     void onPoseChanged();
     void onProjectChanged();
     std::vector<Vec3> shownJoints(const std::vector<RigidTransform> &skinning) const;
-    void rebuildOverlay(std::span<const Vec3> joints);
+    void rebuildOverlay(std::span<const Vec3> joints, std::span<const RigidTransform> skinning);
     /** The skinning on screen: the stroke's preview or animation, else the document's pose. */
     const std::vector<RigidTransform> &shownSkinning() const;
 

@@ -9,6 +9,7 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QStringList>
 #include <QVBoxLayout>
 
 namespace linea {
@@ -92,6 +93,44 @@ void ImportCharacterDialog::buildCombos(QWidget *form)
         connect(combo, &QComboBox::currentIndexChanged, this, &ImportCharacterDialog::validate);
         layout->addRow(keyName(k), combo);
         mCombos[k] = combo;
+        if (k > 0) {
+            auto *riders = new QLabel(form);
+            riders->setWordWrap(true);
+            riders->setObjectName(QString::fromStdString(keyId(k) + "_riders"));
+            riders->setStyleSheet(QStringLiteral("color: palette(mid);"));
+            layout->addRow(QString(), riders);
+            mRiders[k] = riders;
+        }
+    }
+}
+
+QString ImportCharacterDialog::ridersText(const std::string &key) const
+{
+    for (int k = 1; k < kKeyCount; ++k)
+        if (keyId(k) == key && mRiders[k])
+            return mRiders[k]->text();
+    return {};
+}
+
+void ImportCharacterDialog::showRiders()
+{
+    const Skeleton &skeleton = mImported->skeleton;
+    for (int k = 1; k < kKeyCount; ++k) {
+        const int joint = mCombos[k]->currentIndex() - 1;
+        const std::vector<int> riders =
+            joint >= 0 ? extremityRiders(skeleton, joint, static_cast<Extremity>(k - 1)) : std::vector<int>{};
+        // Strokes never bend these: they keep their pose relative to the extremity (issue 26).
+        constexpr size_t kShown = 6;
+        QStringList shown;
+        for (size_t i = 0; i < riders.size() && i < kShown; ++i)
+            shown << QString::fromStdString(skeleton.names[riders[i]]);
+        QString text;
+        if (riders.size() > kShown)
+            text = tr("Rides with it: %1 and %n more", nullptr, int(riders.size() - kShown)).arg(shown.join(QStringLiteral(", ")));
+        else if (!riders.empty())
+            text = tr("Rides with it: %1").arg(shown.join(QStringLiteral(", ")));
+        mRiders[k]->setText(text);
+        mRiders[k]->setVisible(!text.isEmpty());
     }
 }
 
@@ -110,6 +149,7 @@ ImportCharacterDialog::HumanoidOverride ImportCharacterDialog::humanoidOverride(
 
 void ImportCharacterDialog::validate()
 {
+    showRiders();
     const int joints = mImported->skeleton.size();
     for (int k = 0; k < kKeyCount; ++k) {
         if (mCombos[k]->currentIndex() == 0 && foundJoint(k) >= 0) {

@@ -38,6 +38,8 @@ public:
     QString errorText() const;
     /** "root", "head", "left_hand", ...: the combo box of that key, or nullptr. */
     QComboBox *jointCombo(const std::string &key) const;
+    /** The text under an extremity's combo box: what rides with it, or empty. */
+    QString ridersText(const std::string &key) const;
     /** The choices that differ from what was found: what the project keeps (Project::humanoid). */
     HumanoidOverride humanoidOverride() const;
     /** After accept(): the character with the override applied, spec = the absolute path. */
@@ -54,12 +56,15 @@ private:
     int foundJoint(int key) const;
     void buildCombos(QWidget *form);
     void validate();
+    /** Under each extremity: the joints that ride with the one chosen (a face, fingers, toes). */
+    void showRiders();
     void showError(const QString &message);
 
     QString mPath;
     std::optional<Character> mImported; ///< as found, without override; nullopt when it failed
     std::optional<Character> mResult;
     std::array<QComboBox *, kKeyCount> mCombos{};
+    std::array<QLabel *, kKeyCount> mRiders{}; ///< none for the root
     QLabel *mSummary;
     QLabel *mError;
     QDialogButtonBox *mButtons;
