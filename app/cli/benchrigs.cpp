@@ -55,7 +55,8 @@ void addFiles(std::vector<ZooEntry> &rigs, nlohmann::ordered_json &out)
         if (c && c->humanoid)
             rigs.push_back({f.name, std::move(c.value()), f.heldOut});
         else
-            missing += (missing.empty() ? "" : ", ") + f.path + (c ? " (no humanoid found)" : ": " + c.message());
+            missing +=
+                (missing.empty() ? "" : ", ") + f.path + (c ? " (no humanoid found)" : ": " + c.message());
     }
     if (!missing.empty())
         out["rigs_note"] = "not measured on: " + missing;
@@ -81,8 +82,8 @@ enum class Set { All, Tuned, HeldOut };
 
 /** The worst value of one figure over rigs (largest, or smallest when `lowerIsWorse`), and its rig. */
 template <typename Get>
-void putWorst(nlohmann::ordered_json &out, const std::string &key, const std::vector<RigFigures> &rigs, Set set,
-              Get get, bool lowerIsWorse = false)
+void putWorst(nlohmann::ordered_json &out, const std::string &key, const std::vector<RigFigures> &rigs,
+              Set set, Get get, bool lowerIsWorse = false)
 {
     const RigFigures *worst = nullptr;
     for (const RigFigures &r : rigs) {
@@ -97,22 +98,33 @@ void putWorst(nlohmann::ordered_json &out, const std::string &key, const std::ve
     out[key + "_rig"] = worst->name;
 }
 
-void putWorstSet(nlohmann::ordered_json &out, const std::string &prefix, const std::vector<RigFigures> &rigs, Set heldOut)
+void putWorstSet(nlohmann::ordered_json &out, const std::string &prefix, const std::vector<RigFigures> &rigs,
+                 Set heldOut)
 {
-    putWorst(out, prefix + "err_median", rigs, heldOut, [](const RigFigures &r) { return r.fixed.errMedian; });
+    putWorst(out, prefix + "err_median", rigs, heldOut,
+             [](const RigFigures &r) { return r.fixed.errMedian; });
     putWorst(out, prefix + "err_p90", rigs, heldOut, [](const RigFigures &r) { return r.fixed.errP90; });
-    putWorst(out, prefix + "tangent_excess", rigs, heldOut, [](const RigFigures &r) { return r.fixed.tangentExcess; });
-    putWorst(out, prefix + "detail_err", rigs, heldOut, [](const RigFigures &r) { return r.fixed.detailError; });
-    putWorst(out, prefix + "auto_right", rigs, heldOut, [](const RigFigures &r) { return r.chosen.autoRight; }, true);
+    putWorst(out, prefix + "tangent_excess", rigs, heldOut,
+             [](const RigFigures &r) { return r.fixed.tangentExcess; });
+    putWorst(out, prefix + "detail_err", rigs, heldOut,
+             [](const RigFigures &r) { return r.fixed.detailError; });
+    putWorst(
+        out, prefix + "auto_right", rigs, heldOut, [](const RigFigures &r) { return r.chosen.autoRight; },
+        true);
     // Issue 12's "never worse than the rest pose" is the solve of the line drawn (Auto's wrong
     // choices are Auto right's to count); Auto's own count beside it.
-    putWorst(out, prefix + "worse_than_rest", rigs, heldOut, [](const RigFigures &r) { return double(r.fixed.worseThanRest); });
+    putWorst(out, prefix + "worse_than_rest", rigs, heldOut,
+             [](const RigFigures &r) { return double(r.fixed.worseThanRest); });
     putWorst(out, prefix + "worse_than_rest_auto", rigs, heldOut,
              [](const RigFigures &r) { return double(r.chosen.worseThanRest); });
-    putWorst(out, prefix + "solve_fixed_ms", rigs, heldOut, [](const RigFigures &r) { return r.fixed.msMedian; });
-    putWorst(out, prefix + "solve_auto_ms", rigs, heldOut, [](const RigFigures &r) { return r.chosen.msMedian; });
-    putWorst(out, prefix + "ref_err_median", rigs, heldOut, [](const RigFigures &r) { return r.reference.errMedian; });
-    putWorst(out, prefix + "ref_err_p90", rigs, heldOut, [](const RigFigures &r) { return r.reference.errP90; });
+    putWorst(out, prefix + "solve_fixed_ms", rigs, heldOut,
+             [](const RigFigures &r) { return r.fixed.msMedian; });
+    putWorst(out, prefix + "solve_auto_ms", rigs, heldOut,
+             [](const RigFigures &r) { return r.chosen.msMedian; });
+    putWorst(out, prefix + "ref_err_median", rigs, heldOut,
+             [](const RigFigures &r) { return r.reference.errMedian; });
+    putWorst(out, prefix + "ref_err_p90", rigs, heldOut,
+             [](const RigFigures &r) { return r.reference.errP90; });
 }
 
 } // namespace
@@ -135,7 +147,8 @@ void benchRigs(const BenchOptions &options, nlohmann::ordered_json &out)
         const auto fixed = solveCases(solver, ch, cases, false);
         const auto chosen = solveCases(solver, ch, cases, true);
         const auto ref = solveCases(plain, ch, cases, false);
-        RigFigures f{rigs[r].name, rigs[r].heldOut, summarise(cases, fixed), summarise(cases, chosen), summarise(cases, ref)};
+        RigFigures f{rigs[r].name, rigs[r].heldOut, summarise(cases, fixed), summarise(cases, chosen),
+                     summarise(cases, ref)};
         allCases.insert(allCases.end(), cases.begin(), cases.end());
         allDetail.insert(allDetail.end(), fixed.begin(), fixed.end());
         nlohmann::ordered_json j;
@@ -158,12 +171,13 @@ void benchRigs(const BenchOptions &options, nlohmann::ordered_json &out)
         j["ref_detail_err"] = f.reference.detailError;
         perRigJson[f.name] = j;
         if (options.verbose)
-            std::cerr << f.name << (f.heldOut ? " (held out)" : "") << ", " << ch.skeleton.size() << " joints: err "
-                      << 100 * f.fixed.errMedian << " % / p90 " << 100 * f.fixed.errP90 << " %, tangent "
-                      << f.fixed.tangentExcess << " deg, detail " << 100 * f.fixed.detailError << " %, auto right "
-                      << 100 * f.chosen.autoRight << " %, worse " << f.fixed.worseThanRest << " / "
-                      << f.chosen.worseThanRest << ", " << f.fixed.msMedian << " / " << f.chosen.msMedian
-                      << " ms; reference " << 100 * f.reference.errMedian << " / " << 100 * f.reference.errP90 << " %\n";
+            std::cerr << f.name << (f.heldOut ? " (held out)" : "") << ", " << ch.skeleton.size()
+                      << " joints: err " << 100 * f.fixed.errMedian << " % / p90 " << 100 * f.fixed.errP90
+                      << " %, tangent " << f.fixed.tangentExcess << " deg, detail "
+                      << 100 * f.fixed.detailError << " %, auto right " << 100 * f.chosen.autoRight
+                      << " %, worse " << f.fixed.worseThanRest << " / " << f.chosen.worseThanRest << ", "
+                      << f.fixed.msMedian << " / " << f.chosen.msMedian << " ms; reference "
+                      << 100 * f.reference.errMedian << " / " << 100 * f.reference.errP90 << " %\n";
         figures.push_back(std::move(f));
     }
     out["rigs_count"] = int(rigs.size());

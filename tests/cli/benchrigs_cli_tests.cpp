@@ -22,14 +22,15 @@ TEST_CASE("bench --only rigs prints the figures of every rig of the zoo and its 
     int heldOut = 0;
     for (const auto &[name, rig] : j["rigs"].items()) {
         INFO(name);
-        for (const char *key : {"joints", "err_median", "err_p90", "tangent_excess", "detail_err", "auto_right",
-                                "worse_than_rest", "solve_fixed_ms", "solve_auto_ms", "ref_err_median", "ref_err_p90"})
+        for (const char *key :
+             {"joints", "err_median", "err_p90", "tangent_excess", "detail_err", "auto_right",
+              "worse_than_rest", "solve_fixed_ms", "solve_auto_ms", "ref_err_median", "ref_err_p90"})
             CHECK(rig.contains(key));
         heldOut += rig["held_out"].get<bool>() ? 1 : 0;
     }
     CHECK(heldOut >= 8);
-    for (const char *figure : {"err_median", "err_p90", "tangent_excess", "detail_err", "auto_right", "worse_than_rest",
-                               "solve_fixed_ms", "solve_auto_ms"}) {
+    for (const char *figure : {"err_median", "err_p90", "tangent_excess", "detail_err", "auto_right",
+                               "worse_than_rest", "solve_fixed_ms", "solve_auto_ms"}) {
         INFO(figure);
         for (const std::string set : {"acc_worst_", "acc_tuned_worst_", "acc_heldout_worst_"}) {
             CHECK(j.contains(set + figure));

@@ -75,37 +75,46 @@ TEST_CASE("a head carrying a face rig and a hand carrying fingers end at their o
     CHECK((points.back() - wrist).normalized().dot(along) == Approx(1.0).margin(1e-9));
     CHECK((points.back() - wrist).norm() == Approx(0.18).margin(0.02));
     const auto riders = names(s, lineRiders(s, *line));
-    for (const char *j : {"face", "eye.L", "brow.R.001", "chin", "finger2.03", "HeadTop_End", "LeftHand_End"}) {
+    for (const char *j :
+         {"face", "eye.L", "brow.R.001", "chin", "finger2.03", "HeadTop_End", "LeftHand_End"}) {
         INFO(j);
         CHECK(std::count(riders.begin(), riders.end(), std::string(j)) == 1);
     }
 }
 
-TEST_CASE("a stroke on a line whose ends carry a face rig and fingers poses the line as on the plain mannequin and bends none of them", "[solver]")
+TEST_CASE("a stroke on a line whose ends carry a face rig and fingers poses the line as on the plain "
+          "mannequin and bends none of them",
+          "[solver]")
 {
     const Character plain = makeMannequin(), detailed = detailedMannequin();
     const Camera cam = frontCamera();
     const Vec3 axis = viewingPlaneAxis(cam);
     // The detailed line's tips stand where the plain line's end sites do: the same line.
     const Pose target = viewPlanePose(plain.skeleton, axis,
-                                      {{"Spine", 0.2}, {"Spine1", 0.25}, {"Neck", 0.2}, {"Head", 0.3},
-                                       {"LeftShoulder", 0.1}, {"LeftArm", 0.7}, {"LeftForeArm", 0.4}, {"LeftHand", 0.5}});
-    const auto points = drawThrough(linePixels(plain.skeleton, target, *plain.findBodyLine("head-left_hand"), cam,
-                                               testViewport()),
-                                    {});
+                                      {{"Spine", 0.2},
+                                       {"Spine1", 0.25},
+                                       {"Neck", 0.2},
+                                       {"Head", 0.3},
+                                       {"LeftShoulder", 0.1},
+                                       {"LeftArm", 0.7},
+                                       {"LeftForeArm", 0.4},
+                                       {"LeftHand", 0.5}});
+    const auto points = drawThrough(
+        linePixels(plain.skeleton, target, *plain.findBodyLine("head-left_hand"), cam, testViewport()), {});
     StrokeSolver solver(lineOnly());
     Pose fromPlain, fromDetailed;
     for (const char *line : {"head-left_hand", "auto"}) {
         INFO(line);
-        auto a = solver.solve(plain, makeStroke(points, cam, testViewport(), line), Pose::rest(plain.skeleton), "",
-                              fromPlain);
+        auto a = solver.solve(plain, makeStroke(points, cam, testViewport(), line),
+                              Pose::rest(plain.skeleton), "", fromPlain);
         auto b = solver.solve(detailed, makeStroke(points, cam, testViewport(), line),
                               Pose::rest(detailed.skeleton), "", fromDetailed);
         REQUIRE(a.ok());
         REQUIRE(b.ok());
         CHECK(b->result.bodyLine == "head-left_hand");
         CHECK(b->result.bodyLine == a->result.bodyLine);
-        const auto wa = worldPositions(plain.skeleton, fromPlain), wb = worldPositions(detailed.skeleton, fromDetailed);
+        const auto wa = worldPositions(plain.skeleton, fromPlain),
+                   wb = worldPositions(detailed.skeleton, fromDetailed);
         double worst = 0;
         for (int j = 0; j < plain.skeleton.size(); ++j)
             worst = std::max(worst, (wa[j] - wb[detailed.skeleton.find(plain.skeleton.names[j])]).norm());

@@ -40,7 +40,8 @@ Camera frontOf(const Character &ch)
 
 } // namespace
 
-TEST_CASE("on Rigify's human, an S from the head to a foot on Auto poses the head-to-foot line and leaves the face on the head",
+TEST_CASE("on Rigify's human, an S from the head to a foot on Auto poses the head-to-foot line and leaves "
+          "the face on the head",
           "[rigify][.]")
 {
     for (const char *file : {"rigify_human.fbx", "rigify_human.glb"}) {
@@ -62,9 +63,14 @@ TEST_CASE("on Rigify's human, an S from the head to a foot on Auto poses the hea
         const Vec3 axis = viewingPlaneAxis(cam);
         // An S: the spine one way, the neck and head back, the left leg out.
         const Pose target = viewPlanePose(sk, axis,
-                                          {{"spine.001", 0.15}, {"spine.002", 0.15}, {"spine.003", 0.1},
-                                           {"spine.004", -0.2}, {"spine.005", -0.2}, {"spine.006", -0.15},
-                                           {"thigh.L", 0.25}, {"shin.L", -0.1}});
+                                          {{"spine.001", 0.15},
+                                           {"spine.002", 0.15},
+                                           {"spine.003", 0.1},
+                                           {"spine.004", -0.2},
+                                           {"spine.005", -0.2},
+                                           {"spine.006", -0.15},
+                                           {"thigh.L", 0.25},
+                                           {"shin.L", -0.1}});
         const auto points = drawThrough(linePixels(sk, target, *line, cam, testViewport()), {});
         StrokeSolver solver; // the app's: floor and contacts on
         Pose out;

@@ -43,8 +43,10 @@ void checkRig(const std::string &name, const Character &ch, int cases, unsigned 
     REQUIRE(ch.humanoid);
     const auto generated = makeBendCases(ch, cases, seed);
     StrokeSolver solver(lineOnly());
-    const auto fixedFigures = solveCases(solver, ch, generated, false), chosenFigures = solveCases(solver, ch, generated, true);
-    const AccuracySummary fixed = summarise(generated, fixedFigures), chosen = summarise(generated, chosenFigures);
+    const auto fixedFigures = solveCases(solver, ch, generated, false),
+               chosenFigures = solveCases(solver, ch, generated, true);
+    const AccuracySummary fixed = summarise(generated, fixedFigures),
+                          chosen = summarise(generated, chosenFigures);
     pool.cases.insert(pool.cases.end(), generated.begin(), generated.end());
     pool.fixed.insert(pool.fixed.end(), fixedFigures.begin(), fixedFigures.end());
     pool.chosen.insert(pool.chosen.end(), chosenFigures.begin(), chosenFigures.end());
@@ -68,9 +70,11 @@ TEST_CASE("every generated rig of the zoo meets issue 26's accuracy bars", "[rig
     Pool pool;
     for (const ZooRig &rig : makeRigZoo())
         checkRig(rig.name + (rig.heldOut ? " (held out)" : ""), rig.character, 30, seed++, pool);
-    const AccuracySummary fixed = summarise(pool.cases, pool.fixed), chosen = summarise(pool.cases, pool.chosen);
-    INFO(fixed.cases << " strokes on the zoo: joint error " << 100 * fixed.errMedian << " % / p90 " << 100 * fixed.errP90
-                     << " %, Auto right " << 100 * chosen.autoRight << " %, worse than rest " << fixed.worseThanRest);
+    const AccuracySummary fixed = summarise(pool.cases, pool.fixed),
+                          chosen = summarise(pool.cases, pool.chosen);
+    INFO(fixed.cases << " strokes on the zoo: joint error " << 100 * fixed.errMedian << " % / p90 "
+                     << 100 * fixed.errP90 << " %, Auto right " << 100 * chosen.autoRight
+                     << " %, worse than rest " << fixed.worseThanRest);
     CHECK(fixed.errMedian <= 0.01);
     CHECK(fixed.errP90 <= 0.03);
     CHECK(fixed.detailError <= 0.005);
