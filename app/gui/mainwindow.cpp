@@ -65,6 +65,7 @@ void MainWindow::createMenus()
     edit->addAction(redo);
     createPoseMenu(edit);
     QMenu *view = menuBar()->addMenu(tr("&View"));
+    mViewMenu = view;
     for (const auto &entry : mActions->viewPresets())
         view->addAction(entry.second);
     view->addSeparator();

@@ -98,6 +98,7 @@ private:
     FileController *mFiles = nullptr;
     Autosave *mAutosave = nullptr;
     QMenu *mRecentMenu = nullptr;
+    QMenu *mViewMenu = nullptr; ///< View: the docks' toggles join it as the docks are made
     TimelinePanel *mTimeline = nullptr;
     SketchTool *mTool = nullptr;
     BodyLinePanel *mBodyLinePanel = nullptr;

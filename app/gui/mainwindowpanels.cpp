@@ -12,6 +12,7 @@
 #include "canvas/sketchtool.h"
 
 #include <QAction>
+#include <QMenu>
 #include <QApplication>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -27,6 +28,9 @@ void MainWindow::setupSketching()
     mCanvas->setSketchTool(mTool);
     mBodyLinePanel = new BodyLinePanel(mDocument, mTool, this);
     addDockWidget(Qt::LeftDockWidgetArea, mBodyLinePanel);
+    // Every dock belongs in View, so a closed one can be opened again (issue 28, item 5).
+    if (mViewMenu)
+        mViewMenu->addAction(mBodyLinePanel->toggleViewAction());
 
     QToolBar *toolbar = addToolBar(tr("Main Toolbar"));
     toolbar->setObjectName(QStringLiteral("mainToolBar")); // for the saved dock layout

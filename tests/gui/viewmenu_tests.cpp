@@ -1,0 +1,50 @@
+// View menu: every dock of the main window can be closed and opened again from it (issue 28, item 5).
+#include <catch2/catch.hpp>
+
+#include "document.h"
+#include "mainwindow.h"
+#include "panels/bodylinepanel.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QMenu>
+#include <QMenuBar>
+#include <QStandardPaths>
+#include <QTest>
+
+using namespace linea;
+
+namespace {
+
+QMenu *viewMenu(const MainWindow &window)
+{
+    for (QAction *action : window.menuBar()->actions())
+        if (action->menu() && QString(action->text()).remove('&') == QStringLiteral("View"))
+            return action->menu();
+    return nullptr;
+}
+
+} // namespace
+
+TEST_CASE("every dock, the Body Lines panel among them, can be opened again from the View menu", "[panels]")
+{
+    QStandardPaths::setTestModeEnabled(true);
+    Document document;
+    document.setCharacter(makeMannequin());
+    MainWindow window(&document);
+    window.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&window));
+    QMenu *view = viewMenu(window);
+    REQUIRE(view);
+    const QList<QDockWidget *> docks = window.findChildren<QDockWidget *>();
+    REQUIRE(docks.contains(window.bodyLinePanel()));
+    for (QDockWidget *dock : docks) {
+        INFO(dock->windowTitle().toStdString());
+        CHECK(view->actions().contains(dock->toggleViewAction()));
+        dock->show();
+        dock->close();
+        CHECK_FALSE(dock->isVisible());
+        dock->toggleViewAction()->trigger();
+        CHECK(dock->isVisible());
+    }
+}
