@@ -11,7 +11,9 @@ Actions::Actions(QObject *parent) : QObject(parent)
     mNewProject = makeAction(tr("&New"), QKeySequence::New);
     mOpenProject = makeAction(tr("&Open…"), QKeySequence::Open);
     mSaveProject = makeAction(tr("&Save"), QKeySequence::Save);
-    mSaveProjectAs = makeAction(tr("Save &As…"), QKeySequence::SaveAs);
+    // Not QKeySequence::SaveAs: without a desktop's key theme (Xvfb, a bare X session) it has no
+    // key at all, and Ctrl+Shift+S is the one every desktop gives it (issue 28, item 19).
+    mSaveProjectAs = makeAction(tr("Save &As…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
     mExportAnimation = makeAction(tr("&Export Animation…"), QKeySequence(Qt::CTRL | Qt::Key_E));
     mPreferences = makeAction(tr("&Preferences…"), QKeySequence::Preferences);
     mFrameCharacter = makeAction(tr("&Frame Character"), Qt::Key_F);

@@ -1,6 +1,8 @@
-// View menu: every dock of the main window can be closed and opened again from it (issue 28, item 5).
+// View menu: every dock of the main window can be closed and opened again from it (issue 28,
+// item 5); File > Save As has its key on every platform (item 19).
 #include <catch2/catch.hpp>
 
+#include "actions.h"
 #include "document.h"
 #include "mainwindow.h"
 #include "panels/bodylinepanel.h"
@@ -47,4 +49,17 @@ TEST_CASE("every dock, the Body Lines panel among them, can be opened again from
         dock->toggleViewAction()->trigger();
         CHECK(dock->isVisible());
     }
+}
+
+TEST_CASE("Save As is Ctrl+Shift+S whatever the desktop's key theme", "[panels]")
+{
+    QStandardPaths::setTestModeEnabled(true);
+    Document document;
+    MainWindow window(&document);
+    CHECK(window.actions()->saveProjectAs()->shortcut() == QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    // No other action of the window takes the same key.
+    int holders = 0;
+    for (const QAction *action : window.findChildren<QAction *>())
+        holders += action->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)) ? 1 : 0;
+    CHECK(holders == 1);
 }
