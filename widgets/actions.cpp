@@ -160,4 +160,10 @@ QAction *Actions::makeAction(const QString &text, const QKeySequence &shortcut)
     return action;
 }
 
+void Actions::setPlaying(bool playing)
+{
+    mPlayPause->setChecked(playing);
+    mPlayPause->setText(playing ? tr("&Pause") : tr("&Play"));
+}
+
 } // namespace linea

@@ -59,6 +59,8 @@ public:
     // Playback menu
     /** Checkable: checked while playing. */
     QAction *playPause() const { return mPlayPause; }
+    /** Play / Pause shows what it will do: Pause while the sequence plays (issue 28, item 10). */
+    void setPlaying(bool playing);
     /** Checkable: playback loops at the end of the sequence. */
     QAction *loop() const { return mLoop; }
     QAction *firstFrame() const { return mFirstFrame; }

@@ -1,5 +1,6 @@
 // View menu: every dock of the main window can be closed and opened again from it (issue 28,
-// item 5); File > Save As has its key on every platform (item 19).
+// item 5); File > Save As has its key on every platform (item 19); Play says Pause while playing
+// (item 10).
 #include <catch2/catch.hpp>
 
 #include "actions.h"
@@ -62,4 +63,20 @@ TEST_CASE("Save As is Ctrl+Shift+S whatever the desktop's key theme", "[panels]"
     for (const QAction *action : window.findChildren<QAction *>())
         holders += action->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)) ? 1 : 0;
     CHECK(holders == 1);
+}
+
+TEST_CASE("the Play button says Pause while the sequence plays and Play again when it stops", "[panels]")
+{
+    QStandardPaths::setTestModeEnabled(true);
+    Document document;
+    document.setCharacter(makeMannequin());
+    MainWindow window(&document);
+    QAction *play = window.actions()->playPause();
+    CHECK(QString(play->text()).remove('&') == QStringLiteral("Play"));
+    play->trigger();
+    CHECK(play->isChecked());
+    CHECK(QString(play->text()).remove('&') == QStringLiteral("Pause"));
+    play->trigger();
+    CHECK_FALSE(play->isChecked());
+    CHECK(QString(play->text()).remove('&') == QStringLiteral("Play"));
 }

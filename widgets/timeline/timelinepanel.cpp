@@ -124,7 +124,7 @@ void TimelinePanel::bindActions(Actions *actions)
     mLoop->setDefaultAction(actions->loop());
     mPlayback->setLoop(actions->loop()->isChecked());
     connect(actions->playPause(), &QAction::triggered, mPlayback, &Playback::togglePlay);
-    connect(mPlayback, &Playback::playingChanged, actions->playPause(), &QAction::setChecked);
+    connect(mPlayback, &Playback::playingChanged, actions, &Actions::setPlaying);
     connect(actions->loop(), &QAction::toggled, mPlayback, &Playback::setLoop);
     connect(actions->firstFrame(), &QAction::triggered, mPlayback, &Playback::firstFrame);
     connect(actions->lastFrame(), &QAction::triggered, mPlayback, &Playback::lastFrame);
