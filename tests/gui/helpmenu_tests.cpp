@@ -6,6 +6,7 @@
 #include "dialogs/shortcutsdialog.h"
 #include "document.h"
 #include "files/autosave.h"
+#include "language.h"
 #include "mainwindow.h"
 
 #include <QAction>
@@ -15,8 +16,12 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QHeaderView>
 #include <QStandardPaths>
+#include <QTest>
 #include <QTimer>
+#include <QScrollBar>
+#include <QTreeWidget>
 #include <QUrl>
 
 using namespace linea;
@@ -113,4 +118,27 @@ TEST_CASE("Keyboard Shortcuts lists every action with a shortcut and filters as 
     dialog.searchField()->clear();
     CHECK(dialog.visibleRows() == rows);
     window.autosave()->finish();
+}
+
+TEST_CASE("the Keyboard Shortcuts dialog shows its Menu column whole, in French too", "[help]")
+{
+    QStandardPaths::setTestModeEnabled(true);
+    // French: the longest entries (issue 28, item 17, seen in the French UI).
+    Translations translations;
+    REQUIRE(translations.install(localeFor(Language::French)));
+    Document document;
+    document.setCharacter(makeMannequin());
+    MainWindow window(&document);
+    ShortcutsDialog dialog(window.actions()->all());
+    dialog.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&dialog));
+    auto *list = dialog.findChild<QTreeWidget *>();
+    REQUIRE(list);
+    // Every column as wide as its longest entry (ResizeToContents) and the whole header inside the
+    // view: nothing to scroll sideways to (the Menu column was cut off at the old 620 px).
+    QApplication::processEvents();
+    CHECK(list->header()->length() <= list->viewport()->width());
+    CHECK(list->horizontalScrollBar()->maximum() == 0);
+    window.autosave()->finish();
+    REQUIRE(translations.install(localeFor(Language::English)));
 }

@@ -6,8 +6,13 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QToolBar>
+#include <QGuiApplication>
+#include <QScreen>
+#include <QScrollBar>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 #include <algorithm>
 
@@ -85,7 +90,19 @@ ShortcutsDialog::ShortcutsDialog(const QList<QAction *> &actions, QWidget *paren
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(mSearch, &QLineEdit::textChanged, this, &ShortcutsDialog::filter);
     fill(actions);
-    resize(620, 560);
+    // Wide enough for every column's longest entry (the Menu column was cut off at 620 px; issue
+    // 28, item 17), within the screen.
+    int columns = 0;
+    for (int c = 0; c < mList->columnCount(); ++c) {
+        mList->resizeColumnToContents(c);
+        columns += std::max(mList->columnWidth(c), mList->header()->sectionSizeHint(c));
+    }
+    const QMargins margins = layout->contentsMargins();
+    const int needed = columns + mList->verticalScrollBar()->sizeHint().width() + 2 * mList->frameWidth() +
+                       margins.left() + margins.right() + 8;
+    const QScreen *screen = parent ? parent->screen() : QGuiApplication::primaryScreen();
+    const int available = screen ? screen->availableGeometry().width() - 40 : needed;
+    resize(std::clamp(needed, 620, std::max(620, available)), 560);
 }
 
 void ShortcutsDialog::fill(const QList<QAction *> &actions)
