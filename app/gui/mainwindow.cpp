@@ -86,6 +86,10 @@ void MainWindow::createMenus()
     mShotCamera = new ShotCameraActions(*mActions, mCanvas, mDocument, mSettings.get(), this);
     connect(mShotCamera, &ShotCameraActions::message, statusBar(),
             [this](const QString &message) { statusBar()->showMessage(message, 6000); });
+    connect(mShotCamera, &ShotCameraActions::messageWithdrawn, statusBar(), [this](const QString &message) {
+        if (statusBar()->currentMessage() == message)
+            statusBar()->clearMessage();
+    });
     createTimeline(edit, view);
     edit->addSeparator(); // grounding: pins on the current key, the floor as a limit of the solve
     edit->addAction(mActions->pinJoint());

@@ -1,6 +1,6 @@
 // View menu: every dock of the main window can be closed and opened again from it (issue 28,
 // item 5); File > Save As has its key on every platform (item 19); Play says Pause while playing
-// (item 10).
+// (item 10); the shot camera's status message goes when a preset leaves the shot (item 8).
 #include <catch2/catch.hpp>
 
 #include "actions.h"
@@ -13,6 +13,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTest>
 
 using namespace linea;
@@ -79,4 +80,22 @@ TEST_CASE("the Play button says Pause while the sequence plays and Play again wh
     play->trigger();
     CHECK_FALSE(play->isChecked());
     CHECK(QString(play->text()).remove('&') == QStringLiteral("Play"));
+}
+
+TEST_CASE("the status bar's 'this view is the shot camera' goes once a view preset leaves the shot", "[panels]")
+{
+    QStandardPaths::setTestModeEnabled(true);
+    Document document;
+    document.setCharacter(makeMannequin());
+    MainWindow window(&document);
+    window.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&window));
+    window.actions()->setShotCamera()->trigger();
+    CHECK(window.statusBar()->currentMessage().contains(QStringLiteral("shot camera")));
+    window.actions()->viewPresets().front().second->trigger(); // 1: the front view
+    CHECK(window.statusBar()->currentMessage().isEmpty());
+    // Another message is not the shot's to take back.
+    window.statusBar()->showMessage(QStringLiteral("something else"), 6000);
+    window.actions()->viewPresets().back().second->trigger();
+    CHECK(window.statusBar()->currentMessage() == QStringLiteral("something else"));
 }

@@ -29,6 +29,9 @@ ShotCameraActions::ShotCameraActions(const Actions &actions, SketchCanvas *canva
         if (playing && mActions.playFromShotCamera()->isChecked())
             returnToShot();
     });
+    // Another view than the shot's: "this view is the shot camera" no longer describes it.
+    for (const auto &entry : actions.viewPresets())
+        connect(entry.second, &QAction::triggered, this, [this] { emit messageWithdrawn(shotViewMessage()); });
     connect(document, &Document::shotCameraChanged, this, &ShotCameraActions::updateEnabled);
     // A project opens in its shot camera, when it has one (this wins over the automatic framing).
     connect(document, &Document::projectReset, this, [this] {
@@ -46,7 +49,12 @@ void ShotCameraActions::setFromView()
         emit message(refused);
         return;
     }
-    emit message(tr("This view is the shot camera; press 0 to come back to it."));
+    emit message(shotViewMessage());
+}
+
+QString ShotCameraActions::shotViewMessage() const
+{
+    return tr("This view is the shot camera; press 0 to come back to it.");
 }
 
 bool ShotCameraActions::returnToShot()

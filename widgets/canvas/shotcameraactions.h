@@ -3,6 +3,7 @@
 // Actions), wired to the canvas's camera and the document's shot camera.
 
 #include <QObject>
+#include <QString>
 
 namespace linea {
 
@@ -32,9 +33,15 @@ public:
 signals:
     /** What happened, or why not: for the status bar. */
     void message(const QString &text);
+    /**
+     * A message that no longer holds: "This view is the shot camera" once a view preset leaves
+     * it (issue 28, item 8). The status bar drops it if it still shows it.
+     */
+    void messageWithdrawn(const QString &text);
 
 private:
     void updateEnabled();
+    QString shotViewMessage() const;
 
     const Actions &mActions;
     SketchCanvas *mCanvas;
