@@ -1278,6 +1278,18 @@
 <context>
     <name>linea::MainWindow</name>
     <message>
+        <source>Saved %1</source>
+        <translation>%1 enregistré</translation>
+    </message>
+    <message>
+        <source>The floor limits the pose: no stroke takes a joint under it</source>
+        <translation>Le sol limite la pose : aucun trait ne fait passer une articulation dessous</translation>
+    </message>
+    <message>
+        <source>The floor no longer limits the pose</source>
+        <translation>Le sol ne limite plus la pose</translation>
+    </message>
+    <message>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
@@ -1611,6 +1623,14 @@
 </context>
 <context>
     <name>linea::SketchCanvas</name>
+    <message>
+        <source>Pinned %1 where it is on this key</source>
+        <translation>%1 épinglée là où elle est sur cette clé</translation>
+    </message>
+    <message>
+        <source>Unpinned %1</source>
+        <translation>%1 désépinglée</translation>
+    </message>
     <message>
         <source>No joint under the cursor to pin: point at a joint, then Ctrl + click or press P</source>
         <translation>Aucune articulation à épingler sous le curseur : pointez une articulation, puis Ctrl + clic ou appuyez sur P</translation>

@@ -41,7 +41,9 @@ MainWindow::MainWindow(Document *document, QWidget *parent)
         connect(action, &QAction::triggered, mCanvas,
                 [this, preset = preset] { mCanvas->setViewPreset(preset); });
     connect(mCanvas, &SketchCanvas::strokeRefused, statusBar(),
-            [this](const QString &message) { statusBar()->showMessage(message, 6000); });
+            [this](const QString &message) { statusBar()->showMessage(message, 6000);
+    connect(mCanvas, &SketchCanvas::statusMessage, statusBar(),
+            [this](const QString &message) { statusBar()->showMessage(message, 6000); }); });
     new KeyboardFocus(this, mCanvas); // fields and dialogs give the keys back to the canvas
     resize(1400, 900);
 }

@@ -51,6 +51,10 @@ void MainWindow::setupFiles()
     connect(mActions->openProject(), &QAction::triggered, mFiles, &FileController::open);
     connect(mActions->saveProject(), &QAction::triggered, mFiles, &FileController::save);
     connect(mActions->saveProjectAs(), &QAction::triggered, mFiles, &FileController::saveAs);
+    // Every edit says what it did in the status bar; a save too (issue 28, item 9).
+    connect(mFiles, &FileController::saved, this, [this] {
+        statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(mDocument->filePath()).fileName()), 6000);
+    });
     connect(mActions->exportAnimation(), &QAction::triggered, this,
             [this] {
                 exportWithDialog(*mDocument, *mSettings, this,

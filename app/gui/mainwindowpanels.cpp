@@ -49,6 +49,10 @@ void MainWindow::setupSketching()
     connect(mActions->floorLimit(), &QAction::triggered, this, [this, showFloor](bool on) {
         if (const QString refused = mDocument->setFloorLimit(on); !refused.isEmpty())
             statusBar()->showMessage(refused, 6000);
+        else
+            statusBar()->showMessage(on ? tr("The floor limits the pose: no stroke takes a joint under it")
+                                        : tr("The floor no longer limits the pose"),
+                                     6000);
         showFloor(); // a refused edit leaves the check mark as the project is
     });
     connect(mDocument, &Document::floorChanged, this, showFloor);

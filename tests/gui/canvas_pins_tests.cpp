@@ -131,3 +131,15 @@ TEST_CASE("a joint pinned on the canvas stays where it was pinned through a stro
     INFO("pinned hand moved by " << 100 * (held - pin.position).norm() / c.height << " % of the height");
     CHECK((held - pin.position).norm() <= 0.01 * c.height);
 }
+
+TEST_CASE("pinning and unpinning a joint say what they did in the status bar", "[pins]")
+{
+    CanvasFixture f(makeMannequin());
+    f.view(ViewPreset::Front);
+    QStringList said;
+    QObject::connect(&f.canvas, &SketchCanvas::statusMessage, [&](const QString &m) { said << m; });
+    const QPointF hand = jointPixel(f, "RightHand");
+    ctrlClick(f.canvas, hand);
+    ctrlClick(f.canvas, hand);
+    CHECK(said == QStringList({"Pinned RightHand where it is on this key", "Unpinned RightHand"}));
+}

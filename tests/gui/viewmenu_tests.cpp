@@ -1,10 +1,13 @@
 // View menu: every dock of the main window can be closed and opened again from it (issue 28,
 // item 5); File > Save As has its key on every platform (item 19); Play says Pause while playing
-// (item 10); the shot camera's status message goes when a preset leaves the shot (item 8).
+// (item 10); the shot camera's status message goes when a preset leaves the shot (item 8); saving
+// and the floor limit say what they did (item 9).
 #include <catch2/catch.hpp>
 
 #include "actions.h"
 #include "document.h"
+#include "files/autosave.h"
+#include "files/filecontroller.h"
 #include "mainwindow.h"
 #include "panels/bodylinepanel.h"
 
@@ -14,6 +17,7 @@
 #include <QMenuBar>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QTest>
 
 using namespace linea;
@@ -51,6 +55,7 @@ TEST_CASE("every dock, the Body Lines panel among them, can be opened again from
         dock->toggleViewAction()->trigger();
         CHECK(dock->isVisible());
     }
+    window.autosave()->finish();
 }
 
 TEST_CASE("Save As is Ctrl+Shift+S whatever the desktop's key theme", "[panels]")
@@ -64,6 +69,7 @@ TEST_CASE("Save As is Ctrl+Shift+S whatever the desktop's key theme", "[panels]"
     for (const QAction *action : window.findChildren<QAction *>())
         holders += action->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)) ? 1 : 0;
     CHECK(holders == 1);
+    window.autosave()->finish();
 }
 
 TEST_CASE("the Play button says Pause while the sequence plays and Play again when it stops", "[panels]")
@@ -80,6 +86,7 @@ TEST_CASE("the Play button says Pause while the sequence plays and Play again wh
     play->trigger();
     CHECK_FALSE(play->isChecked());
     CHECK(QString(play->text()).remove('&') == QStringLiteral("Play"));
+    window.autosave()->finish();
 }
 
 TEST_CASE("the status bar's 'this view is the shot camera' goes once a view preset leaves the shot", "[panels]")
@@ -98,4 +105,25 @@ TEST_CASE("the status bar's 'this view is the shot camera' goes once a view pres
     window.statusBar()->showMessage(QStringLiteral("something else"), 6000);
     window.actions()->viewPresets().back().second->trigger();
     CHECK(window.statusBar()->currentMessage() == QStringLiteral("something else"));
+    window.autosave()->finish();
+}
+
+TEST_CASE("saving and turning the floor limit on or off say so in the status bar", "[panels]")
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QTemporaryDir dir;
+    REQUIRE(dir.isValid());
+    Document document;
+    document.setCharacter(makeMannequin());
+    MainWindow window(&document);
+    window.files()->setFileChooser([&](bool) { return dir.filePath(QStringLiteral("walk.linea")); });
+    window.actions()->saveProjectAs()->trigger();
+    CHECK(window.statusBar()->currentMessage() == QStringLiteral("Saved walk.linea"));
+    const bool floor = document.project().floor;
+    window.actions()->floorLimit()->trigger();
+    CHECK(document.project().floor != floor);
+    CHECK(window.statusBar()->currentMessage() ==
+          (floor ? QStringLiteral("The floor no longer limits the pose")
+                 : QStringLiteral("The floor limits the pose: no stroke takes a joint under it")));
+    window.autosave()->finish();
 }

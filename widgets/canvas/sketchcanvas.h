@@ -108,6 +108,8 @@ signals:
     void framePresented();
     /** A drawn stroke the solver refused, or a pin, with its message (for the status bar). */
     void strokeRefused(const QString &message);
+    /** What a canvas edit did (a pin set or taken off), for the status bar. */
+    void statusMessage(const QString &message);
 
 protected:
     void resizeEvent(QResizeEvent *event) override;

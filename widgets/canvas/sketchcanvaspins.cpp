@@ -4,6 +4,9 @@
 
 #include "document.h"
 
+#include "anim/keyframeops.h"
+#include "anim/pinops.h"
+
 #include <QCursor>
 
 namespace linea {
@@ -56,8 +59,15 @@ void SketchCanvas::togglePinAt(QPointF at)
             tr("No joint under the cursor to pin: point at a joint, then Ctrl + click or press P"));
         return;
     }
-    if (const QString refused = mDocument->togglePin(character->skeleton.names[joint]); !refused.isEmpty())
+    const std::string &name = character->skeleton.names[joint];
+    if (const QString refused = mDocument->togglePin(name); !refused.isEmpty())
         emit strokeRefused(refused);
+    else { // what the edit did, as every edit says (issue 28, item 9)
+        const Keyframe *key = keyframeAt(mDocument->project(), mDocument->currentFrame());
+        const bool pinned = key && findPin(key->pins, name);
+        emit statusMessage(pinned ? tr("Pinned %1 where it is on this key").arg(QString::fromStdString(name))
+                                  : tr("Unpinned %1").arg(QString::fromStdString(name)));
+    }
     hoverJoint(at);
     markOverlayDirty();
 }
