@@ -10,6 +10,35 @@ namespace {
 using R = ZooRole;
 using N = ZooNaming;
 
+/** How each scheme spells one role (a generated Rigify rig spells it as the metarig does). */
+struct NameRow {
+    R role;
+    const char *mixamo, *rigify, *unreal, *biped, *cc, *vroid, *daz, *makehuman;
+
+    const char *spelling(N naming) const
+    {
+        switch (naming) {
+        case N::RigifyMetarig:
+        case N::RigifyGenerated:
+            return rigify;
+        case N::Unreal:
+            return unreal;
+        case N::Biped:
+            return biped;
+        case N::CharacterCreator:
+            return cc;
+        case N::Vroid:
+            return vroid;
+        case N::Daz:
+            return daz;
+        case N::MakeHuman:
+            return makehuman;
+        default:
+            return mixamo;
+        }
+    }
+};
+
 std::string number(int value, const char *format)
 {
     char text[16];
@@ -44,11 +73,7 @@ std::string fingerWord(N naming, int finger)
 /** The unsided word of a limb role, or nullptr when the role is not a limb's. */
 const char *limbWord(N naming, R role)
 {
-    struct Row {
-        R role;
-        const char *mixamo, *rigify, *unreal, *biped, *cc, *vroid, *daz, *makehuman;
-    };
-    static const Row rows[] = {
+    static const NameRow rows[] = {
         {R::Clavicle, "Shoulder", "shoulder", "clavicle", "Clavicle", "Clavicle", "Shoulder", "Collar",
          "clavicle"},
         {R::UpperArm, "Arm", "upper_arm", "upperarm", "UpperArm", "Upperarm", "UpperArm", "ShldrBend",
@@ -73,29 +98,9 @@ const char *limbWord(N naming, R role)
         {R::Brow, "Brow", "brow.T", "brow", "Brow", "Brow", "FaceBrow", "Brow", "brow"},
         {R::LegCarrier, "", "", "", "", "", "", "", "pelvis"},
     };
-    for (const Row &row : rows) {
-        if (row.role != role)
-            continue;
-        switch (naming) {
-        case N::RigifyMetarig:
-        case N::RigifyGenerated:
-            return row.rigify;
-        case N::Unreal:
-            return row.unreal;
-        case N::Biped:
-            return row.biped;
-        case N::CharacterCreator:
-            return row.cc;
-        case N::Vroid:
-            return row.vroid;
-        case N::Daz:
-            return row.daz;
-        case N::MakeHuman:
-            return row.makehuman;
-        default:
-            return row.mixamo;
-        }
-    }
+    for (const NameRow &row : rows)
+        if (row.role == role)
+            return row.spelling(naming);
     return nullptr;
 }
 
@@ -213,11 +218,7 @@ std::string columnName(N naming, const ZooJointRole &r)
 /** The joints that are not limbs or the column: hips, roots, the face. */
 std::string centreName(N naming, const ZooJointRole &r)
 {
-    struct Row {
-        R role;
-        const char *mixamo, *rigify, *unreal, *biped, *cc, *vroid, *daz, *makehuman;
-    };
-    static const Row rows[] = {
+    static const NameRow rows[] = {
         {R::FloorRoot, "Root", "root", "root", "", "CC_Base_BoneRoot", "Root", "", ""},
         {R::HipsParent, "", "", "", "Bip01", "", "", "", ""},
         {R::Hips, "mixamorig:Hips", "spine", "pelvis", "Bip01 Pelvis", "CC_Base_Hip", "J_Bip_C_Hips", "hip",
@@ -232,29 +233,12 @@ std::string centreName(N naming, const ZooJointRole &r)
         {R::Nose, "mixamorig:Nose", "nose", "FACIAL_C_Nose", "Bip01 Nose", "CC_Base_Nose", "J_Adj_C_FaceNose",
          "Nose", "nose"},
     };
-    for (const Row &row : rows) {
+    for (const NameRow &row : rows) {
         if (row.role != r.role)
             continue;
-        switch (naming) {
-        case N::RigifyMetarig:
-            return row.rigify;
-        case N::RigifyGenerated:
+        if (naming == N::RigifyGenerated)
             return r.role == R::FloorRoot ? std::string("root") : "DEF-" + std::string(row.rigify);
-        case N::Unreal:
-            return row.unreal;
-        case N::Biped:
-            return row.biped;
-        case N::CharacterCreator:
-            return row.cc;
-        case N::Vroid:
-            return row.vroid;
-        case N::Daz:
-            return row.daz;
-        case N::MakeHuman:
-            return row.makehuman;
-        default:
-            return row.mixamo;
-        }
+        return row.spelling(naming);
     }
     return "joint";
 }
