@@ -154,21 +154,32 @@ void applyLimbLock(const Skeleton &s, const LimbLock &lock, double u, Pose &pose
         (s.restRotations[lock.end].conjugate() * middleNow.conjugate() * endRotation).normalized();
 }
 
-namespace {
-/** plantLimb on the three joints alone (no Limb, no allocation). */
-void plantEnd(const Skeleton &skeleton, int upperJoint, int middle, int end, const RigidTransform &to, Pose &pose)
+void plantChain(const Skeleton &skeleton, int upper, int middle, int end, const RigidTransform &to,
+                const Vec3 &bendAxis, Pose &pose)
 {
     LimbLock hold;
-    hold.upper = upperJoint;
+    hold.upper = upper;
     hold.middle = middle;
     hold.end = hold.anchor = end;
     hold.anchorA = hold.anchorB = to.translation;
     hold.endA = hold.endB = to.rotation;
+    hold.bendAxis = bendAxis;
+    applyLimbLock(skeleton, hold, 0, pose);
+}
+
+bool jointWorld(const Skeleton &skeleton, const Pose &pose, int j, RigidTransform &out)
+{
+    return worldOf(skeleton, pose, j, out);
+}
+
+namespace {
+/** plantLimb on the three joints alone (no Limb, no allocation), a straight limb bent about world X. */
+void plantEnd(const Skeleton &skeleton, int upperJoint, int middle, int end, const RigidTransform &to, Pose &pose)
+{
     RigidTransform upper;
     if (!worldOf(skeleton, pose, upperJoint, upper))
         return;
-    hold.bendAxis = upper.rotation.conjugate() * Vec3::UnitX();
-    applyLimbLock(skeleton, hold, 0, pose);
+    plantChain(skeleton, upperJoint, middle, end, to, upper.rotation.conjugate() * Vec3::UnitX(), pose);
 }
 } // namespace
 

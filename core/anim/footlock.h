@@ -57,6 +57,16 @@ void applyLimbLock(const Skeleton &skeleton, const LimbLock &lock, double u, Pos
 void plantLimb(const Skeleton &skeleton, const Limb &limb, const RigidTransform &end, Pose &pose);
 
 /**
+ * plantLimb on three joints (upper, its child middle, its grandchild end), allocation-free: a
+ * straight limb bends about `bendAxis`, given in upper's frame (a knee's or elbow's hinge).
+ */
+void plantChain(const Skeleton &skeleton, int upper, int middle, int end, const RigidTransform &to,
+                const Vec3 &bendAxis, Pose &pose);
+
+/** World transform of joint j, by walking up its ancestors (no allocation); false past 64 of them. */
+bool jointWorld(const Skeleton &skeleton, const Pose &pose, int j, RigidTransform &out);
+
+/**
  * A foot kept on or above the floor between keys. Two keys can each stand on the floor while the
  * frames between swing a foot's toes through it: a walk's contact, front foot pointing down the
  * line, blended with the mirrored contact, its foot flat behind, put the passing frames' toes
