@@ -153,8 +153,10 @@ void putSecondary(nlohmann::ordered_json &out, const std::vector<Rig> &rigs, int
                   int &turnedOver)
 {
     Pass all;
+    SolveOptions app;
+    app.jointLimits = false; // the generated bends fold knees and elbows either way
     for (size_t r = 0; r < rigs.size(); ++r) {
-        const Pass p = runPass(SolveOptions{}, rigs[r].character, makeSecondaryCases(rigs[r].character, perRig, 1313u + unsigned(r)));
+        const Pass p = runPass(app, rigs[r].character, makeSecondaryCases(rigs[r].character, perRig, 1313u + unsigned(r)));
         if (verbose)
             printRig(rigs[r].name, "secondary", p);
         appendPass(all, p);
@@ -278,8 +280,10 @@ void benchAccuracy(const BenchOptions &options, nlohmann::ordered_json &out)
     // Issue 12's figures are problem (1)'s: both solvers without the floor and contacts (issue
     // 13), whose targets float or sink by the generator's root shift. "grounded_": the paper's
     // solver as the app runs it, floor and contacts on, on the same strokes.
+    // Nor joint limits (issue 27): the generator bends knees and elbows backwards as often as forwards.
     SolveOptions free, freeReference = SolveOptions::reference();
     free.floor = freeReference.floor = false;
+    free.jointLimits = freeReference.jointLimits = false;
     Pass paper, reference, grounded;
     for (size_t r = 0; r < rigs.size(); ++r) {
         const Character &ch = rigs[r].character;

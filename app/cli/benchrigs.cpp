@@ -136,6 +136,8 @@ void benchRigs(const BenchOptions &options, nlohmann::ordered_json &out)
     // Problem (1)'s figures, as issue 12's: both solvers without the floor and contacts.
     SolveOptions paper, reference = SolveOptions::reference();
     paper.floor = reference.floor = false;
+    paper.jointLimits = reference.jointLimits = false; // the bends' knees go either way
+    
     std::vector<RigFigures> figures;
     std::vector<CaseFigures> allDetail;
     std::vector<BendCase> allCases;

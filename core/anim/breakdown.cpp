@@ -55,6 +55,7 @@ Expected<Pose> breakdownPose(const Project &project, const Character &character,
     if (!baked)
         return baked.error();
     baked->setLimbLocks(sk, findLimbLocks(character, track.keys, contacts));
+    baked->setJointLimits(sk, humanoidJointLimits(character));
     if (project.floor) // as playback shows the frames between: no foot through the floor
         baked->setFootGuards(sk, footGuards(character));
     return samplePose(*baked, favour);

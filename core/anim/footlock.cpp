@@ -192,6 +192,7 @@ std::vector<FootGuard> footGuards(const Character &character)
 {
     std::vector<FootGuard> guards;
     const std::vector<double> standing = footStandingHeights(character);
+    const JointLimits limits = humanoidJointLimits(character);
     for (const Limb &limb : humanoidLimbs(character)) {
         if (limb.extremity != Extremity::LeftFoot && limb.extremity != Extremity::RightFoot)
             continue;
@@ -201,6 +202,10 @@ std::vector<FootGuard> footGuards(const Character &character)
         guard.hip = limb.upper;
         guard.ankleStanding = standing[size_t(limb.end)];
         guard.slack = 1e-4 * character.height;
+        guard.ankleLimit.joint = -1;
+        for (const JointLimit &l : limits.joints)
+            if (l.kind == LimitKind::Ankle && l.joint == limb.end)
+                guard.ankleLimit = l;
         for (int j : limb.joints)
             if (j != limb.end && guard.toeCount < int(guard.toes.size())) {
                 guard.toes[size_t(guard.toeCount)] = j;
@@ -249,20 +254,55 @@ void applyFootGuard(const Skeleton &s, const FootGuard &guard, Pose &pose)
             c = std::min(c, ankle.translation.y() + (q * offset[size_t(t)]).y() - guard.standing[size_t(t)]);
         return c;
     };
-    double lo = 0, hi = std::numbers::pi / 2;
-    if (clearance(hi) < 0)
-        return; // not even a foot pointing up clears it
-    for (int i = 0; i < 30; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (clearance(mid) < 0 ? lo : hi) = mid;
-    }
     RigidTransform parent;
     const int p = s.parents[guard.ankle];
     if (p >= 0 && !worldOf(s, pose, p, parent))
         return;
-    const Quat turned = Quat(Eigen::AngleAxisd(hi, axis)) * ankle.rotation;
-    pose.rotations[guard.ankle] =
-        (s.restRotations[guard.ankle].conjugate() * parent.rotation.conjugate() * turned).normalized();
+    auto turnedBy = [&](double a) {
+        return (s.restRotations[guard.ankle].conjugate() * parent.rotation.conjugate() *
+                Quat(Eigen::AngleAxisd(a, axis)) * ankle.rotation)
+            .normalized();
+    };
+    // The furthest the ankle lets the foot turn up, from where it is (within range, or as far
+    // out as it already was: the guard never takes an ankle further out of range).
+    double reach = std::numbers::pi / 2;
+    if (guard.ankleLimit.joint == guard.ankle) {
+        const Quat was = pose.rotations[guard.ankle];
+        auto excessAt = [&](double a) {
+            pose.rotations[guard.ankle] = turnedBy(a);
+            const double e = rangeExcess(guard.ankleLimit.range, jointAngles(guard.ankleLimit, pose));
+            pose.rotations[guard.ankle] = was;
+            return e;
+        };
+        const double allowed = std::max(excessAt(0), kLimitSlack);
+        if (excessAt(reach) > allowed) {
+            double in = 0, out = reach;
+            for (int i = 0; i < 30; ++i) {
+                const double mid = 0.5 * (in + out);
+                (excessAt(mid) > allowed ? out : in) = mid;
+            }
+            reach = in;
+        }
+    }
+    double lo = 0, hi = reach;
+    if (clearance(hi) < 0) {
+        if (reach >= std::numbers::pi / 2)
+            return; // not even a foot pointing up clears it
+        // As far as the ankle goes, then the leg lifts the ankle by what is still under.
+        const double still = -clearance(hi);
+        pose.rotations[guard.ankle] = turnedBy(hi);
+        RigidTransform up;
+        if (!worldOf(s, pose, guard.ankle, up))
+            return;
+        up.translation.y() += still;
+        plantEnd(s, guard.hip, guard.knee, guard.ankle, up, pose);
+        return;
+    }
+    for (int i = 0; i < 30; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (clearance(mid) < 0 ? lo : hi) = mid;
+    }
+    pose.rotations[guard.ankle] = turnedBy(hi);
 }
 
 } // namespace linea

@@ -2,6 +2,7 @@
 // anim/: keyframes, sampling a pose at any time, and converting the poses a project stores.
 
 #include "anim/contacts.h"
+#include "anim/jointlimits.h"
 #include "skeleton/skeleton.h"
 
 #include <array>
@@ -83,16 +84,21 @@ struct FootGuard {
     /// holds at its standing height sits a rounding error under it, and turning it would undo
     /// the lock's exact planted turn.
     double slack = 0;
+    /// The ankle's range (issue 27): the foot turns up about the ankle no further than it allows,
+    /// and the knee and hip lift the rest. kind is Ankle when set; joint -1 for a rig without it.
+    JointLimit ankleLimit;
 };
 
-/** The humanoid's feet (humanoidLimbs) as guards; empty for a rig with no feet. */
+/** The humanoid's feet (humanoidLimbs) as guards, with their ankles' ranges; empty for a rig with no feet. */
 std::vector<FootGuard> footGuards(const Character &character);
 
 /**
  * An ankle under its standing height first goes back up to it by the foot lock's two-bone IK
  * (the knee bends, the foot keeps its turn); then the foot turns up about the ankle, about its
- * horizontal axis across the foot, until no joint below the ankle is under its standing height.
- * Nothing when neither is needed. Allocation-free.
+ * horizontal axis across the foot, until no joint below the ankle is under its standing height,
+ * but no further than the ankle's range: what is still under then lifts the ankle by the same IK
+ * (the knee bends; a foot never spins about its ankle to clear the floor, issue 27). Nothing when
+ * neither is needed. Allocation-free.
  */
 void applyFootGuard(const Skeleton &skeleton, const FootGuard &guard, Pose &pose);
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <cstdlib>
 
 namespace linea {
 
@@ -27,10 +28,11 @@ namespace {
  *   inversion and eversion 35 and 15 about the foot's own axis, forefoot adduction 20 and
  *   abduction 10, widened to 45 and 40 by rests that turn the foot (Boxing_Toes: 40, 35).
  * What the limits are for is what no body does: a knee or elbow bent backwards, a foot turned
- * toes-behind-heel or folded flat against the shin.
+ * toes-behind-heel or folded flat against the shin. The swivel a hinge's fix may give its limb is
+ * the hip's rotation (45 in and out, AAOS) and the shoulder's (70-90).
  */
-constexpr JointRange kKnee{0.0, degrees(165), degrees(30), degrees(35)};
-constexpr JointRange kElbow{0.0, degrees(150), degrees(55), degrees(90)};
+constexpr JointRange kKnee{0.0, degrees(165), degrees(30), degrees(35), degrees(45)};
+constexpr JointRange kElbow{0.0, degrees(150), degrees(55), degrees(90), degrees(90)};
 constexpr JointRange kAnkle{degrees(-55), degrees(45), degrees(40), degrees(45)};
 
 bool isFoot(Extremity e)
@@ -84,11 +86,46 @@ void setTurn(const JointLimit &limit, const Quat &turn, Pose &pose)
     pose.rotations[size_t(limit.joint)] = (limit.restWorld.conjugate() * turn * limit.restWorld).normalized();
 }
 
+/**
+ * Spins the limb (parent, joint, end) about the line from parent to end, by at most the range's
+ * swivel, so that the joint comes as near `was` as it can; the end stays where it is.
+ */
+void swivelTowards(const Skeleton &skeleton, const JointLimit &limit, const Vec3 &was, Pose &pose)
+{
+    RigidTransform parent, middle, end;
+    if (limit.range.maxSwivel <= 0 || !jointWorld(skeleton, pose, limit.parent, parent) ||
+        !jointWorld(skeleton, pose, limit.joint, middle) || !jointWorld(skeleton, pose, limit.end, end))
+        return;
+    const Vec3 line = end.translation - parent.translation;
+    if (line.norm() < 1e-12)
+        return;
+    const Vec3 u = line.normalized();
+    Vec3 now = middle.translation - parent.translation, then = was - parent.translation;
+    now -= now.dot(u) * u;
+    then -= then.dot(u) * u;
+    if (now.norm() < 1e-9 * line.norm() || then.norm() < 1e-9 * line.norm())
+        return;
+    const double spin = std::clamp(std::atan2(u.dot(now.cross(then)), now.dot(then)), -limit.range.maxSwivel,
+                                   limit.range.maxSwivel);
+    const int grand = skeleton.parents[size_t(limit.parent)];
+    RigidTransform above;
+    if (grand >= 0 && !jointWorld(skeleton, pose, grand, above))
+        return;
+    pose.rotations[size_t(limit.parent)] =
+        (skeleton.restRotations[size_t(limit.parent)].conjugate() * above.rotation.conjugate() *
+         Quat(Eigen::AngleAxisd(spin, u)) * parent.rotation)
+            .normalized();
+}
+
 /** The knee or elbow as a hinge bent forwards, the ankle or wrist kept where it was. */
 void enforceHinge(const Skeleton &skeleton, const JointLimit &limit, const JointAngles &angles, Pose &pose)
 {
     RigidTransform end;
     if (!jointWorld(skeleton, pose, limit.end, end))
+        return;
+    const Quat endOnBone = pose.rotations[size_t(limit.end)];
+    RigidTransform middleWas;
+    if (!jointWorld(skeleton, pose, limit.joint, middleWas))
         return;
     const Quat turn = bodyTurn(limit, pose);
     const double bent = std::acos(std::clamp(limit.along.dot(turn * limit.along), -1.0, 1.0));
@@ -100,6 +137,14 @@ void enforceHinge(const Skeleton &skeleton, const JointLimit &limit, const Joint
     const int parent = limit.parent;
     const Quat parentRest = limit.restWorld * skeleton.restRotations[size_t(limit.joint)].conjugate();
     plantChain(skeleton, parent, limit.joint, limit.end, end, parentRest.conjugate() * hinge, pose);
+    swivelTowards(skeleton, limit, middleWas.translation, pose);
+    if (end.translation.y() > limit.endOnFloor) {
+        pose.rotations[size_t(limit.end)] = endOnBone;
+    } else if (RigidTransform middle; jointWorld(skeleton, pose, limit.joint, middle)) {
+        pose.rotations[size_t(limit.end)] =
+            (skeleton.restRotations[size_t(limit.end)].conjugate() * middle.rotation.conjugate() * end.rotation)
+                .normalized();
+    }
     // An end nearer than the folded hinge reaches cannot stay: the hinge keeps its fold instead.
     const JointAngles now = jointAngles(limit, pose);
     if (rangeExcess(limit.range, now) > kLimitSlack)
@@ -136,6 +181,10 @@ JointLimits humanoidJointLimits(const Character &character)
     for (size_t j = 0; j < rest.size(); ++j)
         at[j] = rest[j].translation;
     const Vec3 facing = restFacing(*character.humanoid, at);
+    double sole = at.empty() ? 0.0 : at.front().y(); // where a hand on the floor is (contacts.h)
+    for (const Vec3 &p : at)
+        sole = std::min(sole, p.y());
+    sole = std::max(sole, 0.0);
     for (const Limb &limb : humanoidLimbs(character)) {
         const bool foot = isFoot(limb.extremity);
         JointLimit hinge;
@@ -149,6 +198,8 @@ JointLimits humanoidJointLimits(const Character &character)
         // A knee folds the shin back, an elbow the forearm forward.
         hinge.bend = normalPart(foot ? Vec3(-facing) : facing, hinge.along);
         hinge.range = foot ? kKnee : kElbow;
+        hinge.endOnFloor = (foot ? std::clamp(at[size_t(limb.end)].y(), 0.0, 0.1 * character.height) : sole) +
+                           kContactTolerance * character.height;
         if (!hinge.bend.isZero())
             limits.joints.push_back(hinge);
         if (!foot)
@@ -222,7 +273,15 @@ bool enforceJointLimits(const Skeleton &skeleton, const JointLimits &limits, Pos
         if (limit.joint >= skeleton.size() || size_t(limit.joint) >= pose.rotations.size())
             continue;
         const JointAngles angles = jointAngles(limit, pose);
-        if (rangeExcess(limit.range, angles) <= kLimitSlack)
+        static const int dbg = getenv("LINEA_LIM_DBG") ? atoi(getenv("LINEA_LIM_DBG")) : 0;
+        if (dbg == 3 || (dbg == 2 && limit.kind == LimitKind::Ankle))
+            continue;
+        JointRange r = limit.range;
+        if (dbg == 1 && limit.kind != LimitKind::Ankle)
+            r.maxSide = r.maxTwist = 10;
+        if (dbg == 4 && limit.kind != LimitKind::Ankle)
+            r.maxSide = degrees(45);
+        if (rangeExcess(r, angles) <= kLimitSlack)
             continue;
         if (limit.kind == LimitKind::Ankle)
             enforceAnkle(limit, angles, pose);

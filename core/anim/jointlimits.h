@@ -25,6 +25,9 @@ struct JointRange {
     double minFlex = 0, maxFlex = 0;
     double maxSide = 0;  ///< |side| beyond it is out of range
     double maxTwist = 0; ///< |twist| beyond it is out of range
+    /// A hinge's fix may spin its limb about the line from its parent to its end by up to this,
+    /// to keep the knee or elbow as near as it was (the hip's or shoulder's rotation range).
+    double maxSwivel = 0;
 };
 
 enum class LimitKind { Knee, Elbow, Ankle };
@@ -39,6 +42,10 @@ struct JointLimit {
     Vec3 along = Vec3::UnitY();        ///< the joint's bone at rest, world, unit
     Vec3 bend = Vec3::UnitZ();         ///< where flexion swings it at rest, world, unit, normal to along
     JointRange range;
+    /// A hinge's end at or below this height (world y) is on the floor: its fix keeps the end
+    /// turned as it was in the world (a planted foot stays flat); higher, as it was on its bone
+    /// (a foot in the air keeps its angle to the shin, a hand to the forearm).
+    double endOnFloor = 0;
 };
 
 /** A humanoid's limited joints: knees, elbows and ankles. Empty for a rig with no humanoid map. */
@@ -75,8 +82,11 @@ std::string_view limitKindName(LimitKind kind);
  *
  * - a knee or elbow out of range (bent backwards, sideways, past its fold, twisted) becomes a
  *   hinge bent forwards by the same angle (within its fold) about its own axis, and the hip or
- *   shoulder swings it so that the ankle or wrist stays where it was, turned as it was: a knee
- *   bent backwards bends forwards, a leg bent sideways bends its knee forwards;
+ *   shoulder swings it so that the ankle or wrist stays where it was (turned as it was in the
+ *   world on the floor, else as it was on its bone, JointLimit::endOnFloor), spun about the
+ *   line from hip to ankle (shoulder to wrist) to keep the knee (elbow) as near where it was as
+ *   the hip's (shoulder's) rotation allows (JointRange::maxSwivel): a knee bent backwards bends
+ *   forwards, an elbow bent in the picture's plane by a front view's stroke keeps its place;
  * - an ankle out of range is clamped to it: the foot turns about the ankle.
  *
  * Joints within range are left bit for bit. Allocation-free (sampling calls it every frame).

@@ -107,13 +107,19 @@ void BakedSequence::setLimbLocks(const Skeleton &skeleton, std::vector<LimbLock>
     std::stable_sort(locks.begin(), locks.end(),
                      [](const LimbLock &a, const LimbLock &b) { return a.segment < b.segment; });
     mLocks = std::move(locks);
-    mLockSkeleton = mLocks.empty() && mGuards.empty() ? Skeleton{} : skeleton;
+    mLockSkeleton = mLocks.empty() && mGuards.empty() && mLimits.empty() ? Skeleton{} : skeleton;
 }
 
 void BakedSequence::setFootGuards(const Skeleton &skeleton, std::vector<FootGuard> guards)
 {
     mGuards = std::move(guards);
-    mLockSkeleton = mLocks.empty() && mGuards.empty() ? Skeleton{} : skeleton;
+    mLockSkeleton = mLocks.empty() && mGuards.empty() && mLimits.empty() ? Skeleton{} : skeleton;
+}
+
+void BakedSequence::setJointLimits(const Skeleton &skeleton, JointLimits limits)
+{
+    mLimits = std::move(limits);
+    mLockSkeleton = mLocks.empty() && mGuards.empty() && mLimits.empty() ? Skeleton{} : skeleton;
 }
 
 bool SamplingJob::validate() const
@@ -139,12 +145,10 @@ bool SamplingJob::run() const
         out.root = seq.mRoots[k];
         std::copy_n(seq.mRotations.begin() + k * n, n, out.rotations.begin());
     };
-    if (frame <= seq.mFrames.front()) {
-        copyKey(0);
-        return true;
-    }
-    if (frame >= seq.mFrames.back()) {
-        copyKey(keys - 1);
+    // Before the first key and after the last the sequence holds the key, within the limits.
+    if (frame <= seq.mFrames.front() || frame >= seq.mFrames.back()) {
+        copyKey(frame <= seq.mFrames.front() ? 0 : keys - 1);
+        enforceJointLimits(seq.mLockSkeleton, seq.mLimits, out);
         return true;
     }
     // Segment s with frames[s] <= frame < frames[s + 1].
@@ -160,6 +164,7 @@ bool SamplingJob::run() const
                                         [](const LimbLock &lock, int segment) { return lock.segment < segment; });
     for (auto lock = first; lock != seq.mLocks.end() && lock->segment == static_cast<int>(s); ++lock)
         applyLimbLock(seq.mLockSkeleton, *lock, u, out);
+    enforceJointLimits(seq.mLockSkeleton, seq.mLimits, out);
     for (const FootGuard &guard : seq.mGuards)
         applyFootGuard(seq.mLockSkeleton, guard, out);
     return true;
@@ -202,6 +207,7 @@ Expected<BakedSequence> bakeProject(const Character &character, const Project &p
     for (const Keyframe &keyframe : project.keyframes)
         contacts.push_back(keyframe.contacts);
     baked->setLimbLocks(character.skeleton, findLimbLocks(character, track.keys, contacts));
+    baked->setJointLimits(character.skeleton, humanoidJointLimits(character));
     if (project.floor)
         baked->setFootGuards(character.skeleton, footGuards(character));
     return baked;

@@ -69,6 +69,13 @@ public:
      */
     void setFootGuards(const Skeleton &skeleton, std::vector<FootGuard> guards);
     const std::vector<FootGuard> &footGuards() const { return mGuards; }
+    /**
+     * A humanoid's joint limits (issue 27): every frame is brought within them after the locks
+     * and before the foot guards, so no sampled frame bends a knee backwards or turns a foot
+     * toes-behind-heel, whatever its keys do. `skeleton` is the one the sequence was baked for.
+     */
+    void setJointLimits(const Skeleton &skeleton, JointLimits limits);
+    const JointLimits &jointLimits() const { return mLimits; }
 
 private:
     friend struct SamplingJob;
@@ -82,7 +89,8 @@ private:
     std::vector<CubicSegment> mRotationSegments; ///< segment-major: segment * joints + joint
     std::vector<LimbLock> mLocks;                ///< sorted by segment
     std::vector<FootGuard> mGuards;
-    Skeleton mLockSkeleton;                      ///< for the locks' IK and the guards; empty without them
+    JointLimits mLimits;
+    Skeleton mLockSkeleton;                      ///< for the locks' IK, the limits and the guards; empty without them
 };
 
 /**
@@ -111,8 +119,9 @@ Expected<BakedSequence> bakeProject(const Skeleton &skeleton, const Project &pro
                                     int *missingPoses = nullptr);
 /**
  * The same for a character, with the foot lock: limbs that neighbouring keyframes plant at the
- * same place (Keyframe::contacts) stay there at every frame between (findLimbLocks). What the
- * canvas, playback and every export sample.
+ * same place (Keyframe::contacts) stay there at every frame between (findLimbLocks); with a
+ * humanoid's joint limits, and its foot guards when the project's floor is on. What the canvas,
+ * playback and every export sample.
  */
 Expected<BakedSequence> bakeProject(const Character &character, const Project &project,
                                     int *missingPoses = nullptr);

@@ -374,6 +374,7 @@ Expected<StrokeSolveSummary> StrokeSolver::solve(const Character &character, con
     summary.result = {line.id, winner.reversed, winner.state.energy, {}};
     plantHolds(character, line.joints, winner.setup.axis, winner.state.releasedTethers, out, summary.result.contacts);
     landFeet(character, line.joints, out);
+    keepWithinLimits(character, line.joints, out);
     summary.iterations = winner.state.iterations;
     summary.converged = winner.state.converged;
     summary.candidates = count;

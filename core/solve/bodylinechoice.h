@@ -3,6 +3,8 @@
 // and the replay of a keyframe's stroke history.
 
 #include "anim/contacts.h"
+#include "anim/footlock.h"
+#include "anim/jointlimits.h"
 #include "character/character.h"
 #include "solve/posesolver.h"
 #include "stroke/hermitefit.h"
@@ -59,6 +61,9 @@ struct SolveOptions {
     /// that offset, then bends (StrokeSolver::alignRoot; infinity: never).
     double alignRootBeyond = 0.25;
     bool floor = true; ///< no joint below y = 0 (Project::floor)
+    /// A humanoid's knees, elbows and ankles end every solve within their anatomical ranges
+    /// (issue 27, anim/jointlimits.h): a line that bends a knee backwards bends it forwards.
+    bool jointLimits = true;
     /// Refuse a stroke that lies farther than this many character heights (on screen) from
     /// every joint: a stroke in empty space beside the character is a slip, not a pose.
     double strayDistance = 1.0;
@@ -167,6 +172,8 @@ private:
                        Pose &out) const;
     /// A foot on the chosen line whose ankle the solve put on the floor lands flat (landFeet).
     void landFeet(const Character &character, std::span<const int> path, Pose &out) const;
+    /// The pose within the joint limits, then (floor on) no foot under the floor (strokeholds.cpp).
+    void keepWithinLimits(const Character &character, std::span<const int> path, Pose &out);
     Status checkStray(const Character &character, const Stroke &stroke) const;
     /// limblines.cpp: the limb lines whose first joint the stroke starts at (Auto).
     std::vector<int> limbsAtStart(const Character &character, const Stroke &stroke) const;
@@ -219,6 +226,9 @@ private:
     };
     std::vector<Hold> mHolds;
     std::vector<Limb> mFeet; ///< the humanoid's feet (findHolds), for landFeet
+    JointLimits mLimits;     ///< the humanoid's (findHolds), when SolveOptions::jointLimits
+    JointLimits mPathLimits; ///< ... of the joints on the chosen line (keepWithinLimits)
+    std::vector<FootGuard> mGuards; ///< its feet on the floor after the limits (findHolds)
     std::vector<std::pair<int, Vec3>> mPins; ///< the stroke's pins (joint, world position)
     std::vector<std::pair<int, Vec3>> mHeld; ///< per candidate: the pins its line holds itself
     std::vector<LineProblem::Tether> mTethers; ///< per candidate: its planted limbs' upper joints

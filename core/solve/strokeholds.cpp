@@ -145,6 +145,8 @@ void StrokeSolver::findHolds(const Character &character, const Stroke &stroke, c
         mFloorHeights = footStandingHeights(character);
     else
         mFloorHeights.clear();
+    mLimits = mOptions.jointLimits ? humanoidJointLimits(character) : JointLimits{};
+    mGuards = mOptions.jointLimits && mOptions.floor ? footGuards(character) : std::vector<FootGuard>{};
     const std::vector<JointPin> touching =
         mOptions.floor ? plantedContacts(character, start, kContactTolerance) : std::vector<JointPin>{};
     for (const Limb &limb : limbs) {
@@ -375,6 +377,25 @@ Status StrokeSolver::checkStray(const Character &character, const Stroke &stroke
             return {};
     }
     return makeError("the stroke is too far from the character to pose it: draw over or near the body");
+}
+
+void StrokeSolver::keepWithinLimits(const Character &character, std::span<const int> path, Pose &out)
+{
+    // The line is fitted first and the body brought within its ranges after: problem (1) has no
+    // term for them, and a knee that the line bends backwards has a forward twin with the same
+    // ankle (anim/jointlimits.h), which the stroke cannot tell apart from the side. Only the
+    // joints this stroke moved: a secondary stroke moves nothing outside its chain.
+    auto lockedJoint = [&](int j) { return size_t(j) < mLocked.size() && mLocked[size_t(j)]; };
+    mPathLimits.joints.clear();
+    for (const JointLimit &limit : mLimits.joints)
+        if (onPath(path, limit.joint) && onPath(path, limit.parent) && !lockedJoint(limit.joint) &&
+            !lockedJoint(limit.parent))
+            mPathLimits.joints.push_back(limit);
+    if (!enforceJointLimits(character.skeleton, mPathLimits, out))
+        return;
+    for (const FootGuard &guard : mGuards)
+        if (onPath(path, guard.ankle))
+            applyFootGuard(character.skeleton, guard, out);
 }
 
 } // namespace linea

@@ -79,7 +79,7 @@ TEST_CASE("Joint limits: a knee bent backwards bends forwards, the ankle where i
     const Vec3 hip = now[size_t(knee.parent)], k = now[size_t(knee.joint)], ankle = now[size_t(knee.end)];
     const Vec3 line = (ankle - hip).normalized();
     const Vec3 off = (k - hip) - (k - hip).dot(line) * line;
-    CHECK(off.z() > 0.05);
+    CHECK(off.z() > 0.05); // the hip turns it out by 45 degrees at most
     CHECK(was[size_t(knee.end)].z() > 0.1); // the ankle was in front: the knee bent backwards
 }
 
@@ -127,15 +127,19 @@ TEST_CASE("Joint limits: an elbow bent backwards bends forwards, the wrist where
         const Vec3 hinge = elbow.along.cross(elbow.bend);
         setBodyTurn(elbow, turn(-60, hinge), pose);
         CHECK(toDeg(jointAngles(elbow, pose).flex) == Approx(-60).margin(1e-6));
-        const Vec3 wrist = worldPositions(sk, pose)[size_t(elbow.end)];
+        const std::vector<Vec3> was = worldPositions(sk, pose);
+        const Vec3 wrist = was[size_t(elbow.end)];
         REQUIRE(enforceJointLimits(sk, limits, pose));
         const std::vector<Vec3> now = worldPositions(sk, pose);
         CHECK((now[size_t(elbow.end)] - wrist).norm() < 1e-9);
         CHECK(toDeg(jointAngles(elbow, pose).flex) == Approx(60).margin(1e-4));
-        // A forearm bent forwards: the elbow behind the shoulder-wrist line.
-        const Vec3 s = now[size_t(elbow.parent)], k = now[size_t(elbow.joint)];
+        CHECK(worstLimitExcess(limits, pose).radians < 1e-5);
+        // The shoulder spins the arm (90 degrees at most) to keep the elbow near where it was:
+        // nearer than the flip across the shoulder-wrist line alone would put it.
+        const Vec3 s = was[size_t(elbow.parent)], k = was[size_t(elbow.joint)];
         const Vec3 line = (wrist - s).normalized();
-        CHECK(((k - s) - (k - s).dot(line) * line).z() < -0.02);
+        const Vec3 off = (k - s) - (k - s).dot(line) * line;
+        CHECK((now[size_t(elbow.joint)] - k).norm() < 0.8 * (2 * off).norm());
     }
 }
 

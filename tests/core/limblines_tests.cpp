@@ -177,6 +177,7 @@ TEST_CASE("limb lines meet the full lines' bars on traced bends, better than the
     std::map<std::string, std::vector<double>> perLimb; // unscaled strokes' joint errors by limb id
     SolveOptions plainOptions = SolveOptions::reference();
     plainOptions.floor = false;
+    plainOptions.jointLimits = false;
     for (size_t r = 0; r < rigs.size(); ++r) {
         const auto c = makeLimbCases(rigs[r], 60, 77u + unsigned(r));
         StrokeSolver solver(lineOnly()), reference(plainOptions);

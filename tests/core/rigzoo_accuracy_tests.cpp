@@ -26,11 +26,12 @@ struct Bars {
     int worseThanRest = 2;
 };
 
-/** Problem (1)'s figures (issue 12's protocol): the floor and contacts off, as the bench measures. */
+/** Problem (1)'s figures (issue 12's protocol): the floor, contacts and joint limits off, as the bench measures. */
 SolveOptions lineOnly()
 {
     SolveOptions o;
     o.floor = false;
+    o.jointLimits = false;
     return o;
 }
 

@@ -48,7 +48,11 @@ TEST_CASE("secondary strokes follow the line drawn and move nothing outside thei
     for (const auto &[name, ch] : rigs()) {
         const std::vector<BendCase> c = makeSecondaryCases(ch, 70, 77u + unsigned(cases.size()));
         REQUIRE(c.size() == 70);
-        StrokeSolver app; // the app's options: floor on, the keyframe's line of action locked
+        // The app's options: floor on, the keyframe's line of action locked; no joint limits, as
+        // the generated bends fold knees and elbows backwards as often as forwards.
+        SolveOptions options;
+        options.jointLimits = false;
+        StrokeSolver app(options);
         const auto f = solveCases(app, ch, c, false), a = solveCases(app, ch, c, true);
         const AccuracySummary one = summarise(c, a);
         INFO(name << ": Auto right " << 100 * one.autoRight << " % of " << one.distinguishable);

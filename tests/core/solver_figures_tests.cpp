@@ -31,6 +31,7 @@ struct Pool {
         // app's solver (floor and contacts on) is checked on the same strokes below.
         SolveOptions plainOptions = SolveOptions::reference();
         plainOptions.floor = false;
+        plainOptions.jointLimits = false;
         StrokeSolver ours(lineOnly()), plain(plainOptions), app;
         auto append = [](std::vector<CaseFigures> &to, std::vector<CaseFigures> from) {
             to.insert(to.end(), from.begin(), from.end());
@@ -201,9 +202,11 @@ TEST_CASE("six strokes bring real mocap frames within reach, better than the pla
         std::vector<Pose> targets = mocapTargets(*ch, *clip, 12);
         rigs.emplace_back(std::move(*ch), std::move(targets));
     }
-    SolveOptions referenceOptions = SolveOptions::reference();
+    // Real poses: knees and elbows bend as bodies bend them, so the joint limits stay on.
+    SolveOptions referenceOptions = SolveOptions::reference(), oursOptions = lineOnly();
     referenceOptions.floor = false;
-    StrokeSolver ours(lineOnly()), plain(referenceOptions);
+    oursOptions.jointLimits = true;
+    StrokeSolver ours(oursOptions), plain(referenceOptions);
     std::vector<double> finals, plainFinals, adherence;
     for (const auto &[ch, targets] : rigs)
         for (const Pose &target : targets) {

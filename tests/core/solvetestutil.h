@@ -28,13 +28,15 @@ inline Camera lookAt(const Vec3 &eye, const Vec3 &target, double fov = 40)
     return c;
 }
 /**
- * Problem (1) alone, without issue 13's floor and contacts: for targets made by rotations from
- * rest with the root shifted, which float or sink, and which planted feet would hold back.
+ * Problem (1) alone, without issue 13's floor and contacts and issue 27's joint limits: for
+ * targets made by rotations from rest with the root shifted, which float or sink, which planted
+ * feet would hold back, and which bend knees and elbows backwards as often as forwards.
  */
 inline SolveOptions lineOnly()
 {
     SolveOptions o;
     o.floor = false;
+    o.jointLimits = false;
     return o;
 }
 
