@@ -53,6 +53,8 @@ public:
 
     int jointCount() const { return mJointCount; }
     int keyCount() const { return static_cast<int>(mFrames.size()); }
+    /** Frame of key k, 0 <= k < keyCount(): segment k runs from keyFrame(k) to keyFrame(k + 1). */
+    double keyFrame(int k) const { return mFrames[static_cast<size_t>(k)]; }
     /** Frame of the first and last key (0 with no key). */
     double firstFrame() const { return mFrames.empty() ? 0.0 : mFrames.front(); }
     double lastFrame() const { return mFrames.empty() ? 0.0 : mFrames.back(); }
