@@ -7,7 +7,7 @@ target_compile_options(linea-import PRIVATE -Wall -Wextra)
 
 add_executable(linea-cli
   cli/main.cpp cli/args.cpp cli/args.h cli/commands.h cli/bench.h
-  cli/chainscommand.cpp cli/infocommand.cpp cli/solvecommand.cpp cli/exportcommand.cpp
+  cli/chainscommand.cpp cli/infocommand.cpp cli/solvecommand.cpp cli/exportcommand.cpp cli/checkcommand.cpp
   cli/benchcommand.cpp cli/benchsolver.cpp cli/benchaccuracy.cpp cli/benchrigs.cpp cli/benchanim.cpp cli/benchproject.cpp)
 target_include_directories(linea-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(linea-cli PRIVATE linea_core nlohmann_json::nlohmann_json)

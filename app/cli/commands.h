@@ -27,5 +27,6 @@ int runInfo(const std::vector<std::string> &args);
 int runSolve(const std::vector<std::string> &args);
 int runExport(const std::vector<std::string> &args);
 int runBench(const std::vector<std::string> &args);
+int runCheck(const std::vector<std::string> &args);
 
 } // namespace linea::cli

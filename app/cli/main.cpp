@@ -1,4 +1,4 @@
-// linea-cli: headless front end to core (chains, info, solve, export, bench).
+// linea-cli: headless front end to core (chains, info, solve, export, check, bench).
 #include "cli/commands.h"
 
 #include <exception>
@@ -15,6 +15,7 @@ const Command kCommands[] = {
     {"info", "print a JSON summary of a .linea project", runInfo},
     {"solve", "replay every keyframe's strokes and write the solved project", runSolve},
     {"export", "sample the sequence and write BVH, FBX or glTF", runExport},
+    {"check", "per-frame motion figures: depth under the floor, planted-foot slide, flips", runCheck},
     {"bench", "measure solver, sampling and export speed", runBench},
 };
 
