@@ -8,10 +8,13 @@ target_compile_options(linea-import PRIVATE -Wall -Wextra)
 add_executable(linea-cli
   cli/main.cpp cli/args.cpp cli/args.h cli/commands.h cli/bench.h
   cli/chainscommand.cpp cli/infocommand.cpp cli/solvecommand.cpp cli/exportcommand.cpp cli/checkcommand.cpp
-  cli/benchcommand.cpp cli/benchsolver.cpp cli/benchaccuracy.cpp cli/benchrigs.cpp cli/benchanim.cpp cli/benchproject.cpp)
+  cli/benchcommand.cpp cli/benchsolver.cpp cli/benchaccuracy.cpp cli/benchrigs.cpp cli/benchanim.cpp cli/benchproject.cpp
+  cli/benchmotion.cpp)
 target_include_directories(linea-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(linea-cli PRIVATE linea_core nlohmann_json::nlohmann_json)
 target_compile_options(linea-cli PRIVATE -Wall -Wextra)
+# The examples `bench --only motion` measures when LINEA_EXAMPLES_DIR does not name a folder.
+target_compile_definitions(linea-cli PRIVATE LINEA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 add_dependencies(linea-cli linea-import)
 
 if(LINEA_BUILD_GUI)

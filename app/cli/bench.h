@@ -6,8 +6,8 @@
 namespace linea::cli {
 
 struct BenchOptions {
-    int cases = 200;  ///< generated strokes / samples per figure
-    bool quick = false; ///< fewer repetitions, for smoke tests
+    int cases = 200;      ///< generated strokes / samples per figure
+    bool quick = false;   ///< fewer repetitions, for smoke tests
     bool verbose = false; ///< per-rig figures on stderr
 };
 
@@ -21,6 +21,8 @@ void benchRigs(const BenchOptions &options, nlohmann::ordered_json &out);
 void benchAnimation(const BenchOptions &options, nlohmann::ordered_json &out);
 /** project_load_ms_2000, project_save_ms_2000, peak_rss_mb_2000, ... (benchproject.cpp). */
 void benchProject(const BenchOptions &options, nlohmann::ordered_json &out);
+/** motion_<example>_floor_<on|off>_*: the motion figures of resources/examples (benchmotion.cpp). */
+void benchMotion(const BenchOptions &options, nlohmann::ordered_json &out);
 /** The measuring half of benchProject, run as `linea-cli bench --project-figures`: one JSON line. */
 void printProjectFigures(const BenchOptions &options);
 

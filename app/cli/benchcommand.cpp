@@ -11,13 +11,16 @@ namespace {
 const char *kUsage = R"(usage: linea-cli bench [--json] [--quick] [--cases N] [--only SECTION] [--verbose]
 
 Measures the solver, curve fitting, pose sampling, exporters and a 2,000-keyframe project on
-generated data and prints median figures. --json prints one JSON object; otherwise one
-"name: value" line each.
+generated data and prints median figures, and the motion figures of the shipped examples.
+--json prints one JSON object; otherwise one "name: value" line each.
   --cases N   strokes (or samples) per figure, default 200
   --quick     fewer repetitions (a smoke run, not for quoting)
-  --only S    one section: solver, accuracy, rigs, animation or project
+  --only S    one section: solver, accuracy, rigs, animation, project or motion
               (rigs: the accuracy figures per rig of the zoo, with Blender's Rigify
-              metarigs from the folder LINEA_RIGZOO_DIR names, when set)
+              metarigs from the folder LINEA_RIGZOO_DIR names, when set;
+              motion: the worst of linea-cli check's figures per example, floor on
+              and off, for the .linea files of LINEA_EXAMPLES_DIR, else of the
+              source tree's resources/examples)
   --verbose   per-rig accuracy figures on stderr
 )";
 } // namespace
@@ -38,8 +41,8 @@ int runBench(const std::vector<std::string> &argv)
     options.verbose = args.has("--verbose");
     const std::string only = args.value("--only").value_or("");
     if (!only.empty() && only != "solver" && only != "accuracy" && only != "rigs" && only != "animation" &&
-        only != "project")
-        return badInput("--only takes solver, accuracy, rigs, animation or project");
+        only != "project" && only != "motion")
+        return badInput("--only takes solver, accuracy, rigs, animation, project or motion");
     if (auto cases = args.value("--cases")) {
         try {
             options.cases = std::stoi(*cases);
@@ -65,6 +68,8 @@ int runBench(const std::vector<std::string> &argv)
         benchAnimation(options, out);
     if (wanted("project"))
         benchProject(options, out);
+    if (wanted("motion"))
+        benchMotion(options, out);
     if (args.has("--json")) {
         std::cout << out.dump(2) << '\n';
     } else {

@@ -82,3 +82,28 @@ TEST_CASE("check refuses a missing file, a bad --floor and a second file with ex
         CHECK(run.out.empty());
     }
 }
+
+TEST_CASE("bench --only motion prints the worst figures of every example, floor on and off, as check does",
+          "[bench]")
+{
+    const auto run = runCli({"bench", "--only", "motion", "--json"});
+    INFO(run.err);
+    REQUIRE(run.exitCode == 0);
+    const auto j = nlohmann::json::parse(run.out);
+    CHECK(j["motion_examples"].get<int>() >= 1);
+    for (const char *floor : {"on", "off"}) {
+        const std::string prefix = std::string("motion_jump_floor_") + floor + "_";
+        INFO(prefix);
+        for (const char *figure : {"depth_pct", "slide_cm", "flip_deg"})
+            REQUIRE(j[prefix + figure].is_number());
+        CHECK(j[prefix + "pass"].is_boolean());
+        const auto check = nlohmann::json::parse(runCli({"check", kJump, "--json", "--floor", floor}).out);
+        CHECK(j[prefix + "depth_pct"].get<double>() ==
+              Approx(check["worst"]["floor_depth"]["pct"].get<double>()));
+        CHECK(j[prefix + "slide_cm"].get<double>() ==
+              Approx(100 * check["worst"]["planted_slide"]["value"].get<double>()));
+        CHECK(j[prefix + "flip_deg"].get<double>() ==
+              Approx(check["worst"]["flip_deg"]["value"].get<double>()));
+        CHECK(j[prefix + "pass"] == check["bars"]["pass"]);
+    }
+}

@@ -15,7 +15,7 @@ TEST_CASE("linea-cli --help lists every command and exits 0")
 {
     const auto run = runCli({"--help"});
     CHECK(run.exitCode == 0);
-    for (const char *cmd : {"chains", "info", "solve", "bench"})
+    for (const char *cmd : {"chains", "info", "solve", "export", "check", "bench"})
         CHECK(run.out.find(cmd) != std::string::npos);
 }
 
