@@ -33,7 +33,7 @@ std::vector<std::filesystem::path> examples()
     return files;
 }
 
-/** motion_<name>_floor_<on|off>_*: depth under the floor (% of the height), slide, flip. */
+/** motion_<name>_floor_<on|off>_*: depth under the floor (% of the height), slide, flip, limits. */
 void addFigures(const std::string &prefix, const Character &c, const MotionFigures &m,
                 nlohmann::ordered_json &out)
 {
@@ -44,6 +44,7 @@ void addFigures(const std::string &prefix, const Character &c, const MotionFigur
     else
         out[prefix + "slide_cm"] = 100 * m.plantedSlide.value * c.metresPerUnit;
     out[prefix + "flip_deg"] = m.flip.value;
+    out[prefix + "limit_deg"] = m.limitExcess.value;
     out[prefix + "pass"] = bars.pass();
 }
 

@@ -20,13 +20,14 @@ constexpr const char *kUsage = R"(usage: linea-cli check FILE.linea [--floor on|
 
 Samples the project as playback and every export do, at every frame from the first key to the
 last, and measures what no animator would ship. Per frame, the worst joint of each figure:
-  floor_depth     how far a joint is under the lowest it may go (a foot joint its standing
-                  height, any other the floor), in the character's units and % of its height
-  planted_slide   how far a planted joint (the foot lock's) is from where it was at the first
-                  frame it was planted
-  flip_deg        the largest turn of a joint in one frame beyond the keys' own blend over it
+  floor_depth       how far a joint is under the lowest it may go (a foot joint its standing
+                    height, any other the floor), in the character's units and % of its height
+  planted_slide     how far a planted joint (the foot lock's) is from where it was at the
+                    first frame it was planted
+  flip_deg          the largest turn of a joint in one frame beyond the keys' own blend over it
+  limit_excess_deg  how far a knee, elbow or ankle is beyond its anatomical range (humanoids)
 Bars: no joint under the floor (1e-4 of the height), planted joints within 0.5 cm, no flip
-beyond 2 degrees.
+beyond 2 degrees, no joint beyond its limits.
   --floor on|off  keep feet on the floor between keys or not, in place of the project's setting
   --json          one JSON object: "frames", "worst" and "bars"
 
@@ -56,7 +57,9 @@ Json frameJson(const Character &c, const MotionFrame &f)
             {"planted_slide_pct", percent(c, f.plantedSlide)},
             {"slide_joint", jointName(c, f.slideJoint)},
             {"flip_deg", f.flipDeg},
-            {"flip_joint", jointName(c, f.flipJoint)}};
+            {"flip_joint", jointName(c, f.flipJoint)},
+            {"limit_excess_deg", f.limitExcessDeg},
+            {"limit_joint", jointName(c, f.limitJoint)}};
 }
 
 Json worstJson(const Character &c, const MotionWorst &w, bool withPercent)
@@ -89,12 +92,14 @@ Json report(const Character &c, const MotionFigures &m, const MotionBars &bars, 
         frames.push_back(frameJson(c, f));
     Json worst{{"floor_depth", worstJson(c, m.floorDepth, true)},
                {"planted_slide", worstJson(c, m.plantedSlide, true)},
-               {"flip_deg", worstJson(c, m.flip, false)}};
+               {"flip_deg", worstJson(c, m.flip, false)},
+               {"limit_excess_deg", worstJson(c, m.limitExcess, false)}};
     Json barsJson{
         {"floor_depth", {{"pass", bars.floorPass}, {"tolerance", bars.floorTolerance}}},
         {"planted_slide",
          {{"pass", bars.slidePass}, {"tolerance", bars.slideTolerance}, {"note", slideBarText(bars)}}},
         {"flip_deg", {{"pass", bars.flipPass}, {"tolerance", bars.flipSlackDeg}}},
+        {"limit_excess_deg", {{"pass", bars.limitPass}, {"tolerance", bars.limitToleranceDeg}}},
         {"pass", bars.pass()}};
     return {{"character", c.spec}, {"height", c.height}, {"metres_per_unit", c.metresPerUnit},
             {"floor", floor},      {"frames", frames},   {"worst", worst},
@@ -123,6 +128,7 @@ void printSummary(const std::string &file, const Character &c, const MotionFigur
     line("floor depth", m.floorDepth, "", true, bars.floorPass, floorBar);
     line("planted slide", m.plantedSlide, "", true, bars.slidePass, slideBarText(bars));
     line("flip", m.flip, " deg", false, bars.flipPass, flipBar);
+    line("beyond limits", m.limitExcess, " deg", false, bars.limitPass, "0 deg");
     std::printf("  bars: %s\n", bars.pass() ? "all pass" : "some fail");
 }
 

@@ -3,6 +3,7 @@
 #include "eval/motioncheck.h"
 
 #include "anim/contacts.h"
+#include "anim/jointlimits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -123,6 +124,7 @@ bool MotionCheckJob::run() const
     const size_t n = static_cast<size_t>(s.size());
     const std::vector<double> standing = footStandingHeights(*character);
     const std::vector<PlantedSpan> spans = plantedSpans(*sequence);
+    const JointLimits limits = humanoidJointLimits(*character);
     Buffers b;
     for (Pose *p : {&b.pose, &b.previous, &b.blend, &b.previousBlend})
         p->rotations.resize(n);
@@ -145,9 +147,13 @@ bool MotionCheckJob::run() const
         slideFigure(spans, b, f, frame);
         if (f > first)
             flipFigure(b, frame);
+        const LimitExcess excess = worstLimitExcess(limits, b.pose);
+        frame.limitExcessDeg = excess.radians * 180 / std::numbers::pi;
+        frame.limitJoint = excess.radians > 0 ? excess.joint : -1;
         keepWorst(figures.floorDepth, frame.floorDepth, f, frame.floorJoint);
         keepWorst(figures.plantedSlide, frame.plantedSlide, f, frame.slideJoint);
         keepWorst(figures.flip, frame.flipDeg, f, frame.flipJoint);
+        keepWorst(figures.limitExcess, frame.limitExcessDeg, f, frame.limitJoint);
         figures.frames.push_back(frame);
         std::swap(b.pose, b.previous);
         std::swap(b.blend, b.previousBlend);
@@ -184,6 +190,8 @@ MotionBars motionBars(const Character &character, const MotionFigures &figures)
     bars.floorPass = figures.floorDepth.value <= bars.floorTolerance;
     bars.slidePass = figures.plantedSlide.value <= bars.slideTolerance;
     bars.flipPass = figures.flip.value <= bars.flipSlackDeg;
+    bars.limitToleranceDeg = kLimitSlack * 180 / std::numbers::pi;
+    bars.limitPass = figures.limitExcess.value <= bars.limitToleranceDeg;
     return bars;
 }
 

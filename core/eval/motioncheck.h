@@ -1,6 +1,7 @@
 #pragma once
 // eval/: what playback does wrong, frame by frame (issue 27, item 5 "Motion figures"): joints under
-// the floor, planted feet that slide, joints that turn more in one frame than the keys' blend.
+// the floor, planted feet that slide, joints that turn more in one frame than the keys' blend, and
+// joints beyond their anatomical limits.
 
 #include "anim/sampler.h"
 #include "character/character.h"
@@ -26,6 +27,10 @@ struct MotionFrame {
     /// keys' plain blend gives it over the same frame, in degrees, clipped at 0 (0 at the first frame).
     double flipDeg = 0;
     int flipJoint = -1;
+    /// How far the worst limited joint (knee, elbow, ankle: humanoidJointLimits) is beyond its
+    /// range, in degrees (rangeExcess); 0 within every range and for a rig without limits.
+    double limitExcessDeg = 0;
+    int limitJoint = -1;
 };
 
 /** The worst frame of one figure. */
@@ -38,7 +43,7 @@ struct MotionWorst {
 /** Every frame's figures and the worst of each over the sequence. */
 struct MotionFigures {
     std::vector<MotionFrame> frames; ///< every integer frame from the first key to the last
-    MotionWorst floorDepth, plantedSlide, flip;
+    MotionWorst floorDepth, plantedSlide, flip, limitExcess;
     double height = 0; ///< the character's, for percentages
 };
 
@@ -95,9 +100,11 @@ struct MotionBars {
     /// correction that starts at full speed, as the floor guard's knee does one frame after the
     /// jump's landing key, 6.6 degrees, is a kink an animator sees, and fails too.)
     double flipSlackDeg = 2;
-    bool floorPass = true, slidePass = true, flipPass = true;
+    /// Degrees beyond a joint's range: none, but for rounding (kLimitSlack, a millionth of a radian).
+    double limitToleranceDeg = 0;
+    bool floorPass = true, slidePass = true, flipPass = true, limitPass = true;
 
-    bool pass() const { return floorPass && slidePass && flipPass; }
+    bool pass() const { return floorPass && slidePass && flipPass && limitPass; }
 };
 
 /** The bars for character, checked against figures. */

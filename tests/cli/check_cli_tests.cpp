@@ -37,19 +37,20 @@ TEST_CASE("check --json prints every frame of the example jump, the worst of eac
         for (size_t i = 0; i < j["frames"].size(); ++i) {
             const auto &f = j["frames"][i];
             CHECK(f["frame"] == int(i));
-            for (const char *field :
-                 {"floor_depth", "floor_depth_pct", "planted_slide", "planted_slide_pct", "flip_deg"}) {
+            for (const char *field : {"floor_depth", "floor_depth_pct", "planted_slide", "planted_slide_pct",
+                                      "flip_deg", "limit_excess_deg"}) {
                 INFO(field);
                 REQUIRE(f[field].is_number());
                 CHECK(f[field].get<double>() >= 0);
             }
-            for (const char *joint : {"floor_joint", "slide_joint", "flip_joint"})
+            for (const char *joint : {"floor_joint", "slide_joint", "flip_joint", "limit_joint"})
                 CHECK((f[joint].is_string() || f[joint].is_null()));
         }
         checkFigureFields(j["worst"]["floor_depth"], true);
         checkFigureFields(j["worst"]["planted_slide"], true);
         checkFigureFields(j["worst"]["flip_deg"], false);
-        for (const char *bar : {"floor_depth", "planted_slide", "flip_deg"}) {
+        checkFigureFields(j["worst"]["limit_excess_deg"], false);
+        for (const char *bar : {"floor_depth", "planted_slide", "flip_deg", "limit_excess_deg"}) {
             INFO(bar);
             CHECK(j["bars"][bar]["pass"].is_boolean());
             CHECK(j["bars"][bar]["tolerance"].get<double>() > 0);
@@ -65,7 +66,7 @@ TEST_CASE("check without --json prints a short summary, each figure with its bar
     INFO(run.err);
     REQUIRE(run.exitCode == 0);
     CHECK(run.out.find("floor on") != std::string::npos); // the project's own setting
-    for (const char *figure : {"floor depth", "planted slide", "flip", "bars:"})
+    for (const char *figure : {"floor depth", "planted slide", "flip", "beyond limits", "bars:"})
         CHECK(run.out.find(figure) != std::string::npos);
 }
 
@@ -94,7 +95,7 @@ TEST_CASE("bench --only motion prints the worst figures of every example, floor 
     for (const char *floor : {"on", "off"}) {
         const std::string prefix = std::string("motion_jump_floor_") + floor + "_";
         INFO(prefix);
-        for (const char *figure : {"depth_pct", "slide_cm", "flip_deg"})
+        for (const char *figure : {"depth_pct", "slide_cm", "flip_deg", "limit_deg"})
             REQUIRE(j[prefix + figure].is_number());
         CHECK(j[prefix + "pass"].is_boolean());
         const auto check = nlohmann::json::parse(runCli({"check", kJump, "--json", "--floor", floor}).out);
@@ -104,6 +105,8 @@ TEST_CASE("bench --only motion prints the worst figures of every example, floor 
               Approx(100 * check["worst"]["planted_slide"]["value"].get<double>()));
         CHECK(j[prefix + "flip_deg"].get<double>() ==
               Approx(check["worst"]["flip_deg"]["value"].get<double>()));
+        CHECK(j[prefix + "limit_deg"].get<double>() ==
+              Approx(check["worst"]["limit_excess_deg"]["value"].get<double>()));
         CHECK(j[prefix + "pass"] == check["bars"]["pass"]);
     }
 }

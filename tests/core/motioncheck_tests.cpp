@@ -1,5 +1,6 @@
 // Motion figures (issue 27, item 5) on small sequences whose answer is known by construction.
 #include "anim/contacts.h"
+#include "anim/jointlimits.h"
 #include "anim/sampler.h"
 #include "character/character.h"
 #include "eval/motioncheck.h"
@@ -172,6 +173,35 @@ TEST_CASE("a joint that flips 180 degrees in one frame while the keys turn it 1 
     CHECK(m.flip.frame == 5);
     CHECK(m.flip.joint == knee);
     CHECK(!motionBars(c, m).flipPass);
+}
+
+TEST_CASE("a knee bent backwards 10 degrees past straight is 10 degrees beyond its limit")
+{
+    const Character c = makeMannequin();
+    const Skeleton &s = c.skeleton;
+    const JointLimits limits = humanoidJointLimits(c);
+    const JointLimit *knee = nullptr;
+    for (const JointLimit &l : limits.joints)
+        if (l.kind == LimitKind::Knee && l.limb == Extremity::LeftFoot)
+            knee = &l;
+    REQUIRE(knee);
+    // A world turn about along x bend swings the shin towards `bend` (flexion); past the range's
+    // straight end by 10 degrees the other way is a knee bent backwards.
+    const double angle = knee->range.minFlex - degrees(10);
+    const Quat world(Eigen::AngleAxisd(angle, knee->along.cross(knee->bend).normalized()));
+    Pose bent = Pose::rest(s);
+    bent.rotations[size_t(knee->joint)] = knee->restWorld.conjugate() * world * knee->restWorld;
+    const BakedSequence seq = baked(s, {key(0, Pose::rest(s)), key(10, bent)});
+    const MotionFigures m = measure(c, seq, seq);
+    CHECK(m.frames[0].limitExcessDeg == 0);
+    CHECK(m.frames[0].limitJoint == -1);
+    CHECK(m.frames[10].limitExcessDeg == Approx(10).margin(1e-6));
+    CHECK(m.frames[10].limitJoint == knee->joint);
+    CHECK(m.limitExcess.value == Approx(10).margin(1e-6));
+    CHECK(m.limitExcess.frame == 10);
+    CHECK(m.limitExcess.joint == knee->joint);
+    CHECK(!motionBars(c, m).limitPass);
+    CHECK(!motionBars(c, m).pass());
 }
 
 TEST_CASE("the planted-slide bar is 0.5 cm in metres, and 0.29 percent of the height for a rig without units")
