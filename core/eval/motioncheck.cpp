@@ -32,6 +32,12 @@ struct Buffers {
     std::vector<RigidTransform> world;
     std::vector<Vec3> spanStart; ///< per span, its anchor at the span's first frame
     std::vector<bool> spanStarted;
+
+    Buffers(size_t joints, size_t spans) : world(joints), spanStart(spans), spanStarted(spans, false)
+    {
+        for (Pose *p : {&pose, &previous, &blend, &previousBlend})
+            p->rotations.resize(joints);
+    }
 };
 
 /** `rounding`: depths below it are forward kinematics' rounding of a joint standing exactly there. */
@@ -76,6 +82,13 @@ void flipFigure(const Buffers &b, MotionFrame &out)
             out.flipJoint = static_cast<int>(j);
         }
     }
+}
+
+void limitFigure(const JointLimits &limits, const Pose &pose, MotionFrame &out)
+{
+    const LimitExcess excess = worstLimitExcess(limits, pose);
+    out.limitExcessDeg = excess.radians * 180 / std::numbers::pi;
+    out.limitJoint = excess.radians > 0 ? excess.joint : -1;
 }
 
 } // namespace
@@ -125,17 +138,14 @@ bool MotionCheckJob::run() const
     const std::vector<double> standing = footStandingHeights(*character);
     const std::vector<PlantedSpan> spans = plantedSpans(*sequence);
     const JointLimits limits = humanoidJointLimits(*character);
-    Buffers b;
-    for (Pose *p : {&b.pose, &b.previous, &b.blend, &b.previousBlend})
-        p->rotations.resize(n);
-    b.world.resize(n);
-    b.spanStart.resize(spans.size());
-    b.spanStarted.assign(spans.size(), false);
+    Buffers b(n, spans.size());
 
     MotionFigures figures;
     figures.height = character->height;
     const int first = static_cast<int>(std::ceil(sequence->firstFrame()));
     const int last = static_cast<int>(std::floor(sequence->lastFrame()));
+    for (MotionWorst *w : {&figures.floorDepth, &figures.plantedSlide, &figures.flip, &figures.limitExcess})
+        w->frame = first;
     figures.frames.reserve(static_cast<size_t>(std::max(0, last - first + 1)));
     for (int f = first; f <= last; ++f) {
         SamplingJob{sequence, double(f), &b.pose}.run();
@@ -147,9 +157,7 @@ bool MotionCheckJob::run() const
         slideFigure(spans, b, f, frame);
         if (f > first)
             flipFigure(b, frame);
-        const LimitExcess excess = worstLimitExcess(limits, b.pose);
-        frame.limitExcessDeg = excess.radians * 180 / std::numbers::pi;
-        frame.limitJoint = excess.radians > 0 ? excess.joint : -1;
+        limitFigure(limits, b.pose, frame);
         keepWorst(figures.floorDepth, frame.floorDepth, f, frame.floorJoint);
         keepWorst(figures.plantedSlide, frame.plantedSlide, f, frame.slideJoint);
         keepWorst(figures.flip, frame.flipDeg, f, frame.flipJoint);
