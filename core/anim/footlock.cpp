@@ -203,9 +203,13 @@ std::vector<FootGuard> footGuards(const Character &character)
         guard.ankleStanding = standing[size_t(limb.end)];
         guard.slack = 1e-4 * character.height;
         guard.ankleLimit.joint = -1;
-        for (const JointLimit &l : limits.joints)
+        for (const JointLimit &l : limits.joints) {
             if (l.kind == LimitKind::Ankle && l.joint == limb.end)
                 guard.ankleLimit = l;
+            if (l.kind == LimitKind::Knee && l.joint == limb.middle)
+                guard.kneeHinge = (l.restWorld * character.skeleton.restRotations[size_t(l.joint)].conjugate()).conjugate() *
+                                  l.along.cross(l.bend);
+        }
         for (int j : limb.joints)
             if (j != limb.end && guard.toeCount < int(guard.toes.size())) {
                 guard.toes[size_t(guard.toeCount)] = j;
@@ -217,6 +221,19 @@ std::vector<FootGuard> footGuards(const Character &character)
     return guards;
 }
 
+namespace {
+/** The guard's two-bone IK: a straight leg bends its knee about its hinge when it has one. */
+void liftAnkle(const Skeleton &s, const FootGuard &guard, const RigidTransform &to, Pose &pose)
+{
+    if (guard.kneeHinge.isZero()) {
+        plantEnd(s, guard.hip, guard.knee, guard.ankle, to, pose);
+        return;
+    }
+    // kneeHinge is fixed in the hip's frame: the hip's turn carries it (applyLimbLock's bend axis).
+    plantChain(s, guard.hip, guard.knee, guard.ankle, to, guard.kneeHinge, pose);
+}
+} // namespace
+
 void applyFootGuard(const Skeleton &s, const FootGuard &guard, Pose &pose)
 {
     RigidTransform ankle;
@@ -227,7 +244,7 @@ void applyFootGuard(const Skeleton &s, const FootGuard &guard, Pose &pose)
         // knee bends to put the ankle back at its standing height, the foot turned as it was.
         RigidTransform up = ankle;
         up.translation.y() = guard.ankleStanding;
-        plantEnd(s, guard.hip, guard.knee, guard.ankle, up, pose);
+        liftAnkle(s, guard, up, pose);
         if (!worldOf(s, pose, guard.ankle, ankle) || ankle.translation.y() < guard.ankleStanding - 1e-9)
             return; // out of the leg's reach
     }
@@ -295,7 +312,7 @@ void applyFootGuard(const Skeleton &s, const FootGuard &guard, Pose &pose)
         if (!worldOf(s, pose, guard.ankle, up))
             return;
         up.translation.y() += still;
-        plantEnd(s, guard.hip, guard.knee, guard.ankle, up, pose);
+        liftAnkle(s, guard, up, pose);
         return;
     }
     for (int i = 0; i < 30; ++i) {

@@ -87,6 +87,9 @@ struct FootGuard {
     /// The ankle's range (issue 27): the foot turns up about the ankle no further than it allows,
     /// and the knee and hip lift the rest. kind is Ankle when set; joint -1 for a rig without it.
     JointLimit ankleLimit;
+    /// The knee's hinge axis in the hip's frame (issue 27): a straight leg the guard bends folds
+    /// its knee forwards about it, within the knee's range; world X (in the hip's rest frame) without limits.
+    Vec3 kneeHinge = Vec3::Zero();
 };
 
 /** The humanoid's feet (humanoidLimbs) as guards, with their ankles' ranges; empty for a rig with no feet. */

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <cstdlib>
 
 namespace linea {
 
@@ -103,10 +102,15 @@ void swivelTowards(const Skeleton &skeleton, const JointLimit &limit, const Vec3
     Vec3 now = middle.translation - parent.translation, then = was - parent.translation;
     now -= now.dot(u) * u;
     then -= then.dot(u) * u;
-    if (now.norm() < 1e-9 * line.norm() || then.norm() < 1e-9 * line.norm())
+    // A nearly straight limb has no knee to keep and an ill-posed spin: rounding in its tiny
+    // offsets swung the whole leg (a rig in centimetres replayed 0.24 px from the same in metres).
+    // The spin fades in from 2 % to 10 % of the line's length off it.
+    const double offset = std::min(now.norm(), then.norm()) / line.norm();
+    const double fade = std::clamp((offset - 0.02) / 0.08, 0.0, 1.0);
+    if (fade <= 0)
         return;
-    const double spin = std::clamp(std::atan2(u.dot(now.cross(then)), now.dot(then)), -limit.range.maxSwivel,
-                                   limit.range.maxSwivel);
+    const double spin = fade * std::clamp(std::atan2(u.dot(now.cross(then)), now.dot(then)), -limit.range.maxSwivel,
+                                          limit.range.maxSwivel);
     const int grand = skeleton.parents[size_t(limit.parent)];
     RigidTransform above;
     if (grand >= 0 && !jointWorld(skeleton, pose, grand, above))
@@ -273,15 +277,7 @@ bool enforceJointLimits(const Skeleton &skeleton, const JointLimits &limits, Pos
         if (limit.joint >= skeleton.size() || size_t(limit.joint) >= pose.rotations.size())
             continue;
         const JointAngles angles = jointAngles(limit, pose);
-        static const int dbg = getenv("LINEA_LIM_DBG") ? atoi(getenv("LINEA_LIM_DBG")) : 0;
-        if (dbg == 3 || (dbg == 2 && limit.kind == LimitKind::Ankle))
-            continue;
-        JointRange r = limit.range;
-        if (dbg == 1 && limit.kind != LimitKind::Ankle)
-            r.maxSide = r.maxTwist = 10;
-        if (dbg == 4 && limit.kind != LimitKind::Ankle)
-            r.maxSide = degrees(45);
-        if (rangeExcess(r, angles) <= kLimitSlack)
+        if (rangeExcess(limit.range, angles) <= kLimitSlack)
             continue;
         if (limit.kind == LimitKind::Ankle)
             enforceAnkle(limit, angles, pose);

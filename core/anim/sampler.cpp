@@ -167,6 +167,7 @@ bool SamplingJob::run() const
     enforceJointLimits(seq.mLockSkeleton, seq.mLimits, out);
     for (const FootGuard &guard : seq.mGuards)
         applyFootGuard(seq.mLockSkeleton, guard, out);
+
     return true;
 }
 

@@ -43,6 +43,7 @@ void roundTrip(const Take &take, ExportUnits units, double expectedScale)
     CHECK(motion->fps == Approx(take.project.fps));
     Project again;
     again.character = take.project.character;
+    again.floor = take.project.floor;
     again.fps = motion->fps;
     again.length = static_cast<int>(motion->keyframes.size());
     again.keyframes = std::move(motion->keyframes);

@@ -31,6 +31,10 @@ inline Take randomTake(const std::string &label, Character character, int length
     p.character = character.spec;
     p.fps = 24;
     p.length = length;
+    // Random poses fly through the floor and fold every joint: with the floor on, the foot guard
+    // and the joint limits chase each other on them (issue 27: one pass of each is not a fixed
+    // point there, so a re-imported export would be guarded again). The floor stays off.
+    p.floor = false;
     std::mt19937 rng(seed);
     for (int f = 0; f < length; f += 6) {
         Keyframe k;

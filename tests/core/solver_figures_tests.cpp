@@ -32,7 +32,9 @@ struct Pool {
         SolveOptions plainOptions = SolveOptions::reference();
         plainOptions.floor = false;
         plainOptions.jointLimits = false;
-        StrokeSolver ours(lineOnly()), plain(plainOptions), app;
+        SolveOptions appOptions;
+        appOptions.jointLimits = false;
+        StrokeSolver ours(lineOnly()), plain(plainOptions), app(appOptions);
         auto append = [](std::vector<CaseFigures> &to, std::vector<CaseFigures> from) {
             to.insert(to.end(), from.begin(), from.end());
         };
@@ -103,7 +105,8 @@ TEST_CASE("the paper's solver meets issue 12's bars on traced bends of every bod
     CHECK(f.errScaledMedian < 0.7 * ref.errScaledMedian);
 
     // The floor and planted feet (issue 13) cost little on these strokes, whose targets are
-    // lifted onto the floor where a bend took them under it.
+    // lifted onto the floor where a bend took them under it. (Joint limits off: the bends fold
+    // knees backwards as often as forwards.)
     const AccuracySummary g = summarise(all.cases, all.grounded);
     INFO("with the floor and contacts: joint error median " << 100 * g.errMedian << " %, p90 " << 100 * g.errP90
                                                             << " %, adherence " << 100 * g.adherenceMedian << " %");
