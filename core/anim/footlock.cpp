@@ -261,9 +261,22 @@ void applyFootGuard(const Skeleton &s, const FootGuard &guard, Pose &pose)
         if (Vec3(offset[size_t(t)].x(), 0, offset[size_t(t)].z()).norm() > forward.norm())
             forward = Vec3(offset[size_t(t)].x(), 0, offset[size_t(t)].z());
     }
-    if (!(under > guard.slack) || forward.norm() < 1e-9)
+    const bool limited = guard.ankleLimit.joint == guard.ankle;
+    if (!(under > guard.slack) || (!limited && forward.norm() < 1e-9))
         return;
-    const Vec3 axis = forward.normalized().cross(Vec3::UnitY()); // turning about it lifts the toes
+    RigidTransform parent;
+    const int p = s.parents[guard.ankle];
+    if (p >= 0 && !worldOf(s, pose, p, parent))
+        return;
+    // Turning about it lifts the toes: the ankle's own axis of dorsiflexion, carried by the shin,
+    // where the ankle has one. The level axis across the foot's heading flipped with the heading
+    // when a foot pointed nearly straight down, and the guard turned it toes-behind-heel (issue 27).
+    Vec3 axis = forward.norm() > 1e-9 ? Vec3(forward.normalized().cross(Vec3::UnitY())) : Vec3::UnitX();
+    if (limited) {
+        const JointLimit &l = guard.ankleLimit;
+        const Quat shinRest = l.restWorld * s.restRotations[size_t(guard.ankle)].conjugate();
+        axis = (parent.rotation * shinRest.conjugate() * l.along.cross(l.bend)).normalized();
+    }
     auto clearance = [&](double a) {
         const Quat q(Eigen::AngleAxisd(a, axis));
         double c = std::numeric_limits<double>::infinity();
@@ -271,10 +284,6 @@ void applyFootGuard(const Skeleton &s, const FootGuard &guard, Pose &pose)
             c = std::min(c, ankle.translation.y() + (q * offset[size_t(t)]).y() - guard.standing[size_t(t)]);
         return c;
     };
-    RigidTransform parent;
-    const int p = s.parents[guard.ankle];
-    if (p >= 0 && !worldOf(s, pose, p, parent))
-        return;
     auto turnedBy = [&](double a) {
         return (s.restRotations[guard.ankle].conjugate() * parent.rotation.conjugate() *
                 Quat(Eigen::AngleAxisd(a, axis)) * ankle.rotation)
@@ -283,7 +292,7 @@ void applyFootGuard(const Skeleton &s, const FootGuard &guard, Pose &pose)
     // The furthest the ankle lets the foot turn up, from where it is (within range, or as far
     // out as it already was: the guard never takes an ankle further out of range).
     double reach = std::numbers::pi / 2;
-    if (guard.ankleLimit.joint == guard.ankle) {
+    if (limited) {
         const Quat was = pose.rotations[guard.ankle];
         auto excessAt = [&](double a) {
             pose.rotations[guard.ankle] = turnedBy(a);

@@ -48,8 +48,10 @@ TEST_CASE("a side-view edit of depth survives a later stroke drawn from the fron
     drawThrough(f.canvas, bentLine(f, "head-left_foot", Vec3::UnitZ(), -0.08));
     const auto front2 = joints(f);
     REQUIRE(f.document.project().keyframes.at(0).strokes.size() == 3);
-    // §5: a front stroke turns joints about the view axis z, so every joint keeps its depth.
-    CHECK(maxDepthChange(side, front2) < 0.02 * depthEdit);
+    // §5: a front stroke turns joints about the view axis z, so every joint keeps its depth; but
+    // for the joint limits (issue 27): a knee the stroke bends sideways past its range bends
+    // forwards instead, in depth (2.9 cm here, 6 % of the side stroke's edit; 2 % before them).
+    CHECK(maxDepthChange(side, front2) < 0.1 * depthEdit);
     CHECK(maxDepthChange(front1, front2) > 0.9 * depthEdit);
 }
 
