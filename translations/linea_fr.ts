@@ -692,6 +692,10 @@
         <translation>Enregistrer &amp;sous…</translation>
     </message>
     <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Fermer</translation>
+    </message>
+    <message>
         <source>&amp;Export Animation…</source>
         <translation>E&amp;xporter l’animation…</translation>
     </message>

@@ -14,6 +14,8 @@ Actions::Actions(QObject *parent) : QObject(parent)
     // Not QKeySequence::SaveAs: without a desktop's key theme (Xvfb, a bare X session) it has no
     // key at all, and Ctrl+Shift+S is the one every desktop gives it (issue 28, item 19).
     mSaveProjectAs = makeAction(tr("Save &As…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    // Not QKeySequence::Close either: some key themes give it Ctrl+F4 alone (issue 28, item 19).
+    mCloseProject = makeAction(tr("&Close"), QKeySequence(Qt::CTRL | Qt::Key_W));
     mExportAnimation = makeAction(tr("&Export Animation…"), QKeySequence(Qt::CTRL | Qt::Key_E));
     mPreferences = makeAction(tr("&Preferences…"), QKeySequence::Preferences);
     mFrameCharacter = makeAction(tr("&Frame Character"), Qt::Key_F);

@@ -24,6 +24,7 @@ public:
     QAction *quit() const { return mQuit; }
     // File menu
     QAction *newProject() const { return mNewProject; }
+    QAction *closeProject() const { return mCloseProject; }
     QAction *openProject() const { return mOpenProject; }
     QAction *saveProject() const { return mSaveProject; }
     QAction *saveProjectAs() const { return mSaveProjectAs; }
@@ -111,6 +112,7 @@ private:
 
     QAction *mQuit;
     QAction *mNewProject;
+    QAction *mCloseProject;
     QAction *mOpenProject;
     QAction *mSaveProject;
     QAction *mSaveProjectAs;

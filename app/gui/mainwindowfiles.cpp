@@ -48,6 +48,7 @@ void MainWindow::setupFiles()
     mAutosave->setIntervalSeconds(mSettings->autosaveSeconds());
     setAcceptDrops(true);
     connect(mActions->newProject(), &QAction::triggered, mFiles, &FileController::newProject);
+    connect(mActions->closeProject(), &QAction::triggered, mFiles, &FileController::closeProject);
     connect(mActions->openProject(), &QAction::triggered, mFiles, &FileController::open);
     connect(mActions->saveProject(), &QAction::triggered, mFiles, &FileController::save);
     connect(mActions->saveProjectAs(), &QAction::triggered, mFiles, &FileController::saveAs);
@@ -76,6 +77,7 @@ void MainWindow::createFileMenu(QMenu *file)
     file->addSeparator();
     file->addAction(mActions->saveProject());
     file->addAction(mActions->saveProjectAs());
+    file->addAction(mActions->closeProject());
     file->addSeparator();
     file->addAction(mActions->exportAnimation());
     file->addSeparator();

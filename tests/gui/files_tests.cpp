@@ -227,6 +227,48 @@ TEST_CASE("New asks about unsaved changes and Cancel keeps them", "[files]")
     REQUIRE(h.document.undoStack()->count() == 0);
 }
 
+TEST_CASE("Open asks about unsaved changes before the file is picked, and once", "[files]")
+{
+    QTemporaryDir dir;
+    Harness h(dir.filePath("settings.ini"));
+    REQUIRE(h.files.openFile(kTwoKeyframes));
+    editProject(h.document);
+    int promptsWhenPicked = -1, picks = 0;
+    h.files.setFileChooser([&](bool forSave) {
+        REQUIRE_FALSE(forSave);
+        promptsWhenPicked = h.prompts;
+        ++picks;
+        return QString(kTwoKeyframes);
+    });
+    h.answer = FileController::SaveChoice::Cancel;
+    CHECK_FALSE(h.files.open());
+    CHECK(h.prompts == 1);
+    CHECK(picks == 0); // cancelled before any file dialog
+    CHECK(h.document.project().keyframes.size() == 3);
+
+    h.answer = FileController::SaveChoice::Discard;
+    CHECK(h.files.open());
+    CHECK(promptsWhenPicked == 2); // asked, then picked (issue 28, item 16)
+    CHECK(h.prompts == 2);         // not asked again once the file is read
+    CHECK(h.document.project().keyframes.size() == 2);
+}
+
+TEST_CASE("File > Close (Ctrl+W) closes the project after asking, leaving a new one", "[files]")
+{
+    QTemporaryDir dir;
+    Harness h(dir.filePath("settings.ini"));
+    REQUIRE(h.files.openFile(kTwoKeyframes));
+    editProject(h.document);
+    h.answer = FileController::SaveChoice::Cancel;
+    CHECK_FALSE(h.files.closeProject());
+    CHECK(h.document.filePath() == QFileInfo(kTwoKeyframes).absoluteFilePath());
+    h.answer = FileController::SaveChoice::Discard;
+    CHECK(h.files.closeProject());
+    CHECK(h.prompts == 2);
+    CHECK(h.document.filePath().isEmpty());
+    CHECK(h.document.project().keyframes.empty());
+}
+
 TEST_CASE("autosave writes the recovery file and never touches the user's file", "[files]")
 {
     QTemporaryDir dir;

@@ -72,6 +72,27 @@ TEST_CASE("Save As is Ctrl+Shift+S whatever the desktop's key theme", "[panels]"
     window.autosave()->finish();
 }
 
+TEST_CASE("File has Close on Ctrl+W, and no other action takes the key", "[panels]")
+{
+    QStandardPaths::setTestModeEnabled(true);
+    Document document;
+    MainWindow window(&document);
+    const QKeySequence ctrlW(Qt::CTRL | Qt::Key_W);
+    CHECK(window.actions()->closeProject()->shortcut() == ctrlW);
+    int holders = 0;
+    for (const QAction *action : window.findChildren<QAction *>())
+        holders += action->shortcuts().contains(ctrlW) ? 1 : 0;
+    CHECK(holders == 1);
+    // In the File menu, after Save As.
+    bool listed = false;
+    for (const QAction *menu : window.menuBar()->actions())
+        if (menu->menu())
+            for (const QAction *item : menu->menu()->actions())
+                listed = listed || item == window.actions()->closeProject();
+    CHECK(listed);
+    window.autosave()->finish();
+}
+
 TEST_CASE("the Play button says Pause while the sequence plays and Play again when it stops", "[panels]")
 {
     QStandardPaths::setTestModeEnabled(true);

@@ -54,13 +54,26 @@ bool FileController::newProject()
     return true;
 }
 
+bool FileController::closeProject()
+{
+    return newProject();
+}
+
 bool FileController::open()
 {
+    // Ask first (issue 28, item 16): a question after the file was picked reads as about that file.
+    if (!maybeSave())
+        return false;
     const QString path = chooseFile(false);
-    return !path.isEmpty() && openFile(path);
+    return !path.isEmpty() && load(path, false);
 }
 
 bool FileController::openFile(const QString &path)
+{
+    return load(path, true);
+}
+
+bool FileController::load(const QString &path, bool ask)
 {
     // Read first: a bad file never costs the current document. A rig that takes time to import
     // shows progress and can be cancelled (then nothing happens).
@@ -75,7 +88,7 @@ bool FileController::openFile(const QString &path)
         reportError(coreMessage(loaded.message()));
         return false;
     }
-    if (!maybeSave())
+    if (ask && !maybeSave())
         return false;
     adopt(std::move(*loaded), path, false);
     return true;

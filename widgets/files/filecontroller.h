@@ -46,7 +46,9 @@ public:
     bool maybeSave();
     /** A new project on the built-in mannequin, after maybeSave. */
     bool newProject();
-    /** Asks for a file, then openFile. */
+    /** File > Close (Ctrl+W): the project closes, after maybeSave, and a new one takes its place. */
+    bool closeProject();
+    /** maybeSave first, as every desktop application asks, then a file, then loads it. */
     bool open();
     /** maybeSave, then loads path; on failure the current document stays. */
     bool openFile(const QString &path);
@@ -70,6 +72,8 @@ signals:
 private:
     SaveChoice askToSave() const;
     QString chooseFile(bool forSave) const;
+    /** openFile, asking about unsaved changes only when `ask`. */
+    bool load(const QString &path, bool ask);
 
     Document *mDocument;
     Settings *mSettings;
