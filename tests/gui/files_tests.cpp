@@ -253,6 +253,26 @@ TEST_CASE("Open asks about unsaved changes before the file is picked, and once",
     CHECK(h.document.project().keyframes.size() == 2);
 }
 
+TEST_CASE("Save As starts where the last project was saved, not where one was opened", "[files]")
+{
+    QTemporaryDir dir;
+    QStandardPaths::setTestModeEnabled(true);
+    Harness h(dir.filePath("settings.ini"));
+    const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    QDir().mkpath(documents);
+    // An example opened from its folder: Save As offers the documents folder, the example's name.
+    REQUIRE(h.files.openFile(kTwoKeyframes));
+    CHECK(h.files.saveSuggestion() == QDir(documents).filePath(QFileInfo(kTwoKeyframes).fileName()));
+    // Once a project is saved somewhere, Save As starts there, for this project and a new one.
+    QDir(dir.path()).mkpath("mine");
+    REQUIRE(h.files.saveTo(dir.filePath("mine/walk.linea")));
+    CHECK(h.files.saveSuggestion() == QDir(dir.filePath("mine")).filePath("walk.linea"));
+    REQUIRE(h.files.openFile(kTwoKeyframes));
+    CHECK(h.files.saveSuggestion() == QDir(dir.filePath("mine")).filePath(QFileInfo(kTwoKeyframes).fileName()));
+    REQUIRE(h.files.newProject());
+    CHECK(QFileInfo(h.files.saveSuggestion()).absolutePath() == QFileInfo(dir.filePath("mine")).absoluteFilePath());
+}
+
 TEST_CASE("File > Close (Ctrl+W) closes the project after asking, leaving a new one", "[files]")
 {
     QTemporaryDir dir;

@@ -6,6 +6,7 @@
 #include "settings.h"
 
 #include <QFileDialog>
+#include <QDir>
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QUndoStack>
@@ -14,6 +15,8 @@ namespace linea {
 
 namespace {
 const char *kProjectFolderKey = "project";
+/// Where the last project was saved: Save As starts there, not where one was opened (an example).
+const char *kSavedFolderKey = "saved";
 } // namespace
 
 FileController::FileController(Document *document, Settings *settings, QWidget *window)
@@ -123,6 +126,7 @@ bool FileController::saveTo(const QString &path)
                          rebaseCharacterSpec(mDocument->project().character, fromDir, projectFolder(path)));
     mSettings->addRecentFile(path);
     mSettings->setLastFolder(kProjectFolderKey, QFileInfo(path).absolutePath());
+    mSettings->setLastFolder(kSavedFolderKey, QFileInfo(path).absolutePath());
     emit recentFilesChanged();
     emit saved();
     return true;
@@ -162,18 +166,23 @@ FileController::SaveChoice FileController::askToSave() const
     return answer == QMessageBox::Discard ? SaveChoice::Discard : SaveChoice::Cancel;
 }
 
+QString FileController::saveSuggestion() const
+{
+    // The folder of the last saved project, else the user's documents (Settings::lastFolder), never
+    // the folder a project was opened from: the examples' (issue 28, item 15). The file's own name.
+    const QString name = mDocument->filePath().isEmpty() ? tr("untitled.linea")
+                                                         : QFileInfo(mDocument->filePath()).fileName();
+    return QDir(mSettings->lastFolder(kSavedFolderKey)).filePath(name);
+}
+
 QString FileController::chooseFile(bool forSave) const
 {
     if (mChooseFile)
         return mChooseFile(forSave);
     const QString filter = tr("Linea projects (*.linea)");
     const QString folder = mSettings->lastFolder(kProjectFolderKey);
-    if (forSave) {
-        const QString suggested = mDocument->filePath().isEmpty()
-                                      ? folder + QLatin1Char('/') + tr("untitled.linea")
-                                      : mDocument->filePath();
-        return QFileDialog::getSaveFileName(mWindow, tr("Save Project"), suggested, filter);
-    }
+    if (forSave)
+        return QFileDialog::getSaveFileName(mWindow, tr("Save Project"), saveSuggestion(), filter);
     return QFileDialog::getOpenFileName(mWindow, tr("Open Project"), folder, filter);
 }
 

@@ -38,6 +38,8 @@ public:
     void setSavePrompt(SavePrompt prompt) { mPrompt = std::move(prompt); }
     void setFileChooser(FileChooser chooser) { mChooseFile = std::move(chooser); }
 
+    /** Where Save As starts: the last saved project's folder (else Documents), with the file's name. */
+    QString saveSuggestion() const;
     /** "Untitled" or the file's name, for the window title. */
     QString displayName() const;
     bool isModified() const;
