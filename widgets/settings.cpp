@@ -109,14 +109,15 @@ void Settings::clearRecentFiles() { mSettings->remove("files/recent"); }
 
 // A folder that does not exist (deleted since, or no ~/Documents on this system) would make the
 // file dialog open elsewhere with the folder's name typed in as the file name.
-QString Settings::exportPreset() const
+QString Settings::exportPreset(const QString &format) const
 {
-    return mSettings->value("export/preset", QStringLiteral("maya")).toString();
+    const QString fallback = format == QLatin1String("glb") ? QStringLiteral("blender") : QStringLiteral("maya");
+    return mSettings->value("export/preset/" + format, fallback).toString();
 }
 
-void Settings::setExportPreset(const QString &key)
+void Settings::setExportPreset(const QString &format, const QString &key)
 {
-    mSettings->setValue("export/preset", key);
+    mSettings->setValue("export/preset/" + format, key);
 }
 
 QString Settings::lastFolder(const QString &kind) const

@@ -64,8 +64,9 @@ public:
     void setLastFolder(const QString &kind, const QString &folder);
 
     /** The export dialog's last preset ("maya", "blender", "source"; core's presetKey). */
-    QString exportPreset() const;
-    void setExportPreset(const QString &key);
+    /** The export preset last used for a format ("bvh", "fbx", "glb"); "maya" for BVH and FBX at first, "blender" for glTF. */
+    QString exportPreset(const QString &format) const;
+    void setExportPreset(const QString &format, const QString &key);
 
     QByteArray windowGeometry() const;
     void setWindowGeometry(const QByteArray &geometry);

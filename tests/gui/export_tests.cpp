@@ -259,6 +259,32 @@ TEST_CASE("the export dialog's presets choose the file's units and say what a un
     REQUIRE(dialog.request().units == ExportUnits::Source);
 }
 
+TEST_CASE("each export format keeps its own preset; BVH and FBX start on Maya's centimetres", "[export]")
+{
+    QTemporaryDir dir;
+    Settings settings(dir.filePath("settings.ini"));
+    CHECK(settings.exportPreset("bvh") == "maya");
+    CHECK(settings.exportPreset("fbx") == "maya");
+    CHECK(settings.exportPreset("glb") == "blender");
+
+    ExportDialog dialog(48, 24, dir.filePath("walk.bvh"));
+    dialog.setFormat(ExportFormat::Glb);
+    dialog.setPreset(ExportPreset::Blender); // a .glb export for Blender...
+    dialog.setFormat(ExportFormat::Bvh);
+    CHECK(dialog.preset() == ExportPreset::MayaMotionBuilder); // ...leaves the BVH on Maya's cm
+    dialog.setPreset(ExportPreset::KeepRigUnits);
+    dialog.setFormat(ExportFormat::Fbx);
+    CHECK(dialog.preset() == ExportPreset::MayaMotionBuilder);
+    dialog.setFormat(ExportFormat::Glb);
+    CHECK(dialog.preset() == ExportPreset::Blender);
+    dialog.setFormat(ExportFormat::Bvh);
+    CHECK(dialog.preset() == ExportPreset::KeepRigUnits);
+    CHECK(dialog.presetFor(ExportFormat::Bvh) == ExportPreset::KeepRigUnits);
+
+    settings.setExportPreset("glb", "blender");
+    CHECK(settings.exportPreset("bvh") == "maya"); // one format's choice is not another's
+}
+
 TEST_CASE("renamed joints are listed for the user", "[export]")
 {
     ExportSummary summary;

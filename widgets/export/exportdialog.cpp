@@ -60,7 +60,10 @@ ExportDialog::ExportDialog(int length, double projectFps, const QString &suggest
 
     connect(browse, &QPushButton::clicked, this, &ExportDialog::browse);
     connect(mFormat, &QComboBox::currentIndexChanged, this, &ExportDialog::formatChanged);
-    connect(mPreset, &QComboBox::currentIndexChanged, this, &ExportDialog::updateUnits);
+    connect(mPreset, &QComboBox::currentIndexChanged, this, [this] {
+        mPresets[size_t(mFormat->currentData().toInt())] = preset();
+        updateUnits();
+    });
     connect(mPath, &QLineEdit::textChanged, this, &ExportDialog::updateOk);
     connect(mFirst, &QSpinBox::valueChanged, this, &ExportDialog::updateOk);
     connect(mLast, &QSpinBox::valueChanged, this, &ExportDialog::updateOk);
@@ -96,6 +99,18 @@ void ExportDialog::setPreset(ExportPreset preset)
 ExportPreset ExportDialog::preset() const
 {
     return ExportPreset(mPreset->currentData().toInt());
+}
+
+void ExportDialog::setPresetFor(ExportFormat format, ExportPreset preset)
+{
+    mPresets[size_t(format)] = preset;
+    if (ExportFormat(mFormat->currentData().toInt()) == format)
+        setPreset(preset);
+}
+
+ExportPreset ExportDialog::presetFor(ExportFormat format) const
+{
+    return mPresets[size_t(format)];
 }
 
 QString ExportDialog::unitText() const
@@ -150,6 +165,8 @@ void ExportDialog::formatChanged()
         const QString base = info.suffix().isEmpty() ? text : text.left(text.size() - info.suffix().size() - 1);
         mPath->setText(base + QLatin1Char('.') + suffix);
     }
+    // The format's own preset: a glTF's metres are no reason to write a BVH in metres for Maya.
+    mPreset->setCurrentIndex(mPreset->findData(int(mPresets[size_t(mFormat->currentData().toInt())])));
     updateUnits();
     updateOk();
 }

@@ -101,13 +101,18 @@ bool exportWithDialog(const Document &document, Settings &settings, QWidget *par
     ExportDialog dialog(project.length, project.fps, suggestedExportPath(document, settings), parent);
     if (document.character())
         dialog.setCharacter(*document.character());
-    dialog.setPreset(
-        presetFromKey(settings.exportPreset().toStdString()).value_or(ExportPreset::MayaMotionBuilder));
+    for (ExportFormat format : {ExportFormat::Bvh, ExportFormat::Fbx, ExportFormat::Glb}) {
+        const QString key = QString::fromLatin1(exportExtension(format));
+        dialog.setPresetFor(format, presetFromKey(settings.exportPreset(key).toStdString())
+                                        .value_or(format == ExportFormat::Glb ? ExportPreset::Blender
+                                                                              : ExportPreset::MayaMotionBuilder));
+    }
     if (dialog.exec() != QDialog::Accepted)
         return false;
     const ExportRequest request = dialog.request();
     settings.setLastFolder(kExportFolderKey, QFileInfo(request.path).absolutePath());
-    settings.setExportPreset(QString::fromLatin1(presetKey(dialog.preset())));
+    settings.setExportPreset(QString::fromLatin1(exportExtension(request.format)),
+                             QString::fromLatin1(presetKey(dialog.preset())));
     const auto summary = runExport(document, request, parent);
     if (summary && done)
         done(exportedMessage(request.path, *summary, request.fps, dialog.unitText()));
