@@ -354,10 +354,14 @@ void benchAccuracy(const BenchOptions &options, nlohmann::ordered_json &out)
     out["reach_targets"] = int(targets.size());
     // Issue 12's protocol compares problem (1) with an ideal solver of the same unknowns: no
     // floor, no contacts (free, above). "grounded_": the same strokes with both on.
-    putReach(out, "", free, targets, options.verbose);
-    putReach(out, "ref_", freeReference, targets, options.verbose);
+    // Real poses bend knees and elbows as bodies do: the joint limits (issue 27) stay on, as in
+    // solver_figures_tests' reach test.
+    SolveOptions real = free, realReference = freeReference;
+    real.jointLimits = realReference.jointLimits = true;
+    putReach(out, "", real, targets, options.verbose);
+    putReach(out, "ref_", realReference, targets, options.verbose);
     putReach(out, "grounded_", SolveOptions{}, targets, options.verbose);
-    putReachAnyFrames(out, free, freeReference, rigs, options);
+    putReachAnyFrames(out, real, realReference, rigs, options);
 }
 
 } // namespace linea::cli

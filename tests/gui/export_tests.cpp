@@ -259,7 +259,7 @@ TEST_CASE("the export dialog's presets choose the file's units and say what a un
     REQUIRE(dialog.request().units == ExportUnits::Source);
 }
 
-TEST_CASE("each export format keeps its own preset; BVH and FBX start on Maya's centimetres", "[export]")
+TEST_CASE("each export format keeps its own preset, BVH and FBX start on Maya's centimetres", "[export]")
 {
     QTemporaryDir dir;
     Settings settings(dir.filePath("settings.ini"));
