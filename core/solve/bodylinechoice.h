@@ -11,6 +11,7 @@
 #include "stroke/stroke.h"
 #include "stroke/strokeprep.h"
 
+#include <array>
 #include <limits>
 #include <span>
 #include <string>
@@ -226,6 +227,18 @@ private:
     };
     std::vector<Hold> mHolds;
     std::vector<Limb> mFeet; ///< the humanoid's feet (findHolds), for landFeet
+    /// Which rig mRigLimits and mRigGuards were made for (findHolds).
+    struct LimitsKey {
+        const Character *character = nullptr;
+        int joints = -1;
+        double height = 0;
+        std::string spec;
+        std::array<int, kExtremityCount + 1> humanoid{}; ///< root and extremities (an override changes them)
+        bool operator==(const LimitsKey &) const = default;
+    };
+    LimitsKey mLimitsKey;
+    JointLimits mRigLimits;
+    std::vector<FootGuard> mRigGuards;
     JointLimits mLimits;     ///< the humanoid's (findHolds), when SolveOptions::jointLimits
     JointLimits mPathLimits; ///< ... of the joints on the chosen line (keepWithinLimits)
     std::vector<FootGuard> mGuards; ///< its feet on the floor after the limits (findHolds)

@@ -145,8 +145,22 @@ void StrokeSolver::findHolds(const Character &character, const Stroke &stroke, c
         mFloorHeights = footStandingHeights(character);
     else
         mFloorHeights.clear();
-    mLimits = mOptions.jointLimits ? humanoidJointLimits(character) : JointLimits{};
-    mGuards = mOptions.jointLimits && mOptions.floor ? footGuards(character) : std::vector<FootGuard>{};
+    // The limits and guards depend on the rig alone: made again only for another one (they cost
+    // a fifth of a fixed solve on the mannequin when made on every stroke).
+    LimitsKey key{&character, character.skeleton.size(), character.height, character.spec, {}};
+    key.humanoid.fill(-1);
+    if (character.humanoid) {
+        key.humanoid[0] = character.humanoid->root;
+        std::copy(character.humanoid->extremities.begin(), character.humanoid->extremities.end(),
+                  key.humanoid.begin() + 1);
+    }
+    if (!(key == mLimitsKey)) {
+        mLimitsKey = key;
+        mRigLimits = humanoidJointLimits(character);
+        mRigGuards = footGuards(character);
+    }
+    mLimits = mOptions.jointLimits ? mRigLimits : JointLimits{};
+    mGuards = mOptions.jointLimits && mOptions.floor ? mRigGuards : std::vector<FootGuard>{};
     const std::vector<JointPin> touching =
         mOptions.floor ? plantedContacts(character, start, kContactTolerance) : std::vector<JointPin>{};
     for (const Limb &limb : limbs) {
